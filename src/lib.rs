@@ -1,0 +1,9 @@
+//! acv-loads: probabilistic structural design loads of air cushion vehicles.
+//!
+//! The method is Lavis & Bartholomew (1975) on the linear heave–pitch–roll–cushion model of
+//! Lavis, Bartholomew & Jones (1972). Every quantity inside the library is SI (m, kg, N, s,
+//! rad); the `units` module converts at the edges. The library does no file I/O and never
+//! prints: readers take text, writers return bytes.
+
+pub mod environment;
+pub mod slam;
