@@ -5,5 +5,12 @@
 //! rad); the `units` module converts at the edges. The library does no file I/O and never
 //! prints: readers take text, writers return bytes.
 
+pub mod craft;
+pub mod dynamics;
 pub mod environment;
+pub mod error;
+pub mod loads;
 pub mod slam;
+pub mod units;
+
+pub use error::{Error, Result};

@@ -1,1 +1,387 @@
-//! placeholder
+//! The random input a craft meets: a long-crested seaway or a terrain profile.
+//!
+//! Source: Lavis & Bartholomew (1975), "Rational dynamic loads analysis for ACV in random
+//! seaway or terrain", Eqs 14–15: a response variance is ∫ |H(ω_e)|² S dω over the input's
+//! absolute frequency, with the transfer function evaluated at the encounter frequency. Sea
+//! spectral families follow Ochi & Moran (1979); terrain ridges follow Hibler, Weeks & Mock.
+//!
+//! Conventions: SI, one-sided spectra. Heading χ is the angle between the craft's course and
+//! the direction the waves travel towards: χ = π head seas, 0 following, π/2 beam. The input
+//! is discretised into [`Component`]s whose `weight_m2` sums to the input variance, so that
+//! σ² = Σ weight·|H(ω_e, k)|² for any linear response.
+
+pub mod grid;
+pub mod sea;
+pub mod terrain;
+
+pub use grid::{FrequencyGrid, GridSpec, Node};
+pub use sea::{bretschneider_t1_over_tp, bretschneider_tz_over_tp, SeaFamily, SeaSpectrum, G_MPS2};
+pub use terrain::{
+    hwm_lambda_for_mean, RidgeField, RidgeParams, TabulatedPsd, TabulatedRows, TerrainSpectrum,
+};
+
+use serde::{Deserialize, Serialize};
+
+/// Why a spectrum, grid or encounter could not be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SpectrumError {
+    #[error("significant wave height must be finite and > 0 m, got {hs_m}")]
+    InvalidHs { hs_m: f64 },
+    #[error("period {name} must be finite and > 0 s, got {period_s}")]
+    InvalidPeriod { name: &'static str, period_s: f64 },
+    #[error("JONSWAP peak enhancement gamma must be finite and in [1, 100], got {gamma}")]
+    InvalidGamma { gamma: f64 },
+    #[error("ridge parameter {name} = {value}: {reason}")]
+    InvalidRidge {
+        name: &'static str,
+        value: f64,
+        reason: &'static str,
+    },
+    #[error("terrain PSD table: {reason}")]
+    InvalidTable { reason: String },
+    #[error("grid parameter {name} = {value}: {reason}")]
+    InvalidGrid {
+        name: &'static str,
+        value: f64,
+        reason: &'static str,
+    },
+    #[error("speed must be finite and >= 0 m/s, got {speed_mps}")]
+    InvalidSpeed { speed_mps: f64 },
+    #[error("heading must be finite, got {heading_rad} rad")]
+    InvalidHeading { heading_rad: f64 },
+    #[error(
+        "terrain needs speed > 0 and a heading in (pi/2, pi] (no encounter otherwise), \
+         got {speed_mps} m/s at {heading_rad} rad"
+    )]
+    NoTerrainEncounter { speed_mps: f64, heading_rad: f64 },
+}
+
+/// One discrete component of the input as the moving craft meets it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Component {
+    /// Absolute frequency: ω in rad/s for sea, μ in cycles/m for terrain.
+    pub abs_freq: f64,
+    pub k_rad_per_m: f64,
+    /// Wavenumber along the craft's course (positive when the input travels the same way).
+    pub kx_rad_per_m: f64,
+    pub ky_rad_per_m: f64,
+    /// Signed encounter frequency; negative in following seas faster than the waves.
+    pub omega_e_rad_s: f64,
+    /// Spectral density times quadrature weight, m².
+    pub weight_m2: f64,
+}
+
+/// A seaway or a terrain.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "environment", content = "spectrum", rename_all = "snake_case")]
+pub enum Environment {
+    Sea(SeaSpectrum),
+    Terrain(TerrainSpectrum),
+}
+
+impl Environment {
+    /// Input variance, m²: m0 for sea, the profile variance for terrain.
+    pub fn variance_m2(&self) -> f64 {
+        match self {
+            Self::Sea(s) => s.m0_m2(),
+            Self::Terrain(t) => t.variance_m2(),
+        }
+    }
+
+    /// The input discretised by `grid` for a craft at `speed_mps` on `heading_rad`.
+    ///
+    /// Sea (deep water): k = ω²/g, ω_e = ω − kU cos χ, any heading. Terrain: k = 2πμ,
+    /// ω_e = −kU cos χ; it needs U > 0 and π/2 < χ ≤ π, because terrain does not travel, so a
+    /// following heading only duplicates a head one and beam gives no encounter at all.
+    pub fn components(
+        &self,
+        speed_mps: f64,
+        heading_rad: f64,
+        grid: &GridSpec,
+    ) -> Result<Vec<Component>, SpectrumError> {
+        grid.validate()?;
+        if !(speed_mps.is_finite() && speed_mps >= 0.0) {
+            return Err(SpectrumError::InvalidSpeed { speed_mps });
+        }
+        if !heading_rad.is_finite() {
+            return Err(SpectrumError::InvalidHeading { heading_rad });
+        }
+        let (cos_chi, sin_chi) = (heading_rad.cos(), heading_rad.sin());
+        match self {
+            Self::Sea(s) => Ok(FrequencyGrid::new(s, grid)?
+                .nodes()
+                .iter()
+                .map(|n| {
+                    let k = n.omega_rad_s * n.omega_rad_s / G_MPS2;
+                    Component {
+                        abs_freq: n.omega_rad_s,
+                        k_rad_per_m: k,
+                        kx_rad_per_m: k * cos_chi,
+                        ky_rad_per_m: k * sin_chi,
+                        omega_e_rad_s: n.omega_rad_s - k * speed_mps * cos_chi,
+                        weight_m2: n.weight_m2,
+                    }
+                })
+                .collect()),
+            Self::Terrain(t) => {
+                let ok = speed_mps > 0.0
+                    && heading_rad > std::f64::consts::FRAC_PI_2
+                    && heading_rad <= std::f64::consts::PI;
+                if !ok {
+                    return Err(SpectrumError::NoTerrainEncounter {
+                        speed_mps,
+                        heading_rad,
+                    });
+                }
+                let nodes = grid::panel_nodes(
+                    &t.breakpoints_cycles_per_m(grid.tail_fraction),
+                    grid.ln_step,
+                    grid.points_per_panel,
+                );
+                Ok(nodes
+                    .into_iter()
+                    .map(|(mu, w)| {
+                        let k = std::f64::consts::TAU * mu;
+                        Component {
+                            abs_freq: mu,
+                            k_rad_per_m: k,
+                            kx_rad_per_m: k * cos_chi,
+                            ky_rad_per_m: k * sin_chi,
+                            omega_e_rad_s: -k * speed_mps * cos_chi,
+                            weight_m2: w * t.density_m2_per_cycle_per_m(mu),
+                        }
+                    })
+                    .collect())
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+    use std::f64::consts::{FRAC_PI_2, PI};
+
+    fn seas() -> Vec<SeaSpectrum> {
+        vec![
+            SeaSpectrum::pierson_moskowitz(2.0).unwrap(),
+            SeaSpectrum::bretschneider(1.0, 5.0).unwrap(),
+            SeaSpectrum::jonswap(3.0, 9.0, 3.3).unwrap(),
+            SeaSpectrum::jonswap(1.5, 6.0, 7.0).unwrap(),
+        ]
+    }
+
+    fn terrains() -> Vec<TerrainSpectrum> {
+        vec![
+            TerrainSpectrum::Ridges(RidgeField::asev_default()),
+            TerrainSpectrum::Ridges(
+                RidgeField::new(RidgeParams {
+                    h0_m: 0.5,
+                    hmax_m: 3.0,
+                    lambda_per_m2: 0.3,
+                    slope_rad: 30f64.to_radians(),
+                    rate_per_m: 0.02,
+                })
+                .unwrap(),
+            ),
+            TerrainSpectrum::Tabulated(
+                TabulatedPsd::new(vec![(0.0, 0.1), (0.05, 0.08), (0.2, 0.01), (1.0, 0.0)]).unwrap(),
+            ),
+        ]
+    }
+
+    /// |H|² of a unit-gain damped oscillator driven at encounter frequency.
+    fn oscillator(omega_n: f64, zeta: f64) -> impl Fn(f64) -> f64 {
+        move |w: f64| {
+            let r = w / omega_n;
+            1.0 / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2))
+        }
+    }
+
+    fn variance(c: &[Component], h2: impl Fn(f64) -> f64) -> f64 {
+        c.iter().map(|c| c.weight_m2 * h2(c.omega_e_rad_s)).sum()
+    }
+
+    #[test]
+    fn default_sea_grid_reproduces_m0() {
+        for s in seas() {
+            let g = FrequencyGrid::new(&s, &GridSpec::default()).unwrap();
+            let m0 = g.integrate(|_| 1.0);
+            assert_relative_eq!(m0, s.m0_m2(), max_relative = 1e-6);
+            // The truncation is the designed 1e-7, not quadrature noise.
+            assert!((s.m0_m2() - m0) / s.m0_m2() < 1.2e-7);
+            assert!((s.m0_m2() - m0) / s.m0_m2() > 0.8e-7);
+        }
+    }
+
+    #[test]
+    fn sea_tail_bounds_leave_the_stated_energy() {
+        for s in seas() {
+            for tail in [1e-3, 1e-7, 1e-12] {
+                let [lo, _, hi] = s.breakpoints_rad_s(tail);
+                let spec = GridSpec {
+                    tail_fraction: 1e-14,
+                    ..GridSpec::default()
+                };
+                let g = FrequencyGrid::new(&s, &spec).unwrap();
+                let below = g.integrate(|w| if w < lo { 1.0 } else { 0.0 });
+                let above = g.integrate(|w| if w > hi { 1.0 } else { 0.0 });
+                // Nodes, not exact edges, so allow a few percent of the tail itself.
+                let m0 = s.m0_m2();
+                assert_relative_eq!(below / m0, 0.5 * tail, max_relative = 0.05);
+                assert_relative_eq!(above / m0, 0.5 * tail, max_relative = 0.05);
+            }
+        }
+    }
+
+    #[test]
+    fn sea_resonant_response_converges_on_refinement() {
+        for s in seas() {
+            let wp = s.peak_omega_rad_s();
+            for (speed, heading) in [(0.0, PI), (20.0, PI), (10.0, 0.0), (15.0, FRAC_PI_2)] {
+                for omega_n in [wp, 2.0 * wp] {
+                    let h2 = oscillator(omega_n, 0.1);
+                    let env = Environment::Sea(s.clone());
+                    let spec = GridSpec::default();
+                    let v0 = variance(&env.components(speed, heading, &spec).unwrap(), &h2);
+                    let v1 = variance(
+                        &env.components(speed, heading, &spec.refined()).unwrap(),
+                        &h2,
+                    );
+                    assert!(
+                        ((v1 - v0) / v1).abs() < 1e-3,
+                        "{s:?} U={speed} chi={heading} wn={omega_n}: {v0} vs {v1}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn frequency_grid_refine_halves_the_step() {
+        let s = SeaSpectrum::jonswap(3.0, 9.0, 3.3).unwrap();
+        let g = FrequencyGrid::new(&s, &GridSpec::default()).unwrap();
+        let r = g.refine();
+        assert_eq!(r.spec().ln_step, 0.5 * g.spec().ln_step);
+        assert!(r.nodes().len() >= 2 * g.nodes().len() - 2 * g.spec().points_per_panel);
+        assert_relative_eq!(
+            r.integrate(|_| 1.0),
+            g.integrate(|_| 1.0),
+            max_relative = 1e-12
+        );
+        let h2 = oscillator(s.peak_omega_rad_s(), 0.1);
+        let (a, b) = (g.integrate(&h2), r.integrate(&h2));
+        assert!(((a - b) / b).abs() < 1e-3);
+    }
+
+    #[test]
+    fn sea_components_follow_deep_water_encounter() {
+        let s = SeaSpectrum::bretschneider(2.0, 8.0).unwrap();
+        let env = Environment::Sea(s);
+        let u = 15.0;
+        for chi in [0.0, 0.7, FRAC_PI_2, 2.5, PI] {
+            let c = env.components(u, chi, &GridSpec::default()).unwrap();
+            for c in &c {
+                let w = c.abs_freq;
+                let k = w * w / G_MPS2;
+                assert_relative_eq!(c.k_rad_per_m, k, max_relative = 1e-14);
+                assert_relative_eq!(c.kx_rad_per_m, k * chi.cos(), epsilon = 1e-14 * k);
+                assert_relative_eq!(c.ky_rad_per_m, k * chi.sin(), epsilon = 1e-14 * k);
+                assert_relative_eq!(
+                    c.omega_e_rad_s,
+                    w - k * u * chi.cos(),
+                    epsilon = 1e-12 * (1.0 + w)
+                );
+            }
+        }
+        // Following sea overtaken by the craft: the sign is kept.
+        let c = env.components(u, 0.0, &GridSpec::default()).unwrap();
+        assert!(c.iter().any(|c| c.omega_e_rad_s < 0.0));
+        assert!(c.iter().any(|c| c.omega_e_rad_s > 0.0));
+    }
+
+    #[test]
+    fn terrain_components_sum_to_variance_and_converge() {
+        for t in terrains() {
+            let env = Environment::Terrain(t.clone());
+            let c = env.components(10.0, PI, &GridSpec::default()).unwrap();
+            let total: f64 = c.iter().map(|c| c.weight_m2).sum();
+            assert_relative_eq!(total, t.variance_m2(), max_relative = 1e-6);
+            // Resonance at the encounter frequency of the main ridge lobe and twice it.
+            for omega_n in [1.0, 2.5] {
+                for zeta in [0.1, 0.05] {
+                    let h2 = oscillator(omega_n, zeta);
+                    let spec = GridSpec::default();
+                    let v0 = variance(&c, &h2);
+                    let v1 = variance(&env.components(10.0, PI, &spec.refined()).unwrap(), &h2);
+                    assert!(((v1 - v0) / v1).abs() < 1e-3, "{t:?}: {v0} vs {v1}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn terrain_components_follow_encounter() {
+        let env = Environment::Terrain(terrains().remove(0));
+        let (u, chi) = (12.0, 2.0);
+        for c in env.components(u, chi, &GridSpec::default()).unwrap() {
+            let k = std::f64::consts::TAU * c.abs_freq;
+            assert_relative_eq!(c.k_rad_per_m, k, max_relative = 1e-14);
+            assert_relative_eq!(c.omega_e_rad_s, -c.kx_rad_per_m * u, max_relative = 1e-14);
+            assert!(c.omega_e_rad_s >= 0.0);
+        }
+    }
+
+    #[test]
+    fn terrain_rejects_headings_without_encounter() {
+        let env = Environment::Terrain(terrains().remove(0));
+        let g = GridSpec::default();
+        for chi in [0.0, 1.0, FRAC_PI_2, PI + 1e-9, -PI, 4.0] {
+            assert!(matches!(
+                env.components(10.0, chi, &g),
+                Err(SpectrumError::NoTerrainEncounter { .. })
+            ));
+        }
+        assert!(env.components(0.0, PI, &g).is_err());
+        assert!(env.components(10.0, PI, &g).is_ok());
+        assert!(env.components(10.0, FRAC_PI_2 + 1e-6, &g).is_ok());
+    }
+
+    #[test]
+    fn components_reject_bad_speed_heading_and_grid() {
+        let env = Environment::Sea(SeaSpectrum::pierson_moskowitz(1.0).unwrap());
+        let g = GridSpec::default();
+        assert!(matches!(
+            env.components(-1.0, PI, &g),
+            Err(SpectrumError::InvalidSpeed { .. })
+        ));
+        assert!(env.components(f64::NAN, PI, &g).is_err());
+        assert!(matches!(
+            env.components(1.0, f64::INFINITY, &g),
+            Err(SpectrumError::InvalidHeading { .. })
+        ));
+        let bad = GridSpec {
+            points_per_panel: 0,
+            ..g
+        };
+        assert!(matches!(
+            env.components(1.0, PI, &bad),
+            Err(SpectrumError::InvalidGrid { .. })
+        ));
+    }
+
+    #[test]
+    fn environment_serde_round_trip() {
+        for env in seas()
+            .into_iter()
+            .map(Environment::Sea)
+            .chain(terrains().into_iter().map(Environment::Terrain))
+        {
+            let json = serde_json::to_string(&env).unwrap();
+            let back: Environment = serde_json::from_str(&json).unwrap();
+            assert_eq!(back, env, "{json}");
+        }
+    }
+}

@@ -1,0 +1,58 @@
+# AALC-type 150-ton air cushion vehicle, 5 ft peripheral-cell skirt.
+#
+# Particulars after Carrier, Magnuson & Swift 1978 (seed 001) Table 1: a ~160-ton AALC
+# (JEFF-type) craft, 320,000 lb, 82.2 ft x 42 ft rectangular cushion, pitch inertia
+# 4.75e6 slug ft^2, roll inertia 1.21e6 slug ft^2, design lift flow 4200 ft^3/s, fan slope
+# -11 ft^5/(lb s), atmosphere 2120 lb/ft^2. The mass items below are our split of that total
+# into structure, machinery, fuel and payload, chosen to land near Table 1's inertias
+# (`acv-loads craft` prints what they give: I_theta ~4.7e6, I_phi ~1.05e6 slug ft^2).
+# The pitch natural frequency, damping ratio, leakage perimeter, hull stiffness and slam
+# coefficient are assumptions (no public value); each is marked below.
+name: AALC-150 (5 ft skirt)
+units: us                      # plain numbers: ft, lb (force), slug, s
+cushion:
+  length: 82.2                 # ft
+  beam: 42                     # ft
+  depth: 5                     # ft, skirt depth (hard structure above the skirt hem)
+mass:
+  conditions: [heavy, light]   # heavy = fully laden; light = minimum operating weight, 10% fuel
+  uniform_weight_per_length: 1581.5   # lb/ft: hull structure and outfit, ~130,000 lb
+  items:                       # x forward of the cushion's aft edge, y to starboard, ft; weights lb
+    - { name: propulsion port,  x: 8,  y: -13, weight: 20000 }
+    - { name: propulsion stbd,  x: 8,  y: 13,  weight: 20000 }
+    - { name: lift system port, x: 62, y: -16, weight: 12000 }
+    - { name: lift system stbd, x: 62, y: 16,  weight: 12000 }
+    - { name: fuel port,  x: 48, y: -8, weight: { heavy: 13000, light: 1300 } }
+    - { name: fuel stbd,  x: 48, y: 8,  weight: { heavy: 13000, light: 1300 } }
+    - { name: payload 1, x: 30, weight: { heavy: 25000, light: 0 } }
+    - { name: payload 2, x: 42, weight: { heavy: 25000, light: 0 } }
+    - { name: payload 3, x: 54, weight: { heavy: 25000, light: 0 } }
+    - { name: payload 4, x: 66, weight: { heavy: 25000, light: 0 } }
+lift:
+  fan:
+    # Linear fan curve through seed 001's design point: Q = 4200 ft^3/s at the heavy
+    # cushion pressure (92.7 lb/ft^2) with slope -11 ft^5/(lb s): F1 = 4200 + 11 x 92.69.
+    coefficients: { f1: 5219.6, f2: -11.0, f3: 0.0 }
+  leakage:
+    discharge_coefficient: 0.6
+    perimeter: 40              # ft. ASSUMPTION: the part of the 248 ft periphery whose gap opens with heave
+  atmosphere: { pressure: 2116.2, density: 0.002377, gamma: 1.4 }
+water:
+  density: 1.9905              # slug/ft^3, sea water
+skirt:
+  pitch_natural_frequency: 1.5 # rad/s. ASSUMPTION: pitch period ~4.2 s for a peripheral-cell skirt
+  pitch_damping_ratio: 0.25    # ASSUMPTION
+  measured_at: heavy
+  damping_acts_on: hull_velocity   # the papers' form; relative_velocity is the option
+hard_structure:                # height above the skirt hem at zero trim; footprint for averaging
+  - { name: bow centre, x: 82.2, y: 0,   height: 5, footprint_length: 8, footprint_width: 16 }
+  - { name: bow stbd,   x: 82.2, y: 17,  height: 5, footprint_length: 8, footprint_width: 8 }
+  - { name: bow port,   x: 82.2, y: -17, height: 5, footprint_length: 8, footprint_width: 8 }
+hull_beam:
+  ei: 1.57e10                  # lb ft^2. ASSUMPTION: first free-free bending mode ~6 Hz
+  gj: 2.2e10                   # lb ft^2/rad. ASSUMPTION: first torsion mode ~8 Hz
+slam:
+  pulse_duration: 0.09         # s, seed 003 Fig. 10
+  force_law:
+    # F = 1/2 rho_w C_s A v^2 over the bow footprint. ASSUMPTION: C_s = 4 (flat-bottom impact).
+    pressure_coefficient: { coefficient: 4.0, area: 128 }

@@ -1,0 +1,175 @@
+//! Closed-form integrals of e^{−iks} over a segment, accurate as k → 0.
+//!
+//! Everything the wave integrals (seed 000 Eqs. A4–A6) and the sectional-load integrator
+//! (seed 000 Eqs. 18–28) need reduces to
+//! F0(s) = ∫_{s0}^{s} e^{−ikσ} dσ and F1(s) = ∫_{s0}^{s} (s − σ) e^{−ikσ} dσ,
+//! written with the exponential-integrator functions φ1(z) = (e^z − 1)/z and
+//! φ2(z) = (e^z − 1 − z)/z², z = −ik(s − s0), whose Taylor series replace the cancelling
+//! closed forms near z = 0. The seed's piecewise forms (separate k_x = 0, k_y = 0 cases)
+//! are the limits of these; nothing here branches on k = 0 exactly.
+
+use num_complex::Complex64;
+
+/// φ1(z) = (e^z − 1)/z.
+pub fn phi1(z: Complex64) -> Complex64 {
+    if z.norm() < 1.0 {
+        series(z, 1)
+    } else {
+        (z.exp() - 1.0) / z
+    }
+}
+
+/// φ2(z) = (e^z − 1 − z)/z².
+pub fn phi2(z: Complex64) -> Complex64 {
+    if z.norm() < 1.0 {
+        series(z, 2)
+    } else {
+        (z.exp() - 1.0 - z) / (z * z)
+    }
+}
+
+/// Σ_{n≥0} zⁿ/(n+p)!: φ_p for |z| < 1; 22 terms leave < 1e-21 of the sum.
+fn series(z: Complex64, p: u32) -> Complex64 {
+    let mut fact = 1.0;
+    for i in 1..=p {
+        fact *= i as f64;
+    }
+    let mut term = Complex64::new(1.0 / fact, 0.0);
+    let mut sum = term;
+    for n in 1..22 {
+        term = term * z / (n + p) as f64;
+        sum += term;
+    }
+    sum
+}
+
+/// ∫_{s0}^{s} e^{−ikσ} dσ.
+pub fn f0(k: f64, s0: f64, s: f64) -> Complex64 {
+    let d = s - s0;
+    Complex64::from_polar(1.0, -k * s0) * d * phi1(Complex64::new(0.0, -k * d))
+}
+
+/// ∫_{s0}^{s} (s − σ) e^{−ikσ} dσ.
+pub fn f1(k: f64, s0: f64, s: f64) -> Complex64 {
+    let d = s - s0;
+    Complex64::from_polar(1.0, -k * s0) * d * d * phi2(Complex64::new(0.0, -k * d))
+}
+
+/// ∫_{s0}^{s1} σ e^{−ikσ} dσ = s1·F0 − F1.
+pub fn first_moment(k: f64, s0: f64, s1: f64) -> Complex64 {
+    f0(k, s0, s1) * s1 - f1(k, s0, s1)
+}
+
+/// The planform integrals of e^{−i(k_x x + k_y y)} over [x0, x1] × [y0, y1]:
+/// I1 = ∫∫ e dA, I2 = ∫∫ x e dA, I3 = ∫∫ y e dA (seed 000 Eqs. A4–A6, there for a
+/// planform centred in y; here for any rectangle in c.g. axes).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaveIntegrals {
+    pub i1: Complex64,
+    pub i2: Complex64,
+    pub i3: Complex64,
+    /// The separated factors: X0 = ∫ e^{−ik_x x} dx, Y0, Y1 likewise.
+    pub x0: Complex64,
+    pub y0: Complex64,
+    pub y1: Complex64,
+}
+
+impl WaveIntegrals {
+    pub fn new(kx: f64, ky: f64, x: (f64, f64), y: (f64, f64)) -> Self {
+        let x0 = f0(kx, x.0, x.1);
+        let x1 = first_moment(kx, x.0, x.1);
+        let y0 = f0(ky, y.0, y.1);
+        let y1 = first_moment(ky, y.0, y.1);
+        WaveIntegrals {
+            i1: x0 * y0,
+            i2: x1 * y0,
+            i3: x0 * y1,
+            x0,
+            y0,
+            y1,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn brute(kx: f64, ky: f64, x: (f64, f64), y: (f64, f64), px: i32, py: i32) -> Complex64 {
+        // Gauss–Legendre-free check: composite Simpson with many panels on a smooth integrand.
+        let n = 2000;
+        let hx = (x.1 - x.0) / n as f64;
+        let hy = (y.1 - y.0) / n as f64;
+        let w = |i: usize| {
+            if i == 0 || i == n {
+                1.0
+            } else if i % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            }
+        };
+        let mut s = Complex64::new(0.0, 0.0);
+        for i in 0..=n {
+            let xi = x.0 + i as f64 * hx;
+            let mut row = Complex64::new(0.0, 0.0);
+            for j in 0..=n {
+                let yj = y.0 + j as f64 * hy;
+                row +=
+                    Complex64::from_polar(w(j) * xi.powi(px) * yj.powi(py), -(kx * xi + ky * yj));
+            }
+            s += row * w(i);
+        }
+        s * hx * hy / 9.0
+    }
+
+    #[test]
+    fn limits_of_seed_000_a4_a6() {
+        // k → 0: I1 → A_B, I2 → B (m − ½) L², I3 → 0 for a planform centred in y.
+        let (l, b, m) = (25.0, 12.8, 0.56);
+        let x = (-(1.0 - m) * l, m * l);
+        let y = (-b / 2.0, b / 2.0);
+        for k in [0.0, 1e-12, 1e-8] {
+            let w = WaveIntegrals::new(k, k, x, y);
+            assert!((w.i1.re - b * l).abs() < 1e-9 * b * l);
+            assert!((w.i2.re - b * (m - 0.5) * l * l).abs() < 1e-9 * b * l * l);
+            assert!(w.i3.norm() < 1e-9 * b * b * l);
+        }
+    }
+
+    #[test]
+    fn closed_form_beam_seas_matches_seed() {
+        // k_x = 0: I1 = (2L/k_y) sin(k_y B/2) (seed 000 A4, second case).
+        let (l, b, ky) = (25.0, 12.8, 0.37);
+        let w = WaveIntegrals::new(0.0, ky, (-12.0, 13.0), (-b / 2.0, b / 2.0));
+        let expect = 2.0 * l / ky * (ky * b / 2.0).sin();
+        assert!((w.i1.re - expect).abs() < 1e-12 * expect.abs());
+        assert!(w.i1.im.abs() < 1e-12 * expect.abs());
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(12))]
+        #[test]
+        fn match_brute_force_quadrature(kx in -1.5f64..1.5, ky in -1.5f64..1.5, xa in -15.0f64..-5.0, xf in 5.0f64..15.0, ya in -7.0f64..-3.0, ys in 3.0f64..7.0) {
+            let w = WaveIntegrals::new(kx, ky, (xa, xf), (ya, ys));
+            let scale = (xf - xa) * (ys - ya) * 15.0;
+            for (got, px, py) in [(w.i1, 0, 0), (w.i2, 1, 0), (w.i3, 0, 1)] {
+                let b = brute(kx, ky, (xa, xf), (ya, ys), px, py);
+                prop_assert!((got - b).norm() < 1e-8 * scale, "{got} vs {b}");
+            }
+        }
+    }
+
+    #[test]
+    fn series_and_closed_form_agree_at_the_switch() {
+        for z in [
+            Complex64::new(0.0, 0.999_999),
+            Complex64::new(0.0, 1.000_001),
+        ] {
+            let a = series(z, 2);
+            let b = (z.exp() - 1.0 - z) / (z * z);
+            assert!((a - b).norm() < 1e-14);
+        }
+    }
+}

@@ -1,0 +1,386 @@
+//! One-sided, long-crested sea spectra S(ω) in m²·s/rad over absolute wave frequency ω.
+//!
+//! Sources: Lavis & Bartholomew (1975), "Rational dynamic loads analysis for ACV in random
+//! seaway or terrain", Eqs 14–15 (the seaway enters only through S(ω)); Ochi & Moran (1979)
+//! for the spectral families used for ACV design: Pierson–Moskowitz, two-parameter
+//! Bretschneider (ITTC) and JONSWAP.
+//!
+//! Conventions: SI throughout, g = 9.80665 m/s², ω in rad/s, one-sided so that
+//! m0 = ∫₀^∞ S dω = Hs²/16 exactly for every family. All three share the dimensionless form
+//! S(ω) = Hs²/(16 ωp I(γ)) · x⁻⁵ exp(−1.25 x⁻⁴) γ^r(x), x = ω/ωp, where I(γ) is the integral
+//! of the shape over x (I = 1/5 for γ = 1); writing them this way lets one normalisation and
+//! one pair of tail bounds serve all families.
+
+use serde::{Deserialize, Serialize};
+
+use super::grid::gauss_legendre_16;
+use super::SpectrumError;
+
+/// Standard gravity, m/s².
+pub const G_MPS2: f64 = 9.806_65;
+
+/// Phillips constant of the Pierson–Moskowitz spectrum, A = 8.1e-3 g².
+const PHILLIPS_ALPHA: f64 = 8.1e-3;
+
+/// JONSWAP peak widths below and above the peak.
+const SIGMA_BELOW: f64 = 0.07;
+const SIGMA_ABOVE: f64 = 0.09;
+
+/// Spectral family and its defining parameters, as a user states them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "family", rename_all = "snake_case", deny_unknown_fields)]
+pub enum SeaFamily {
+    /// S = A/ω⁵ exp(−B/ω⁴), A = 8.1e-3 g², B = 4A/Hs²: fully developed sea fixed by Hs alone.
+    PiersonMoskowitz { hs_m: f64 },
+    /// S = (5/16) Hs² ωp⁴/ω⁵ exp(−1.25 (ωp/ω)⁴), ωp = 2π/Tp.
+    Bretschneider { hs_m: f64, tp_s: f64 },
+    /// Bretschneider shape times γ^r, r = exp(−(ω−ωp)²/(2σ²ωp²)), σ = 0.07 (ω ≤ ωp) or
+    /// 0.09, rescaled so that m0 = Hs²/16; 1 ≤ γ ≤ 100.
+    Jonswap { hs_m: f64, tp_s: f64, gamma: f64 },
+}
+
+/// A validated sea spectrum with its normalisation precomputed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "SeaFamily", into = "SeaFamily")]
+pub struct SeaSpectrum {
+    family: SeaFamily,
+    hs_m: f64,
+    omega_p_rad_s: f64,
+    gamma: f64,
+    /// I(γ) = ∫₀^∞ x⁻⁵ exp(−1.25 x⁻⁴) γ^r(x) dx.
+    shape_integral: f64,
+}
+
+impl TryFrom<SeaFamily> for SeaSpectrum {
+    type Error = SpectrumError;
+    fn try_from(family: SeaFamily) -> Result<Self, SpectrumError> {
+        Self::new(family)
+    }
+}
+
+impl From<SeaSpectrum> for SeaFamily {
+    fn from(s: SeaSpectrum) -> Self {
+        s.family
+    }
+}
+
+fn check_hs(hs_m: f64) -> Result<f64, SpectrumError> {
+    if hs_m.is_finite() && hs_m > 0.0 {
+        Ok(hs_m)
+    } else {
+        Err(SpectrumError::InvalidHs { hs_m })
+    }
+}
+
+fn check_period(name: &'static str, period_s: f64) -> Result<f64, SpectrumError> {
+    if period_s.is_finite() && period_s > 0.0 {
+        Ok(period_s)
+    } else {
+        Err(SpectrumError::InvalidPeriod { name, period_s })
+    }
+}
+
+/// T1/Tp of the Bretschneider (and PM) shape.
+///
+/// With β = 1.25 ωp⁴ the moments are m_n = ¼ β^((n−4)/4) Γ(1 − n/4), so
+/// T1 = 2π m0/m1 = Tp / (1.25^¼ Γ(3/4)) ≈ 0.7718 Tp.
+pub fn bretschneider_t1_over_tp() -> f64 {
+    1.0 / (1.25f64.powf(0.25) * statrs::function::gamma::gamma(0.75))
+}
+
+/// Tz/Tp of the Bretschneider (and PM) shape: Tz = 2π √(m0/m2) = Tp / (1.25 π)^¼ ≈ 0.7104 Tp.
+pub fn bretschneider_tz_over_tp() -> f64 {
+    1.0 / (1.25 * std::f64::consts::PI).powf(0.25)
+}
+
+/// Dimensionless shape x⁻⁵ exp(−1.25 x⁻⁴) γ^r(x).
+fn shape(x: f64, gamma: f64) -> f64 {
+    // Below x = 0.05 the exponential is below e^−200000: zero, and x⁻⁵ would overflow.
+    if x < 0.05 {
+        return 0.0;
+    }
+    let x4 = x * x * x * x;
+    let base = (-1.25 / x4).exp() / (x4 * x);
+    if gamma == 1.0 {
+        base
+    } else {
+        base * gamma.powf(peak_exponent(x))
+    }
+}
+
+fn peak_exponent(x: f64) -> f64 {
+    let sigma = if x <= 1.0 { SIGMA_BELOW } else { SIGMA_ABOVE };
+    (-(x - 1.0).powi(2) / (2.0 * sigma * sigma)).exp()
+}
+
+/// I(γ): the γ = 1 part is exactly 1/5; the peak excess γ^r − 1 is confined to within a few σ
+/// of x = 1 (it is below 1e−30 past 12σ), so composite Gauss–Legendre on either side of the
+/// σ switch integrates it to rounding error.
+fn shape_integral(gamma: f64) -> f64 {
+    if gamma == 1.0 {
+        return 0.2;
+    }
+    let ln_gamma = gamma.ln();
+    let gl = gauss_legendre_16();
+    let panels = 24;
+    let mut excess = 0.0;
+    for (lo, hi) in [
+        (1.0 - 12.0 * SIGMA_BELOW, 1.0),
+        (1.0, 1.0 + 12.0 * SIGMA_ABOVE),
+    ] {
+        let h = (hi - lo) / panels as f64;
+        for p in 0..panels {
+            let mid = lo + (p as f64 + 0.5) * h;
+            for &(t, w) in gl {
+                let x = mid + 0.5 * h * t;
+                let x4 = x.powi(4);
+                let base = (-1.25 / x4).exp() / (x4 * x);
+                excess += 0.5 * h * w * base * (peak_exponent(x) * ln_gamma).exp_m1();
+            }
+        }
+    }
+    0.2 + excess
+}
+
+impl SeaSpectrum {
+    /// Validates `family` and precomputes its normalisation.
+    pub fn new(family: SeaFamily) -> Result<Self, SpectrumError> {
+        let (hs_m, omega_p_rad_s, gamma) = match family {
+            SeaFamily::PiersonMoskowitz { hs_m } => {
+                let hs_m = check_hs(hs_m)?;
+                // Peak of A ω⁻⁵ e^(−B ω⁻⁴) is where ω⁴ = 4B/5, B = 4A/Hs².
+                let a = PHILLIPS_ALPHA * G_MPS2 * G_MPS2;
+                let b = 4.0 * a / (hs_m * hs_m);
+                (hs_m, (0.8 * b).powf(0.25), 1.0)
+            }
+            SeaFamily::Bretschneider { hs_m, tp_s } => {
+                let hs_m = check_hs(hs_m)?;
+                let tp_s = check_period("tp_s", tp_s)?;
+                (hs_m, std::f64::consts::TAU / tp_s, 1.0)
+            }
+            SeaFamily::Jonswap { hs_m, tp_s, gamma } => {
+                let hs_m = check_hs(hs_m)?;
+                let tp_s = check_period("tp_s", tp_s)?;
+                // γ above 100 is far beyond any measured sea and would let the peak excess
+                // dominate the tail estimates used for grid bounds.
+                if !(gamma.is_finite() && (1.0..=100.0).contains(&gamma)) {
+                    return Err(SpectrumError::InvalidGamma { gamma });
+                }
+                (hs_m, std::f64::consts::TAU / tp_s, gamma)
+            }
+        };
+        Ok(Self {
+            family,
+            hs_m,
+            omega_p_rad_s,
+            gamma,
+            shape_integral: shape_integral(gamma),
+        })
+    }
+
+    pub fn pierson_moskowitz(hs_m: f64) -> Result<Self, SpectrumError> {
+        Self::new(SeaFamily::PiersonMoskowitz { hs_m })
+    }
+
+    pub fn bretschneider(hs_m: f64, tp_s: f64) -> Result<Self, SpectrumError> {
+        Self::new(SeaFamily::Bretschneider { hs_m, tp_s })
+    }
+
+    /// Bretschneider from the mean period T1 = 2π m0/m1 (Tp = T1 / [`bretschneider_t1_over_tp`]).
+    pub fn bretschneider_from_t1(hs_m: f64, t1_s: f64) -> Result<Self, SpectrumError> {
+        let t1_s = check_period("t1_s", t1_s)?;
+        Self::bretschneider(hs_m, t1_s / bretschneider_t1_over_tp())
+    }
+
+    /// Bretschneider from the zero-crossing period Tz = 2π √(m0/m2)
+    /// (Tp = Tz / [`bretschneider_tz_over_tp`]).
+    pub fn bretschneider_from_tz(hs_m: f64, tz_s: f64) -> Result<Self, SpectrumError> {
+        let tz_s = check_period("tz_s", tz_s)?;
+        Self::bretschneider(hs_m, tz_s / bretschneider_tz_over_tp())
+    }
+
+    pub fn jonswap(hs_m: f64, tp_s: f64, gamma: f64) -> Result<Self, SpectrumError> {
+        Self::new(SeaFamily::Jonswap { hs_m, tp_s, gamma })
+    }
+
+    pub fn family(&self) -> &SeaFamily {
+        &self.family
+    }
+
+    /// One-sided spectral density S(ω), m²·s/rad; zero for ω ≤ 0.
+    pub fn density(&self, omega_rad_s: f64) -> f64 {
+        if !(omega_rad_s > 0.0) {
+            return 0.0;
+        }
+        let x = omega_rad_s / self.omega_p_rad_s;
+        self.m0_m2() / (self.omega_p_rad_s * self.shape_integral) * shape(x, self.gamma)
+    }
+
+    pub fn peak_omega_rad_s(&self) -> f64 {
+        self.omega_p_rad_s
+    }
+
+    pub fn peak_period_s(&self) -> f64 {
+        std::f64::consts::TAU / self.omega_p_rad_s
+    }
+
+    /// Zeroth moment, m²: Hs²/16 by construction.
+    pub fn m0_m2(&self) -> f64 {
+        self.hs_m * self.hs_m / 16.0
+    }
+
+    pub fn hs_m(&self) -> f64 {
+        self.hs_m
+    }
+
+    /// Frequencies [ω_lo, ωp, ω_hi] leaving `tail_fraction`/2 of m0 in each tail.
+    ///
+    /// Far from the peak γ^r = 1, and the PM shape has exact tail integrals in x = ω/ωp:
+    /// below X it holds e^(−1.25 X⁻⁴)/(5I) of m0 (super-exponentially small, X ≈ 0.5 for
+    /// 1e−7), above X it holds (1 − e^(−1.25 X⁻⁴))/(5I) ≈ X⁻⁴/(4I), the slow ω⁻⁴ decay of
+    /// the ω⁻⁵ tail, which is why the upper bound sits at tens of ωp. The peak is a
+    /// breakpoint because the JONSWAP σ switch makes S″ jump there.
+    pub(crate) fn breakpoints_rad_s(&self, tail_fraction: f64) -> [f64; 3] {
+        let eps = 0.5 * tail_fraction * 5.0 * self.shape_integral;
+        let x_lo = (1.25 / (1.0 / eps).ln()).powf(0.25);
+        let x_hi = (1.25 / -(-eps).ln_1p()).powf(0.25);
+        let wp = self.omega_p_rad_s;
+        [x_lo * wp, wp, x_hi * wp]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    /// Plain textbook PM, with no shared code path.
+    fn pm_textbook(hs: f64, w: f64) -> f64 {
+        let a = 8.1e-3 * G_MPS2 * G_MPS2;
+        let b = 4.0 * a / (hs * hs);
+        a / w.powi(5) * (-b / w.powi(4)).exp()
+    }
+
+    #[test]
+    fn pm_matches_textbook_and_equals_bretschneider_at_its_peak() {
+        let pm = SeaSpectrum::pierson_moskowitz(3.0).unwrap();
+        let br = SeaSpectrum::bretschneider(3.0, pm.peak_period_s()).unwrap();
+        for w in [0.2, 0.4, 0.5, 0.7, 1.0, 2.0, 5.0] {
+            assert_relative_eq!(pm.density(w), pm_textbook(3.0, w), max_relative = 1e-13);
+            assert_relative_eq!(br.density(w), pm.density(w), max_relative = 1e-13);
+        }
+        // PM peak: ωp = 0.4011 √(g/Hs) approximately.
+        assert_relative_eq!(
+            pm.peak_omega_rad_s(),
+            (3.2 * 8.1e-3f64).powf(0.25) * (G_MPS2 / 3.0).sqrt(),
+            max_relative = 1e-14
+        );
+    }
+
+    #[test]
+    fn peak_is_the_maximum() {
+        for s in [
+            SeaSpectrum::pierson_moskowitz(2.0).unwrap(),
+            SeaSpectrum::bretschneider(2.0, 7.0).unwrap(),
+            SeaSpectrum::jonswap(2.0, 7.0, 3.3).unwrap(),
+        ] {
+            let wp = s.peak_omega_rad_s();
+            let sp = s.density(wp);
+            for f in [0.98, 0.995, 1.005, 1.02] {
+                assert!(s.density(f * wp) < sp);
+            }
+        }
+    }
+
+    #[test]
+    fn shape_integral_unit_gamma_and_monotone() {
+        assert_eq!(shape_integral(1.0), 0.2);
+        // γ just above 1 must be continuous with the exact γ = 1 value.
+        assert_relative_eq!(shape_integral(1.0 + 1e-12), 0.2, max_relative = 1e-11);
+        let mut last = 0.2;
+        for g in [1.5, 2.0, 3.3, 5.0, 7.0, 10.0, 20.0] {
+            let i = shape_integral(g);
+            assert!(i > last);
+            last = i;
+        }
+    }
+
+    #[test]
+    fn period_ratios_from_moments() {
+        // Goda/Ochi values for the Bretschneider shape.
+        assert_relative_eq!(bretschneider_t1_over_tp(), 0.7718, epsilon = 1e-4);
+        assert_relative_eq!(bretschneider_tz_over_tp(), 0.7104, epsilon = 1e-4);
+        let s = SeaSpectrum::bretschneider_from_tz(2.0, 6.0).unwrap();
+        assert_relative_eq!(
+            s.peak_period_s() * bretschneider_tz_over_tp(),
+            6.0,
+            max_relative = 1e-14
+        );
+        let s = SeaSpectrum::bretschneider_from_t1(2.0, 6.0).unwrap();
+        assert_relative_eq!(
+            s.peak_period_s() * bretschneider_t1_over_tp(),
+            6.0,
+            max_relative = 1e-14
+        );
+    }
+
+    #[test]
+    fn rejects_bad_parameters() {
+        assert!(matches!(
+            SeaSpectrum::pierson_moskowitz(0.0),
+            Err(SpectrumError::InvalidHs { .. })
+        ));
+        assert!(SeaSpectrum::pierson_moskowitz(f64::NAN).is_err());
+        assert!(SeaSpectrum::pierson_moskowitz(f64::INFINITY).is_err());
+        assert!(matches!(
+            SeaSpectrum::bretschneider(1.0, -3.0),
+            Err(SpectrumError::InvalidPeriod { name: "tp_s", .. })
+        ));
+        assert!(SeaSpectrum::bretschneider(1.0, f64::NAN).is_err());
+        assert!(matches!(
+            SeaSpectrum::bretschneider_from_tz(1.0, 0.0),
+            Err(SpectrumError::InvalidPeriod { name: "tz_s", .. })
+        ));
+        assert!(matches!(
+            SeaSpectrum::jonswap(1.0, 8.0, 0.9),
+            Err(SpectrumError::InvalidGamma { .. })
+        ));
+        assert!(SeaSpectrum::jonswap(1.0, 8.0, f64::NAN).is_err());
+        assert!(SeaSpectrum::jonswap(1.0, 8.0, 101.0).is_err());
+        assert!(SeaSpectrum::jonswap(-1.0, 8.0, 3.3).is_err());
+        assert!(SeaSpectrum::jonswap(1.0, 8.0, 1.0).is_ok());
+    }
+
+    #[test]
+    fn density_is_zero_off_the_positive_axis() {
+        let s = SeaSpectrum::jonswap(2.0, 8.0, 3.3).unwrap();
+        assert_eq!(s.density(0.0), 0.0);
+        assert_eq!(s.density(-1.0), 0.0);
+        assert_eq!(s.density(f64::NAN), 0.0);
+        assert_eq!(s.density(1e-300), 0.0);
+        assert!(s.density(1e6).is_finite());
+    }
+
+    #[test]
+    fn serde_round_trip_validates() {
+        let s = SeaSpectrum::jonswap(2.5, 9.0, 3.3).unwrap();
+        let json = serde_json::to_string(&s).unwrap();
+        assert_eq!(
+            json,
+            r#"{"family":"jonswap","hs_m":2.5,"tp_s":9.0,"gamma":3.3}"#
+        );
+        let back: SeaSpectrum = serde_json::from_str(&json).unwrap();
+        assert_eq!(back, s);
+        let pm: SeaSpectrum =
+            serde_json::from_str(r#"{"family":"pierson_moskowitz","hs_m":1.0}"#).unwrap();
+        assert_eq!(pm.hs_m(), 1.0);
+        assert!(serde_json::from_str::<SeaSpectrum>(
+            r#"{"family":"jonswap","hs_m":2.5,"tp_s":9.0,"gamma":0.5}"#
+        )
+        .is_err());
+        assert!(serde_json::from_str::<SeaSpectrum>(
+            r#"{"family":"bretschneider","hs_m":2.5,"tp_s":9.0,"tz_s":1.0}"#
+        )
+        .is_err());
+    }
+}

@@ -1,0 +1,437 @@
+//! Sectional loads: one closed-form integrator for every load case.
+//!
+//! Source: seed 000 Eqs. 18–33 (distributed load equations, their boundary conditions 29–32),
+//! seed 003 Eqs. 8–13 (static loads); DESIGN.md §5. Every load case is a field of vertical
+//! force per unit planform area — a polynomial c0 + c_x x + c_y y over the rectangle plus
+//! plane-wave terms a·e^{−i(k_x x + k_y y)} — plus point forces; the D'Alembert inertia of the
+//! distributed and discrete masses is part of the field. The integrator returns, at stations
+//! in c.g. axes,
+//!
+//! - longitudinal shear V(x) = ∫_{−l_s}^{x} ∫_y q dy dξ, bending M(x) = ∫_{−l_s}^{x} V dξ,
+//!   torsion T(x) = ∫_{−l_s}^{x} ∫_y y q dy dξ;
+//! - transverse shear V(y) = ∫_{y_port}^{y} ∫_x q dx dη, bending M(y) = ∫_{y_port}^{y} V dη.
+//!
+//! Sign conventions (q is downward force per area, z down): V(x) is the net downward force
+//! on the part of the hull aft of x; M(x) > 0 is **hogging** (a downward load amidships on a
+//! hull supported at its ends sags, M < 0); T(x) is the moment about +x (forward) of the
+//! forces aft of x, positive starboard-down; V(y), M(y) likewise for the part to port of y.
+//! Point forces exactly at a station count as aft of (or to port of) it.
+//!
+//! Because the integrals are exact, the free-end values V(l_b), M(l_b), T(l_b), V(y_stbd),
+//! M(y_stbd) are the residuals of the equations of motion: they vanish to round-off.
+
+use crate::craft::{Configuration, Planform, SkirtDamping};
+use crate::dynamics::integrals::{f0, f1};
+use crate::dynamics::{Model, Motion};
+use crate::error::{Error, Result};
+use num_complex::Complex64;
+
+/// A plane-wave term a·e^{−i(k_x x + k_y y)} of a load field, per unit area.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaveTerm {
+    pub amplitude_pa: Complex64,
+    pub kx_rad_per_m: f64,
+    pub ky_rad_per_m: f64,
+}
+
+/// A vertical point force (downward positive) at (x, y) in c.g. axes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointForce {
+    pub force_n: Complex64,
+    pub x_m: f64,
+    pub y_m: f64,
+}
+
+/// Downward force per unit planform area plus point forces, in c.g. axes.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct LoadField {
+    /// q = c0 + c_x x + c_y y (Pa, Pa/m, Pa/m) over the whole planform.
+    pub poly: [Complex64; 3],
+    pub waves: Vec<WaveTerm>,
+    pub points: Vec<PointForce>,
+}
+
+/// The five distributions at the requested stations.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sectional {
+    pub shear_n: Vec<Complex64>,
+    pub bending_nm: Vec<Complex64>,
+    pub torsion_nm: Vec<Complex64>,
+    pub transverse_shear_n: Vec<Complex64>,
+    pub transverse_bending_nm: Vec<Complex64>,
+}
+
+/// Which distribution.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LoadKind {
+    Shear,
+    Bending,
+    Torsion,
+    TransverseShear,
+    TransverseBending,
+}
+
+impl LoadKind {
+    pub const ALL: [LoadKind; 5] = [
+        LoadKind::Shear,
+        LoadKind::Bending,
+        LoadKind::Torsion,
+        LoadKind::TransverseShear,
+        LoadKind::TransverseBending,
+    ];
+    pub fn name(self) -> &'static str {
+        match self {
+            LoadKind::Shear => "shear",
+            LoadKind::Bending => "bending",
+            LoadKind::Torsion => "torsion",
+            LoadKind::TransverseShear => "transverse_shear",
+            LoadKind::TransverseBending => "transverse_bending",
+        }
+    }
+    pub fn is_transverse(self) -> bool {
+        matches!(
+            self,
+            LoadKind::TransverseShear | LoadKind::TransverseBending
+        )
+    }
+    pub fn dim(self) -> crate::units::Dim {
+        match self {
+            LoadKind::Shear | LoadKind::TransverseShear => crate::units::Dim::Force,
+            _ => crate::units::Dim::Moment,
+        }
+    }
+}
+
+impl Sectional {
+    pub fn get(&self, kind: LoadKind) -> &[Complex64] {
+        match kind {
+            LoadKind::Shear => &self.shear_n,
+            LoadKind::Bending => &self.bending_nm,
+            LoadKind::Torsion => &self.torsion_nm,
+            LoadKind::TransverseShear => &self.transverse_shear_n,
+            LoadKind::TransverseBending => &self.transverse_bending_nm,
+        }
+    }
+}
+
+/// Stations along (x) and across (y) the hull, in c.g. axes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stations {
+    pub x_m: Vec<f64>,
+    pub y_m: Vec<f64>,
+}
+
+/// How the user asks for stations: counts of evenly spaced stations or explicit lists
+/// (user axes: x from the aft edge, y from the centreline).
+#[derive(Debug, Clone, PartialEq)]
+pub enum StationSpec {
+    Count {
+        along: usize,
+        across: usize,
+    },
+    List {
+        x_from_aft_m: Vec<f64>,
+        y_m: Vec<f64>,
+    },
+}
+
+impl Default for StationSpec {
+    fn default() -> Self {
+        StationSpec::Count {
+            along: 41,
+            across: 21,
+        }
+    }
+}
+
+impl Stations {
+    /// Builds stations for a configuration. Evenly spaced counts always include both ends,
+    /// the c.g. and the mid-section (mid-length, centreline).
+    pub fn new(cfg: &Configuration, spec: &StationSpec) -> Result<Stations> {
+        let pf = &cfg.planform;
+        let (l, b) = (pf.length_m(), pf.beam_m());
+        let (mut xs, mut ys): (Vec<f64>, Vec<f64>) = match spec {
+            StationSpec::Count { along, across } => {
+                if *along < 2 || *across < 2 {
+                    return Err(Error::Request(format!(
+                        "station counts must be at least 2 (both ends); got {along} along and {across} across"
+                    )));
+                }
+                let mut xs: Vec<f64> = (0..*along)
+                    .map(|i| l * i as f64 / (*along - 1) as f64)
+                    .collect();
+                xs.push(cfg.cg_from_aft_m);
+                xs.push(l / 2.0);
+                let mut ys: Vec<f64> = (0..*across)
+                    .map(|i| -b / 2.0 + b * i as f64 / (*across - 1) as f64)
+                    .collect();
+                ys.push(0.0);
+                ys.push(cfg.cg_y_m);
+                (xs, ys)
+            }
+            StationSpec::List { x_from_aft_m, y_m } => {
+                if x_from_aft_m.is_empty() || y_m.is_empty() {
+                    return Err(Error::Request(
+                        "the station list is empty: give at least one station along and one across the hull".into(),
+                    ));
+                }
+                for &x in x_from_aft_m {
+                    if !(x.is_finite() && (-1e-9..=l + 1e-9).contains(&x)) {
+                        return Err(Error::Request(format!(
+                            "station x = {x:.4} m lies outside the hull (0 to {l:.4} m from the aft edge)"
+                        )));
+                    }
+                }
+                for &y in y_m {
+                    if !(y.is_finite() && y.abs() <= b / 2.0 + 1e-9) {
+                        return Err(Error::Request(format!(
+                            "station y = {y:.4} m lies outside the hull (±{:.4} m from the centreline)",
+                            b / 2.0
+                        )));
+                    }
+                }
+                (x_from_aft_m.clone(), y_m.clone())
+            }
+        };
+        let tidy = |v: &mut Vec<f64>, span: f64| {
+            v.sort_by(f64::total_cmp);
+            v.dedup_by(|a, b| (*a - *b).abs() < 1e-9 * span);
+        };
+        tidy(&mut xs, l);
+        tidy(&mut ys, b);
+        Ok(Stations {
+            x_m: xs
+                .iter()
+                .map(|x| (x - cfg.cg_from_aft_m).clamp(pf.x_aft_m, pf.x_fwd_m))
+                .collect(),
+            y_m: ys
+                .iter()
+                .map(|y| (y - cfg.cg_y_m).clamp(pf.y_port_m, pf.y_stbd_m))
+                .collect(),
+        })
+    }
+
+    /// Stations at the free ends only, for closure checks.
+    pub fn ends(pf: &Planform) -> Stations {
+        Stations {
+            x_m: vec![pf.x_aft_m, pf.x_fwd_m],
+            y_m: vec![pf.y_port_m, pf.y_stbd_m],
+        }
+    }
+
+    /// Index of the station nearest the mid-length (user axes x = L/2).
+    pub fn mid_index(&self, cfg: &Configuration) -> usize {
+        let mid = cfg.planform.length_m() / 2.0 - cfg.cg_from_aft_m;
+        nearest(&self.x_m, mid)
+    }
+
+    /// Index of the transverse station nearest the centreline.
+    pub fn centreline_index(&self, cfg: &Configuration) -> usize {
+        nearest(&self.y_m, -cfg.cg_y_m)
+    }
+}
+
+fn nearest(v: &[f64], t: f64) -> usize {
+    v.iter()
+        .enumerate()
+        .min_by(|a, b| (a.1 - t).abs().total_cmp(&(b.1 - t).abs()))
+        .map(|(i, _)| i)
+        .unwrap_or(0)
+}
+
+/// The one integrator: a load field → V, M, T along and V, M across, at the stations.
+pub fn integrate(field: &LoadField, pf: &Planform, st: &Stations) -> Sectional {
+    let (x0, x1, y0, y1) = (pf.x_aft_m, pf.x_fwd_m, pf.y_port_m, pf.y_stbd_m);
+    let [c0, cx, cy] = field.poly;
+    let (bw, lw) = (y1 - y0, x1 - x0);
+    let sy1 = (y1 * y1 - y0 * y0) / 2.0;
+    let sy2 = (y1.powi(3) - y0.powi(3)) / 3.0;
+    let sx1 = (x1 * x1 - x0 * x0) / 2.0;
+    // Factors of each wave term across the other direction: Y0, Y1 and X0.
+    let wave_y: Vec<(Complex64, Complex64, Complex64)> = field
+        .waves
+        .iter()
+        .map(|w| {
+            let y0f = f0(w.ky_rad_per_m, y0, y1);
+            let y1f = f0(w.ky_rad_per_m, y0, y1) * y1 - f1(w.ky_rad_per_m, y0, y1);
+            let x0f = f0(w.kx_rad_per_m, x0, x1);
+            (y0f, y1f, x0f)
+        })
+        .collect();
+
+    let n = st.x_m.len();
+    let mut shear = Vec::with_capacity(n);
+    let mut bending = Vec::with_capacity(n);
+    let mut torsion = Vec::with_capacity(n);
+    for &x in &st.x_m {
+        let d = x - x0;
+        let a0 = c0 * bw + cy * sy1;
+        let mut v = a0 * d + cx * bw * d * (x + x0) / 2.0;
+        let mut m = a0 * d * d / 2.0 + cx * bw * d * d * (x + 2.0 * x0) / 6.0;
+        let mut t = (c0 * sy1 + cy * sy2) * d + cx * sy1 * d * (x + x0) / 2.0;
+        for (w, (yf0, yf1, _)) in field.waves.iter().zip(&wave_y) {
+            let e0 = f0(w.kx_rad_per_m, x0, x);
+            let e1 = f1(w.kx_rad_per_m, x0, x);
+            v += w.amplitude_pa * yf0 * e0;
+            m += w.amplitude_pa * yf0 * e1;
+            t += w.amplitude_pa * yf1 * e0;
+        }
+        for p in &field.points {
+            if p.x_m <= x {
+                v += p.force_n;
+                m += p.force_n * (x - p.x_m);
+                t += p.force_n * p.y_m;
+            }
+        }
+        shear.push(v);
+        bending.push(m);
+        torsion.push(t);
+    }
+    let mut tshear = Vec::with_capacity(st.y_m.len());
+    let mut tbending = Vec::with_capacity(st.y_m.len());
+    for &y in &st.y_m {
+        let d = y - y0;
+        let a0 = c0 * lw + cx * sx1;
+        let mut v = a0 * d + cy * lw * d * (y + y0) / 2.0;
+        let mut m = a0 * d * d / 2.0 + cy * lw * d * d * (y + 2.0 * y0) / 6.0;
+        for (w, (_, _, xf0)) in field.waves.iter().zip(&wave_y) {
+            v += w.amplitude_pa * xf0 * f0(w.ky_rad_per_m, y0, y);
+            m += w.amplitude_pa * xf0 * f1(w.ky_rad_per_m, y0, y);
+        }
+        for p in &field.points {
+            if p.y_m <= y {
+                v += p.force_n;
+                m += p.force_n * (y - p.y_m);
+            }
+        }
+        tshear.push(v);
+        tbending.push(m);
+    }
+    Sectional {
+        shear_n: shear,
+        bending_nm: bending,
+        torsion_nm: torsion,
+        transverse_shear_n: tshear,
+        transverse_bending_nm: tbending,
+    }
+}
+
+/// Adds the D'Alembert inertia −(mass)·a of the craft's mass distribution for a rigid-body
+/// acceleration a(x, y) = a_z − x α_θ + y α_φ (downward), complex amplitudes allowed.
+pub fn add_rigid_inertia(field: &mut LoadField, cfg: &Configuration, acc: [Complex64; 3]) {
+    let mu = cfg.mass_per_area_kg_m2;
+    field.poly[0] -= acc[0] * mu;
+    field.poly[1] += acc[1] * mu;
+    field.poly[2] -= acc[2] * mu;
+    for p in &cfg.points {
+        let a = acc[0] - acc[1] * p.x_m + acc[2] * p.y_m;
+        field.points.push(PointForce {
+            force_n: -a * p.mass_kg,
+            x_m: p.x_m,
+            y_m: p.y_m,
+        });
+    }
+}
+
+/// Adds a uniform bedspring reaction −s·w over the planform for a rigid displacement
+/// w = z − xθ + yφ with complex spring s (stiffness, damping, inertia per area).
+fn add_planform_reaction(field: &mut LoadField, s: Complex64, x: [Complex64; 3]) {
+    field.poly[0] -= s * x[0];
+    field.poly[1] += s * x[1];
+    field.poly[2] -= s * x[2];
+}
+
+/// The seaway (or terrain) load field of a solved motion, per unit surface amplitude
+/// (DESIGN §5): q = −P_B − k_a(w + η) − c_a iω_e w [− c_a iω_e η] + ω_e² μ w, plus the
+/// discrete masses' inertia ω_e² m_k w(x_k, y_k).
+pub fn seaway_field(model: &Model, motion: &Motion) -> LoadField {
+    let cfg = &model.cfg;
+    let we = motion.encounter.omega_e_rad_s;
+    let ka = cfg.bedspring.stiffness_n_per_m3;
+    let ca = cfg.bedspring.damping_ns_per_m3;
+    let mut field = LoadField {
+        poly: [
+            -motion.pressure,
+            Complex64::new(0.0, 0.0),
+            Complex64::new(0.0, 0.0),
+        ],
+        ..Default::default()
+    };
+    let x = [motion.heave, motion.pitch, motion.roll];
+    add_planform_reaction(&mut field, Complex64::new(ka, we * ca), x);
+    // ẅ = −ω_e² w, so the inertia −μ ẅ is +ω_e² μ w.
+    let acc = x.map(|v| -v * we * we);
+    add_rigid_inertia(&mut field, cfg, acc);
+    let surface_spring = match cfg.bedspring.damping_acts_on {
+        SkirtDamping::HullVelocity => Complex64::new(ka, 0.0),
+        SkirtDamping::RelativeVelocity => Complex64::new(ka, we * ca),
+    };
+    field.waves.push(WaveTerm {
+        amplitude_pa: -surface_spring,
+        kx_rad_per_m: motion.encounter.kx_rad_per_m,
+        ky_rad_per_m: motion.encounter.ky_rad_per_m,
+    });
+    field
+}
+
+/// The static load field (seed 003 Eqs. 8–13, DESIGN §5): weight μg and W_k down, the
+/// nominal pressure p̄_B plus the static perturbation P_BS and the bedspring −k_a w_s up.
+pub fn static_field(model: &Model, state: &[f64; 4]) -> LoadField {
+    let cfg = &model.cfg;
+    let g = cfg.gravity_mps2;
+    let p_total = cfg.pressure_pa + model.static_pressure(state);
+    let mut field = LoadField {
+        poly: [
+            Complex64::from(cfg.mass_per_area_kg_m2 * g - p_total),
+            Complex64::from(0.0),
+            Complex64::from(0.0),
+        ],
+        ..Default::default()
+    };
+    let x = [state[0], state[1], state[2]].map(Complex64::from);
+    add_planform_reaction(
+        &mut field,
+        Complex64::from(cfg.bedspring.stiffness_n_per_m3),
+        x,
+    );
+    for p in &cfg.points {
+        field.points.push(PointForce {
+            force_n: Complex64::from(p.mass_kg * g),
+            x_m: p.x_m,
+            y_m: p.y_m,
+        });
+    }
+    field
+}
+
+/// Static loads of a configuration at the stations (real parts of the integrator output).
+pub fn static_loads(model: &Model, st: &Stations) -> Result<Sectional> {
+    let state = model.static_state()?;
+    Ok(integrate(
+        &static_field(model, &state),
+        &model.cfg.planform,
+        st,
+    ))
+}
+
+/// Seaway load transfer functions at one encounter, per unit surface amplitude.
+pub fn transfer_functions(model: &Model, motion: &Motion, st: &Stations) -> Sectional {
+    integrate(&seaway_field(model, motion), &model.cfg.planform, st)
+}
+
+/// Largest |residual| at the free ends relative to the largest value along the hull, for
+/// each distribution; the closure check of seed 000 Eqs. 29–32.
+pub fn closure_residual(field: &LoadField, pf: &Planform, st: &Stations) -> f64 {
+    let along = integrate(field, pf, st);
+    let ends = integrate(field, pf, &Stations::ends(pf));
+    let mut worst: f64 = 0.0;
+    for kind in LoadKind::ALL {
+        let peak = along.get(kind).iter().map(|v| v.norm()).fold(0.0, f64::max);
+        let end = ends.get(kind)[1].norm();
+        let start = ends.get(kind)[0].norm();
+        let scale = peak.max(f64::MIN_POSITIVE);
+        worst = worst.max(end / scale).max(start / scale);
+    }
+    worst
+}
