@@ -10,7 +10,9 @@ pub mod dynamics;
 pub mod environment;
 pub mod error;
 pub mod loads;
+pub mod report;
 pub mod slam;
+pub mod stats;
 pub mod units;
 
 pub use error::{Error, Result};

@@ -1,1 +1,56 @@
-fn main() {}
+//! `acv-loads`: parse the command line, call the library, write what it returns.
+//! Each subcommand is a few lines in `cli/`; nothing here computes physics.
+
+mod cli;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "acv-loads",
+    version,
+    about = "Structural design loads of air cushion vehicles from their missions (Lavis & Bartholomew 1975)"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Print the derived particulars of a craft, per weight condition.
+    Craft(cli::CraftArgs),
+    /// Write motion RAOs (amplitude and phase per wave frequency) as CSV.
+    Rao(cli::RaoArgs),
+    /// Print rms responses and loads in one sea state; -o writes the rms load distributions.
+    Response(cli::ResponseArgs),
+    /// Static shear, bending and torsion along and across the hull.
+    Static(cli::StaticArgs),
+    /// Sectional load transfer functions per wave frequency.
+    Tf(cli::TfArgs),
+    /// Run a mission: long-term 1/50-hour loads, written to an output directory.
+    Mission(cli::MissionArgs),
+    /// Run two missions and compare their load envelopes.
+    Compare(cli::CompareArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Craft(a) => cli::craft(a),
+        Command::Rao(a) => cli::rao(a),
+        Command::Response(a) => cli::response(a),
+        Command::Static(a) => cli::static_loads(a),
+        Command::Tf(a) => cli::tf(a),
+        Command::Mission(a) => cli::mission(a),
+        Command::Compare(a) => cli::compare(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -198,16 +198,17 @@ fn legendre_and_derivative(n: usize, x: f64) -> (f64, f64) {
 
 /// Composite Gauss–Legendre nodes (x, w) over consecutive segments between `breaks`.
 ///
-/// A segment starting above zero gets panels in geometric progression with ratio ≤ e^ln_step;
-/// one starting at zero (flat low-frequency terrain spectra) gets uniform panels no wider than
-/// ln_step times its upper end, which matches the first geometric panel that follows it.
-/// Breakpoints also serve to keep kinks (JONSWAP σ switch, table rows) on panel edges.
+/// A segment starting above zero gets panels in geometric progression with ratio ≤ e^ln_step.
+/// A segment starting at zero gets one panel: callers put there only a sliver [0, μ_f] that
+/// holds a negligible share of the variance (terrain spectra are flat, not vanishing, at
+/// μ → 0, so geometric panels could never reach zero). Breakpoints also keep kinks (JONSWAP
+/// σ switch, table rows) on panel edges.
 pub(crate) fn panel_nodes(breaks: &[f64], ln_step: f64, points: usize) -> Vec<(f64, f64)> {
     let gl = gauss_legendre(points);
     let mut out = Vec::new();
     for seg in breaks.windows(2) {
         let (a, b) = (seg[0], seg[1]);
-        if !(b > a) {
+        if b.partial_cmp(&a) != Some(std::cmp::Ordering::Greater) {
             continue;
         }
         let mut edges = Vec::new();
@@ -216,8 +217,7 @@ pub(crate) fn panel_nodes(breaks: &[f64], ln_step: f64, points: usize) -> Vec<(f
             let ratio = (b / a).powf(1.0 / n as f64);
             edges.extend((0..n).map(|j| a * ratio.powi(j as i32)));
         } else {
-            let n = (1.0 / ln_step).ceil().max(1.0) as usize;
-            edges.extend((0..n).map(|j| a + (b - a) * j as f64 / n as f64));
+            edges.push(a);
         }
         edges.push(b);
         for p in edges.windows(2) {
@@ -247,7 +247,7 @@ mod tests {
 
     #[test]
     fn panels_cover_segments_exactly() {
-        let nodes = panel_nodes(&[0.0, 0.3, 2.0, 50.0], 0.07, 3);
+        let nodes = panel_nodes(&[0.0, 0.3, 0.3, 2.0, 50.0], 0.07, 3);
         let len: f64 = nodes.iter().map(|p| p.1).sum();
         assert_relative_eq!(len, 50.0, max_relative = 1e-13);
         let x2: f64 = nodes.iter().map(|p| p.1 * p.0 * p.0).sum();

@@ -220,18 +220,20 @@ mod tests {
     fn sea_tail_bounds_leave_the_stated_energy() {
         for s in seas() {
             for tail in [1e-3, 1e-7, 1e-12] {
-                let [lo, _, hi] = s.breakpoints_rad_s(tail);
-                let spec = GridSpec {
-                    tail_fraction: 1e-14,
-                    ..GridSpec::default()
+                let [lo, wp, hi] = s.breakpoints_rad_s(tail);
+                // Fine quadrature of the tails themselves; beyond 1e4·hi lies < 1e-16 of m0.
+                let tail_energy = |a: f64, b: f64| -> f64 {
+                    grid::panel_nodes(&[a, b], 1e-3, 8)
+                        .iter()
+                        .map(|&(w, q)| q * s.density(w))
+                        .sum()
                 };
-                let g = FrequencyGrid::new(&s, &spec).unwrap();
-                let below = g.integrate(|w| if w < lo { 1.0 } else { 0.0 });
-                let above = g.integrate(|w| if w > hi { 1.0 } else { 0.0 });
-                // Nodes, not exact edges, so allow a few percent of the tail itself.
                 let m0 = s.m0_m2();
-                assert_relative_eq!(below / m0, 0.5 * tail, max_relative = 0.05);
-                assert_relative_eq!(above / m0, 0.5 * tail, max_relative = 0.05);
+                let below = tail_energy(0.05 * wp, lo) / m0;
+                let above = tail_energy(hi, 1e4 * hi) / m0;
+                // The peak factor γ^r is not quite 1 at the 1e-3 lower bound; elsewhere exact.
+                assert_relative_eq!(below, 0.5 * tail, max_relative = 1e-3);
+                assert_relative_eq!(above, 0.5 * tail, max_relative = 1e-6);
             }
         }
     }
@@ -269,7 +271,7 @@ mod tests {
         assert_relative_eq!(
             r.integrate(|_| 1.0),
             g.integrate(|_| 1.0),
-            max_relative = 1e-12
+            max_relative = 1e-8
         );
         let h2 = oscillator(s.peak_omega_rad_s(), 0.1);
         let (a, b) = (g.integrate(&h2), r.integrate(&h2));

@@ -209,7 +209,8 @@ impl SeaSpectrum {
 
     /// One-sided spectral density S(ω), m²·s/rad; zero for ω ≤ 0.
     pub fn density(&self, omega_rad_s: f64) -> f64 {
-        if !(omega_rad_s > 0.0) {
+        // Written so that NaN also lands here.
+        if omega_rad_s.is_nan() || omega_rad_s <= 0.0 {
             return 0.0;
         }
         let x = omega_rad_s / self.omega_p_rad_s;
@@ -382,5 +383,65 @@ mod tests {
             r#"{"family":"bretschneider","hs_m":2.5,"tp_s":9.0,"tz_s":1.0}"#
         )
         .is_err());
+    }
+
+    /// Reference values from an independent Python formulation (textbook formulas with
+    /// scipy.integrate.quad, and wavespectra 4.9.0), produced by
+    /// `python3 data/reference/environment/make_spectra.py`.
+    #[test]
+    fn matches_python_reference() {
+        // python3 data/reference/environment/make_spectra.py
+        let csv = include_str!("../../data/reference/environment/spectra.csv");
+        assert!(csv.starts_with("# python3 data/reference/environment/make_spectra.py"));
+        let mut checked = std::collections::BTreeMap::<String, usize>::new();
+        // Ratios ours / wavespectra for JONSWAP, per case.
+        let mut ratios = std::collections::BTreeMap::<String, Vec<f64>>::new();
+        for line in csv.lines().filter(|l| !l.starts_with('#')).skip(1) {
+            let f: Vec<&str> = line.split(',').collect();
+            let num = |i: usize| f[i].parse::<f64>().unwrap();
+            let (kind, family) = (f[0], f[1]);
+            let (hs, tp, gamma, w, value) = (num(2), num(3), num(4), num(5), num(6));
+            let s = match family {
+                "pierson_moskowitz" => SeaSpectrum::pierson_moskowitz(hs),
+                "bretschneider" => SeaSpectrum::bretschneider(hs, tp),
+                "jonswap" => SeaSpectrum::jonswap(hs, tp, gamma),
+                other => panic!("unknown family {other}"),
+            }
+            .unwrap();
+            assert_relative_eq!(s.peak_period_s(), tp, max_relative = 1e-12);
+            match (kind, family) {
+                ("density", _) => {
+                    assert_relative_eq!(s.density(w), value, max_relative = 1e-9);
+                }
+                // wavespectra scales JONSWAP to Hs by the m0 of whatever discrete grid it is
+                // handed, so its absolute level is grid-dependent; only the shape compares.
+                ("wavespectra", "jonswap") => ratios
+                    .entry(format!("{hs} {tp} {gamma}"))
+                    .or_default()
+                    .push(s.density(w) / value),
+                ("wavespectra", _) => {
+                    assert_relative_eq!(s.density(w), value, max_relative = 1e-9);
+                }
+                ("m0", _) => assert_relative_eq!(s.m0_m2(), value, max_relative = 1e-9),
+                ("t1_over_tp", _) => {
+                    assert_relative_eq!(bretschneider_t1_over_tp(), value, max_relative = 1e-9)
+                }
+                ("tz_over_tp", _) => {
+                    assert_relative_eq!(bretschneider_tz_over_tp(), value, max_relative = 1e-9)
+                }
+                (other, _) => panic!("unknown kind {other}"),
+            }
+            *checked.entry(format!("{kind} {family}")).or_default() += 1;
+        }
+        for r in ratios.values() {
+            assert!(r.len() >= 10);
+            for x in r {
+                assert_relative_eq!(x / r[0], 1.0, max_relative = 1e-9);
+            }
+        }
+        assert_eq!(ratios.len(), 3);
+        assert_eq!(checked["density jonswap"], 33);
+        assert_eq!(checked["m0 bretschneider"], 2);
+        assert_eq!(checked.len(), 11);
     }
 }

@@ -198,7 +198,7 @@ impl RidgeField {
 
     /// One-sided elevation PSD S(μ) = 2ν E_h[h² a² sinc⁴(aμ)], m²/(cycle/m); zero for μ < 0.
     pub fn density_m2_per_cycle_per_m(&self, mu_cycles_per_m: f64) -> f64 {
-        if !(mu_cycles_per_m >= 0.0) {
+        if mu_cycles_per_m.is_nan() || mu_cycles_per_m < 0.0 {
             return 0.0;
         }
         let t = self.tan_slope;
@@ -229,19 +229,21 @@ impl RidgeField {
         self.params.rate_per_m * self.mean_h2_m2 / self.tan_slope
     }
 
-    /// Spatial frequencies [0, μ_knee, μ_hi] for quadrature.
+    /// Spatial frequencies [0, μ_f, μ_hi] for quadrature.
     ///
-    /// Below μ_knee = 0.1/a_max the spectrum is flat (sinc⁴ ≥ 0.97) and carries energy
-    /// ≈ S(0)·μ, so the grid must start at zero, with uniform panels. Above the main lobe
+    /// The spectrum is flat at μ → 0 with its maximum S(0) = 2ν E[h⁴]/tan²α there (|F| ≤ F(0)
+    /// for a non-negative pulse), so [0, μ_f] holds at most S(0)·μ_f; μ_f is set to make that
+    /// half of `tail_fraction` of the variance. Above the main lobe
     /// S = 2ν tan²α E[sin⁴(πaμ)]/(π⁴μ⁴) and the height spread averages sin⁴ to 3/8, so the
-    /// energy above M is ν tan²α/(4π⁴M³); setting it to half of `tail_fraction` of the
-    /// variance gives M³ = 3 tan³α / (4π⁴ tail_fraction E[h³]).
+    /// energy above M is ν tan²α/(4π⁴M³); setting it to the other half gives
+    /// M³ = 3 tan³α / (4π⁴ tail_fraction E[h³]).
     pub(crate) fn breakpoints_cycles_per_m(&self, tail_fraction: f64) -> [f64; 3] {
         let t = self.tan_slope;
-        let knee = 0.1 / self.half_base_m(self.params.hmax_m);
+        let s0 = 2.0 * self.params.rate_per_m * self.mean_h4_m4 / (t * t);
+        let mu_f = 0.5 * tail_fraction * self.variance_m2() / s0;
         let m3 = 3.0 * t.powi(3)
             / (4.0 * std::f64::consts::PI.powi(4) * tail_fraction * self.mean_h3_m3);
-        [0.0, knee, m3.cbrt().max(2.0 * knee)]
+        [0.0, mu_f, m3.cbrt().max(2.0 * mu_f)]
     }
 
     /// A sampled random profile z(x_i), x_i = i·dx, i < ⌊length/dx⌋, in m.
@@ -355,7 +357,7 @@ impl TabulatedPsd {
             if !(s.is_finite() && s >= 0.0) {
                 return fail(format!("row {i}: density {s} must be finite and >= 0"));
             }
-            if i > 0 && !(mu > rows[i - 1].0) {
+            if i > 0 && mu <= rows[i - 1].0 {
                 return fail(format!("row {i}: frequency {mu} does not increase"));
             }
         }
@@ -418,7 +420,380 @@ impl TerrainSpectrum {
     pub(crate) fn breakpoints_cycles_per_m(&self, tail_fraction: f64) -> Vec<f64> {
         match self {
             Self::Ridges(r) => r.breakpoints_cycles_per_m(tail_fraction).to_vec(),
-            Self::Tabulated(t) => t.rows.iter().map(|r| r.0).collect(),
+            Self::Tabulated(t) => {
+                let mut b: Vec<f64> = t.rows.iter().map(|r| r.0).collect();
+                if b[0] == 0.0 {
+                    // Same sliver as for ridges: on [0, μ1] S ≤ max(S0, S1), so [0, μ_f]
+                    // holds at most half of tail_fraction of the variance.
+                    let s_max = t.rows[0].1.max(t.rows[1].1);
+                    let mu_f = if s_max > 0.0 {
+                        (0.5 * tail_fraction * t.variance_m2() / s_max).min(0.5 * b[1])
+                    } else {
+                        0.5 * b[1]
+                    };
+                    b.insert(1, mu_f);
+                }
+                b
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::environment::grid::panel_nodes;
+    use approx::assert_relative_eq;
+    use num_complex::Complex64;
+
+    /// SplitMix64 → uniform [0, 1) from the top 53 bits.
+    struct SplitMix64(u64);
+    impl SplitMix64 {
+        fn next_f64(&mut self) -> f64 {
+            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = self.0;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^= z >> 31;
+            (z >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    fn wide_field() -> RidgeField {
+        RidgeField::new(RidgeParams {
+            h0_m: 0.5,
+            hmax_m: 3.0,
+            lambda_per_m2: 0.3,
+            slope_rad: 30f64.to_radians(),
+            rate_per_m: 0.02,
+        })
+        .unwrap()
+    }
+
+    /// Brute-force midpoint rule over h with its own normalisation: shares no code with
+    /// the Gauss–Legendre expectation.
+    fn density_brute(r: &RidgeField, mu: f64) -> f64 {
+        let p = r.params();
+        let n = 200_000;
+        let dh = (p.hmax_m - p.h0_m) / n as f64;
+        let (mut num, mut den) = (0.0, 0.0);
+        for i in 0..n {
+            let h = p.h0_m + (i as f64 + 0.5) * dh;
+            let w = (-p.lambda_per_m2 * h * h).exp();
+            let a = h / p.slope_rad.tan();
+            let u = std::f64::consts::PI * a * mu;
+            let s = if u == 0.0 { 1.0 } else { u.sin() / u };
+            num += w * (h * a * s * s).powi(2);
+            den += w;
+        }
+        2.0 * p.rate_per_m * num / den
+    }
+
+    #[test]
+    fn ridge_density_matches_brute_force_expectation() {
+        for r in [RidgeField::asev_default(), wide_field()] {
+            for mu in [0.0, 1e-3, 0.05, 0.15, 0.3, 0.77, 2.0, 9.0] {
+                assert_relative_eq!(
+                    r.density_m2_per_cycle_per_m(mu),
+                    density_brute(&r, mu),
+                    max_relative = 1e-8
+                );
+            }
+            assert_eq!(r.density_m2_per_cycle_per_m(-0.1), 0.0);
+        }
+    }
+
+    #[test]
+    fn ridge_variance_closed_form() {
+        // λ = 0: uniform heights, E[h³] = (hmax⁴ − h0⁴)/(4(hmax − h0)).
+        let (h0, h1, nu, alpha) = (0.8f64, 2.0f64, 0.01, 0.4f64);
+        let r = RidgeField::new(RidgeParams {
+            h0_m: h0,
+            hmax_m: h1,
+            lambda_per_m2: 0.0,
+            slope_rad: alpha,
+            rate_per_m: nu,
+        })
+        .unwrap();
+        let eh3 = (h1.powi(4) - h0.powi(4)) / (4.0 * (h1 - h0));
+        assert_relative_eq!(
+            r.variance_m2(),
+            2.0 * nu * eh3 / (3.0 * alpha.tan()),
+            max_relative = 1e-13
+        );
+        assert_relative_eq!(
+            r.mean_ridge_height_m(),
+            0.5 * (h0 + h1),
+            max_relative = 1e-13
+        );
+        let eh2 = (h1.powi(3) - h0.powi(3)) / (3.0 * (h1 - h0));
+        assert_relative_eq!(
+            r.mean_elevation_m(),
+            nu * eh2 / alpha.tan(),
+            max_relative = 1e-13
+        );
+        // Parseval: ∫₀^∞ S dμ by fine quadrature (plus the 3/8-averaged μ⁻⁴ tail past 200).
+        for r in [r, wide_field(), RidgeField::asev_default()] {
+            let nodes = panel_nodes(&[0.0, 1e-9, 200.0], 0.01, 8);
+            let body: f64 = nodes
+                .iter()
+                .map(|&(mu, w)| w * r.density_m2_per_cycle_per_m(mu))
+                .sum();
+            let t = r.params().slope_rad.tan();
+            let tail = r.params().rate_per_m * t * t
+                / (4.0 * std::f64::consts::PI.powi(4) * 200f64.powi(3));
+            assert_relative_eq!(body + tail, r.variance_m2(), max_relative = 1e-8);
+        }
+    }
+
+    #[test]
+    fn hwm_lambda_reproduces_untruncated_mean() {
+        let lambda = hwm_lambda_for_mean(0.9144, 1.3);
+        // hmax far out: truncation is negligible, so the mean is the untruncated one.
+        let r = RidgeField::new(RidgeParams {
+            h0_m: 0.9144,
+            hmax_m: 12.0,
+            lambda_per_m2: lambda,
+            slope_rad: 0.4,
+            rate_per_m: 0.005,
+        })
+        .unwrap();
+        assert_relative_eq!(r.mean_ridge_height_m(), 1.3, max_relative = 1e-10);
+    }
+
+    #[test]
+    fn asev_default_matches_its_documentation() {
+        let r = RidgeField::asev_default();
+        let p = r.params();
+        assert_eq!(p.h0_m, 0.9144);
+        assert_eq!(p.hmax_m, 1.524);
+        assert_relative_eq!(p.slope_rad, 25f64.to_radians());
+        assert_eq!(p.rate_per_m, 5e-3);
+        let mean = r.mean_ridge_height_m();
+        assert!(mean > 1.15 && mean < 1.2, "{mean}");
+        // Half-bases 1.96–3.27 m, so the main lobe sits near 1/(2a) ≈ 0.15–0.25 cycles/m.
+        assert_relative_eq!(r.half_base_m(1.524), 3.268, epsilon = 1e-3);
+    }
+
+    #[test]
+    fn ridge_parameters_are_validated() {
+        let ok = *RidgeField::asev_default().params();
+        let cases = [
+            RidgeParams { h0_m: -0.1, ..ok },
+            RidgeParams {
+                hmax_m: ok.h0_m,
+                ..ok
+            },
+            RidgeParams {
+                hmax_m: f64::NAN,
+                ..ok
+            },
+            RidgeParams {
+                lambda_per_m2: -1.0,
+                ..ok
+            },
+            RidgeParams {
+                lambda_per_m2: 1e4,
+                ..ok
+            },
+            RidgeParams {
+                slope_rad: 0.0,
+                ..ok
+            },
+            RidgeParams {
+                slope_rad: std::f64::consts::FRAC_PI_2,
+                ..ok
+            },
+            RidgeParams {
+                rate_per_m: 0.0,
+                ..ok
+            },
+            RidgeParams {
+                rate_per_m: f64::INFINITY,
+                ..ok
+            },
+        ];
+        for c in cases {
+            assert!(
+                matches!(RidgeField::new(c), Err(SpectrumError::InvalidRidge { .. })),
+                "{c:?}"
+            );
+        }
+        assert!(serde_json::from_str::<RidgeField>(
+            r#"{"h0_m":1,"hmax_m":2,"lambda_per_m2":1,"slope_rad":0.4,"rate_per_m":0.01,"x":1}"#
+        )
+        .is_err());
+    }
+
+    #[test]
+    fn tabulated_psd_validates_and_interpolates() {
+        assert!(TabulatedPsd::new(vec![(0.1, 1.0)]).is_err());
+        assert!(TabulatedPsd::new(vec![(0.1, 1.0), (0.1, 2.0)]).is_err());
+        assert!(TabulatedPsd::new(vec![(0.2, 1.0), (0.1, 2.0)]).is_err());
+        assert!(TabulatedPsd::new(vec![(0.1, 1.0), (0.2, -2.0)]).is_err());
+        assert!(TabulatedPsd::new(vec![(-0.1, 1.0), (0.2, 2.0)]).is_err());
+        assert!(TabulatedPsd::new(vec![(0.1, f64::NAN), (0.2, 2.0)]).is_err());
+        assert!(matches!(
+            TabulatedPsd::new(vec![(0.1, 1.0), (f64::INFINITY, 2.0)]),
+            Err(SpectrumError::InvalidTable { .. })
+        ));
+        let t = TabulatedPsd::new(vec![(0.1, 1.0), (0.2, 3.0), (0.4, 1.0)]).unwrap();
+        assert_eq!(t.density_m2_per_cycle_per_m(0.05), 0.0);
+        assert_eq!(t.density_m2_per_cycle_per_m(0.5), 0.0);
+        assert_eq!(t.density_m2_per_cycle_per_m(f64::NAN), 0.0);
+        assert_relative_eq!(t.density_m2_per_cycle_per_m(0.1), 1.0);
+        assert_relative_eq!(
+            t.density_m2_per_cycle_per_m(0.15),
+            2.0,
+            max_relative = 1e-14
+        );
+        assert_relative_eq!(t.density_m2_per_cycle_per_m(0.2), 3.0);
+        assert_relative_eq!(t.density_m2_per_cycle_per_m(0.3), 2.0, max_relative = 1e-14);
+        assert_relative_eq!(t.density_m2_per_cycle_per_m(0.4), 1.0);
+        assert_relative_eq!(t.variance_m2(), 0.2 + 0.4, max_relative = 1e-14);
+    }
+
+    /// In-place radix-2 FFT (forward, unnormalised).
+    fn fft(x: &mut [Complex64]) {
+        let n = x.len();
+        assert!(n.is_power_of_two());
+        let mut j = 0;
+        for i in 1..n {
+            let mut bit = n >> 1;
+            while j & bit != 0 {
+                j ^= bit;
+                bit >>= 1;
+            }
+            j |= bit;
+            if i < j {
+                x.swap(i, j);
+            }
+        }
+        let mut len = 2;
+        while len <= n {
+            let w = Complex64::from_polar(1.0, -std::f64::consts::TAU / len as f64);
+            for start in (0..n).step_by(len) {
+                let mut wk = Complex64::new(1.0, 0.0);
+                for k in 0..len / 2 {
+                    let (a, b) = (x[start + k], x[start + k + len / 2] * wk);
+                    x[start + k] = a + b;
+                    x[start + k + len / 2] = a - b;
+                    wk *= w;
+                }
+            }
+            len <<= 1;
+        }
+    }
+
+    fn mean_and_standard_error(v: &[f64]) -> (f64, f64) {
+        let n = v.len() as f64;
+        let m = v.iter().sum::<f64>() / n;
+        let var = v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1.0);
+        (m, (var / n).sqrt())
+    }
+
+    /// 200 km of the default field sampled every 0.25 m.
+    fn long_profile() -> (RidgeField, Vec<f64>, f64) {
+        let r = RidgeField::asev_default();
+        let mut rng = SplitMix64(0x5EED_0F1C_E5EE_D000);
+        let dx = 0.25;
+        let z = r.simulate_profile_m(200_000.0, dx, &mut || rng.next_f64());
+        assert_eq!(z.len(), 800_000);
+        (r, z, dx)
+    }
+
+    #[test]
+    fn simulated_profile_has_the_predicted_mean_and_variance() {
+        let (r, z, _) = long_profile();
+        // 20 batches of 10 km: about 50 ridges each, independent because a ridge is < 7 m
+        // wide, so the spread of batch values gives an honest standard error.
+        let batches: Vec<(f64, f64)> = z
+            .chunks(z.len() / 20)
+            .map(|b| {
+                let n = b.len() as f64;
+                let m = b.iter().sum::<f64>() / n;
+                (
+                    m,
+                    b.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1.0),
+                )
+            })
+            .collect();
+        let (var, var_se) =
+            mean_and_standard_error(&batches.iter().map(|b| b.1).collect::<Vec<_>>());
+        let (mean, mean_se) =
+            mean_and_standard_error(&batches.iter().map(|b| b.0).collect::<Vec<_>>());
+        assert!(
+            (var - r.variance_m2()).abs() < 4.0 * var_se,
+            "variance {var} ± {var_se} vs {}",
+            r.variance_m2()
+        );
+        assert!(
+            (mean - r.mean_elevation_m()).abs() < 4.0 * mean_se,
+            "mean {mean} ± {mean_se} vs {}",
+            r.mean_elevation_m()
+        );
+        // The tolerance must be a real constraint, not a few tens of percent.
+        assert!(var_se < 0.05 * r.variance_m2());
+    }
+
+    #[test]
+    fn simulated_profile_periodogram_matches_the_psd_in_bands() {
+        let (r, z, dx) = long_profile();
+        let n = 4096; // 1024 m segments: 195 non-overlapping, hence independent, averages
+        let window: Vec<f64> = (0..n)
+            .map(|i| 0.5 - 0.5 * (std::f64::consts::TAU * i as f64 / n as f64).cos())
+            .collect();
+        let w2: f64 = window.iter().map(|w| w * w).sum();
+        let dmu = 1.0 / (n as f64 * dx);
+        let bands = [
+            (0.02, 0.08),
+            (0.08, 0.2),
+            (0.2, 0.4),
+            (0.4, 0.6),
+            (0.6, 1.2),
+        ];
+        let mut per_segment: Vec<Vec<f64>> = vec![Vec::new(); bands.len()];
+        for seg in z.chunks_exact(n) {
+            let m = seg.iter().sum::<f64>() / n as f64;
+            let mut x: Vec<Complex64> = seg
+                .iter()
+                .zip(&window)
+                .map(|(v, w)| Complex64::new((v - m) * w, 0.0))
+                .collect();
+            fft(&mut x);
+            for (b, &(lo, hi)) in bands.iter().enumerate() {
+                let power: f64 = (1..n / 2)
+                    .filter(|&k| (k as f64 * dmu) >= lo && (k as f64 * dmu) < hi)
+                    .map(|k| 2.0 * dx * x[k].norm_sqr() / w2 * dmu)
+                    .sum();
+                per_segment[b].push(power);
+            }
+        }
+        let fs = 1.0 / dx;
+        for (b, &(lo, hi)) in bands.iter().enumerate() {
+            // Point sampling folds S(m·fs ± μ) onto μ; include it (≤ 1% in the top band).
+            let theory: f64 = panel_nodes(&[lo, hi], 0.01, 8)
+                .iter()
+                .map(|&(mu, w)| {
+                    let folded: f64 = (1..=20)
+                        .map(|m| {
+                            let c = m as f64 * fs;
+                            r.density_m2_per_cycle_per_m(c - mu)
+                                + r.density_m2_per_cycle_per_m(c + mu)
+                        })
+                        .sum();
+                    w * (r.density_m2_per_cycle_per_m(mu) + folded)
+                })
+                .sum();
+            let (est, se) = mean_and_standard_error(&per_segment[b]);
+            // Each segment holds ~5 ridges, so single-segment band powers scatter by ~70%;
+            // 195 averages bring the standard error to ≈5% of the band power (seed used:
+            // deviations +1…+4%, all bands sharing this record's 4% surplus of ridges).
+            // Both 4 SE and a flat 15% must hold.
+            assert!(
+                (est - theory).abs() < 4.0 * se && (est - theory).abs() < 0.15 * theory,
+                "band {lo}-{hi}: {est} ± {se} vs {theory}"
+            );
         }
     }
 }

@@ -1,0 +1,550 @@
+//! The subcommands: parse arguments into library requests, print or write what comes back.
+
+use acv_loads::craft::{Configuration, Craft};
+use acv_loads::dynamics::{Encounter, Model};
+use acv_loads::environment::{Environment, GridSpec, SeaSpectrum};
+use acv_loads::loads::{self, LoadKind, StationSpec, Stations};
+use acv_loads::report::{self, tables, Csv};
+use acv_loads::stats::{self, MotionChannel};
+use acv_loads::units::{self, Dim, UnitSystem};
+use anyhow::{bail, Context, Result};
+use clap::{Args, ValueEnum};
+use std::path::{Path, PathBuf};
+
+mod mission;
+pub use mission::{compare, mission, CompareArgs, MissionArgs};
+
+#[derive(Args)]
+pub struct CraftArgs {
+    /// Craft file (YAML).
+    pub craft: PathBuf,
+    /// Unit system of the printout (default: the craft file's).
+    #[arg(long, value_enum)]
+    pub units: Option<Units>,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Units {
+    Us,
+    Si,
+}
+
+impl From<Units> for UnitSystem {
+    fn from(u: Units) -> Self {
+        match u {
+            Units::Us => UnitSystem::Us,
+            Units::Si => UnitSystem::Si,
+        }
+    }
+}
+
+/// Speed, heading, weight condition and frequency range shared by the frequency commands.
+#[derive(Args)]
+pub struct Condition {
+    /// Craft file (YAML).
+    pub craft: PathBuf,
+    /// Craft speed with unit: 35kn, 50ft/s, 18m/s.
+    #[arg(long, value_parser = parse_speed)]
+    pub speed: f64,
+    /// Heading in degrees: 180 head seas, 90 beam, 0 following.
+    #[arg(long, default_value_t = 180.0)]
+    pub heading: f64,
+    /// Weight condition (default: the craft file's first).
+    #[arg(long)]
+    pub weight: Option<String>,
+    /// Unit system of the output (default: the craft file's).
+    #[arg(long, value_enum)]
+    pub units: Option<Units>,
+}
+
+#[derive(Args)]
+pub struct RaoArgs {
+    #[command(flatten)]
+    pub cond: Condition,
+    /// Lowest and highest wave frequency, rad/s, and the number of frequencies.
+    #[arg(long, default_value_t = 0.05)]
+    pub omega_min: f64,
+    #[arg(long, default_value_t = 4.0)]
+    pub omega_max: f64,
+    #[arg(long, default_value_t = 160)]
+    pub count: usize,
+    /// Output CSV (default: standard output).
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum Family {
+    Pm,
+    Bretschneider,
+    Jonswap,
+}
+
+#[derive(Args)]
+pub struct SeaArgs {
+    /// Significant wave height with unit: 4ft, 1.2m.
+    #[arg(long, value_parser = parse_length)]
+    pub hs: f64,
+    /// Spectrum family (Pierson–Moskowitz by significant height alone, as in the papers).
+    #[arg(long, value_enum, default_value_t = Family::Pm)]
+    pub spectrum: Family,
+    /// Peak period, s (Bretschneider, JONSWAP).
+    #[arg(long)]
+    pub tp: Option<f64>,
+    /// JONSWAP peak enhancement.
+    #[arg(long, default_value_t = 3.3)]
+    pub gamma: f64,
+}
+
+impl SeaArgs {
+    pub fn spectrum(&self) -> Result<SeaSpectrum> {
+        let need_tp = || {
+            self.tp
+                .context("--tp (peak period, s) is needed for this spectrum family")
+        };
+        Ok(match self.spectrum {
+            Family::Pm => SeaSpectrum::pierson_moskowitz(self.hs)?,
+            Family::Bretschneider => SeaSpectrum::bretschneider(self.hs, need_tp()?)?,
+            Family::Jonswap => SeaSpectrum::jonswap(self.hs, need_tp()?, self.gamma)?,
+        })
+    }
+}
+
+#[derive(Args)]
+pub struct ResponseArgs {
+    #[command(flatten)]
+    pub cond: Condition,
+    #[command(flatten)]
+    pub sea: SeaArgs,
+    /// Stations along and across the hull (evenly spaced, both ends, c.g. and mid-section added).
+    #[arg(long, default_value_t = 41)]
+    pub stations: usize,
+    #[arg(long, default_value_t = 21)]
+    pub transverse_stations: usize,
+    /// Write the rms load distributions here (longitudinal; `_transverse` beside it).
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+}
+
+#[derive(Args)]
+pub struct StaticArgs {
+    /// Craft file (YAML).
+    pub craft: PathBuf,
+    #[arg(long)]
+    pub weight: Option<String>,
+    #[arg(long, value_enum)]
+    pub units: Option<Units>,
+    #[arg(long, default_value_t = 41)]
+    pub stations: usize,
+    #[arg(long, default_value_t = 21)]
+    pub transverse_stations: usize,
+    /// Write the longitudinal CSV here and the transverse one beside it (`_transverse`).
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+}
+
+#[derive(Args)]
+pub struct TfArgs {
+    #[command(flatten)]
+    pub cond: Condition,
+    /// Station: `mid`, `cg`, or x from the aft edge with unit (41ft, 12.5m).
+    #[arg(long, default_value = "mid")]
+    pub station: String,
+    /// Every station, long format (omega, load, station, amplitude, phase).
+    #[arg(long)]
+    pub all_stations: bool,
+    #[arg(long, default_value_t = 0.05)]
+    pub omega_min: f64,
+    #[arg(long, default_value_t = 4.0)]
+    pub omega_max: f64,
+    #[arg(long, default_value_t = 160)]
+    pub count: usize,
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+}
+
+fn parse_speed(s: &str) -> std::result::Result<f64, String> {
+    units::parse_speed_mps(s)
+}
+
+fn parse_length(s: &str) -> std::result::Result<f64, String> {
+    units::parse_length_m(s)
+}
+
+/// Reads and validates a craft file.
+pub fn load_craft(path: &Path) -> Result<Craft> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read craft file {}", path.display()))?;
+    Ok(Craft::from_yaml(&path.display().to_string(), &text)?)
+}
+
+/// Writes a file atomically: a temporary name beside it, then a rename.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = path.file_name().context("output path has no file name")?;
+    let tmp = dir.join(format!(".{}.tmp", name.to_string_lossy()));
+    std::fs::write(&tmp, bytes).with_context(|| format!("cannot write {}", tmp.display()))?;
+    std::fs::rename(&tmp, path)
+        .with_context(|| format!("cannot move {} into place", path.display()))?;
+    Ok(())
+}
+
+/// Standard output, or a file.
+fn emit(output: &Option<PathBuf>, csv: &Csv) -> Result<()> {
+    match output {
+        Some(p) => {
+            write_atomic(p, &csv.to_bytes())?;
+            eprintln!("wrote {}", p.display());
+            Ok(())
+        }
+        None => {
+            use std::io::Write;
+            std::io::stdout().write_all(&csv.to_bytes())?;
+            Ok(())
+        }
+    }
+}
+
+fn beside(path: &Path, suffix: &str) -> PathBuf {
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let ext = path
+        .extension()
+        .map(|e| format!(".{}", e.to_string_lossy()))
+        .unwrap_or_default();
+    path.with_file_name(format!("{stem}{suffix}{ext}"))
+}
+
+struct Setup {
+    craft: Craft,
+    cfg: Configuration,
+    model: Model,
+    units: UnitSystem,
+}
+
+fn setup(craft_path: &Path, weight: &Option<String>, units: Option<Units>) -> Result<Setup> {
+    let craft = load_craft(craft_path)?;
+    let idx = match weight {
+        Some(w) => craft.condition_index(w)?,
+        None => 0,
+    };
+    let cfg = craft.configuration(idx);
+    let model = Model::new(&cfg);
+    let units = units.map(UnitSystem::from).unwrap_or(craft.units);
+    Ok(Setup {
+        craft,
+        cfg,
+        model,
+        units,
+    })
+}
+
+fn check_heading(h: f64) -> Result<f64> {
+    if !(0.0..=180.0).contains(&h) {
+        bail!("heading {h}° is outside 0–180° (180 head seas, 90 beam, 0 following; the craft is symmetric about its course)");
+    }
+    Ok(h.to_radians())
+}
+
+fn omega_grid(min: f64, max: f64, count: usize) -> Result<Vec<f64>> {
+    if !(min > 0.0 && max > min && count >= 2) {
+        bail!("frequency range must satisfy 0 < --omega-min < --omega-max with --count ≥ 2 (got {min}, {max}, {count})");
+    }
+    Ok((0..count)
+        .map(|i| min + (max - min) * i as f64 / (count - 1) as f64)
+        .collect())
+}
+
+fn encounter(omega: f64, speed: f64, heading: f64) -> Encounter {
+    let k = omega * omega / units::G_STANDARD_MPS2;
+    Encounter {
+        kx_rad_per_m: k * heading.cos(),
+        ky_rad_per_m: k * heading.sin(),
+        omega_e_rad_s: omega - k * speed * heading.cos(),
+    }
+}
+
+/// The bow point (first hard-structure point, else the bow edge on the centreline) in c.g.
+/// axes, with its footprint.
+fn bow_point(craft: &Craft, cfg: &Configuration) -> ((f64, f64), (f64, f64)) {
+    match craft.hard_points.first() {
+        Some(h) => (
+            cfg.to_cg_axes(h.x_from_aft_m, h.y_m),
+            (h.footprint_length_m, h.footprint_width_m),
+        ),
+        None => (cfg.to_cg_axes(craft.length_m, 0.0), (0.0, 0.0)),
+    }
+}
+
+fn motion_channels(craft: &Craft, cfg: &Configuration) -> Vec<MotionChannel> {
+    let ((bx, by), fp) = bow_point(craft, cfg);
+    vec![
+        MotionChannel::Heave,
+        MotionChannel::Pitch,
+        MotionChannel::Roll,
+        MotionChannel::Pressure,
+        MotionChannel::Acceleration { x_m: bx, y_m: by },
+        MotionChannel::Acceleration { x_m: 0.0, y_m: 0.0 },
+        MotionChannel::RelativeSubmergence {
+            x_m: bx,
+            y_m: by,
+            footprint_m: fp,
+        },
+    ]
+}
+
+fn condition_lines(s: &Setup, speed: f64, heading_deg: f64) -> Vec<String> {
+    vec![
+        format!(
+            "acv-loads {}: craft `{}`, weight condition `{}`",
+            env!("CARGO_PKG_VERSION"),
+            s.craft.name,
+            s.cfg.condition
+        ),
+        format!(
+            "speed {} {} ({:.2} kn), heading {heading_deg} deg (180 head, 0 following)",
+            report::num(Dim::Speed.from_si(speed, s.units)),
+            Dim::Speed.label(s.units),
+            speed / units::KNOT_MPS
+        ),
+    ]
+}
+
+pub fn craft(a: CraftArgs) -> Result<()> {
+    let craft = load_craft(&a.craft)?;
+    let u = a.units.map(UnitSystem::from).unwrap_or(craft.units);
+    print!("{}", tables::craft_particulars(&craft, u));
+    Ok(())
+}
+
+pub fn rao(a: RaoArgs) -> Result<()> {
+    let s = setup(&a.cond.craft, &a.cond.weight, a.cond.units)?;
+    let heading = check_heading(a.cond.heading)?;
+    let channels = motion_channels(&s.craft, &s.cfg);
+    let mut rows = Vec::new();
+    for omega in omega_grid(a.omega_min, a.omega_max, a.count)? {
+        let e = encounter(omega, a.cond.speed, heading);
+        let m = s.model.solve(e)?;
+        let hs: Vec<_> = channels.iter().map(|c| c.eval(&m)).collect();
+        let lambda = 2.0 * std::f64::consts::PI * units::G_STANDARD_MPS2 / (omega * omega);
+        rows.push((omega, e.omega_e_rad_s, lambda, hs));
+    }
+    let csv = tables::rao_csv(
+        &rows,
+        s.units,
+        &condition_lines(&s, a.cond.speed, a.cond.heading),
+    );
+    emit(&a.output, &csv)
+}
+
+pub fn response(a: ResponseArgs) -> Result<()> {
+    let s = setup(&a.cond.craft, &a.cond.weight, a.cond.units)?;
+    let heading = check_heading(a.cond.heading)?;
+    let env = Environment::Sea(a.sea.spectrum()?);
+    let grid = GridSpec::default();
+    let comps = env.components(a.cond.speed, heading, &grid)?;
+    let st = Stations::new(
+        &s.cfg,
+        &StationSpec::Count {
+            along: a.stations,
+            across: a.transverse_stations,
+        },
+    )?;
+    let channels = motion_channels(&s.craft, &s.cfg);
+    let res = stats::condition_moments(&s.model, &comps, &channels, Some(&st));
+    let u = s.units;
+    for l in condition_lines(&s, a.cond.speed, a.cond.heading) {
+        println!("{l}");
+    }
+    println!(
+        "sea: {:?}, Hs = {} {}",
+        a.sea.spectrum,
+        report::num(Dim::Length.from_si(a.sea.hs, u)),
+        Dim::Length.label(u)
+    );
+    if !res.failed_abs_freq.is_empty() {
+        println!(
+            "warning: the model could not be solved at {} wave frequencies; they are left out",
+            res.failed_abs_freq.len()
+        );
+    }
+    let g = units::G_STANDARD_MPS2;
+    let l = Dim::Length.label(u);
+    let names = vec![
+        ("rms heave", l.to_string(), 1.0 / Dim::Length.factor(u)),
+        ("rms pitch", "deg".into(), 1f64.to_degrees()),
+        ("rms roll", "deg".into(), 1f64.to_degrees()),
+        (
+            "rms cushion pressure",
+            Dim::Pressure.label(u).into(),
+            1.0 / Dim::Pressure.factor(u),
+        ),
+        ("rms bow acceleration", "g".into(), 1.0 / g),
+        ("rms c.g. acceleration", "g".into(), 1.0 / g),
+        (
+            "rms bow relative submergence",
+            l.to_string(),
+            1.0 / Dim::Length.factor(u),
+        ),
+    ];
+    print!("{}", tables::response_summary(&names, &res.motions));
+    let mid = st.mid_index(&s.cfg);
+    let cl = st.centreline_index(&s.cfg);
+    for kind in LoadKind::ALL {
+        let v = res.load(kind);
+        let (imax, mmax) = v
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.m0.total_cmp(&b.1.m0))
+            .map(|(i, m)| (i, *m))
+            .unwrap_or((0, Default::default()));
+        let (at, pos) = if kind.is_transverse() {
+            (v[cl], st.y_m[imax] + s.cfg.cg_y_m)
+        } else {
+            (v[mid], st.x_m[imax] + s.cfg.cg_from_aft_m)
+        };
+        println!(
+            "  rms {:<19} {} {} at {}, max {} {} at {} {} ({:.3} Hz)",
+            kind.name(),
+            tables::fmt_sig(Dim::from_si(kind.dim(), at.rms(), u)),
+            kind.dim().label(u),
+            if kind.is_transverse() {
+                "centreline"
+            } else {
+                "mid-section"
+            },
+            tables::fmt_sig(Dim::from_si(kind.dim(), mmax.rms(), u)),
+            kind.dim().label(u),
+            tables::fmt_sig(Dim::Length.from_si(pos, u)),
+            l,
+            mmax.mean_frequency_hz()
+        );
+    }
+    if let Some(p) = &a.output {
+        let cols: Vec<[f64; 5]> = (0..st.x_m.len().max(st.y_m.len()))
+            .map(|i| {
+                let g = |k: LoadKind| res.load(k).get(i).map(|m| m.rms()).unwrap_or(0.0);
+                [
+                    g(LoadKind::Shear),
+                    g(LoadKind::Bending),
+                    g(LoadKind::Torsion),
+                    g(LoadKind::TransverseShear),
+                    g(LoadKind::TransverseBending),
+                ]
+            })
+            .collect();
+        let (lon, tra) = tables::distribution_csv(
+            &s.cfg,
+            &st,
+            &[("rms_", cols)],
+            u,
+            "rms seaway loads (standard deviation, not a peak)",
+        );
+        write_atomic(p, &lon.to_bytes())?;
+        let pt = beside(p, "_transverse");
+        write_atomic(&pt, &tra.to_bytes())?;
+        eprintln!("wrote {} and {}", p.display(), pt.display());
+    }
+    Ok(())
+}
+
+pub fn static_loads(a: StaticArgs) -> Result<()> {
+    let s = setup(&a.craft, &a.weight, a.units)?;
+    let st = Stations::new(
+        &s.cfg,
+        &StationSpec::Count {
+            along: a.stations,
+            across: a.transverse_stations,
+        },
+    )?;
+    let sec = loads::static_loads(&s.model, &st)?;
+    let (lon, tra) = tables::distribution_csv(
+        &s.cfg,
+        &st,
+        &[("", tables::real_columns(&sec))],
+        s.units,
+        &format!("static loads of craft `{}` (weight on the nominal cushion pressure, trim/heel from the linear model)", s.craft.name),
+    );
+    match &a.output {
+        Some(p) => {
+            write_atomic(p, &lon.to_bytes())?;
+            let pt = beside(p, "_transverse");
+            write_atomic(&pt, &tra.to_bytes())?;
+            eprintln!("wrote {} and {}", p.display(), pt.display());
+        }
+        None => {
+            use std::io::Write;
+            let mut o = std::io::stdout();
+            o.write_all(&lon.to_bytes())?;
+            o.write_all(b"\n")?;
+            o.write_all(&tra.to_bytes())?;
+        }
+    }
+    Ok(())
+}
+
+pub fn tf(a: TfArgs) -> Result<()> {
+    let s = setup(&a.cond.craft, &a.cond.weight, a.cond.units)?;
+    let heading = check_heading(a.cond.heading)?;
+    let omegas = omega_grid(a.omega_min, a.omega_max, a.count)?;
+    let lines = condition_lines(&s, a.cond.speed, a.cond.heading);
+    if a.all_stations {
+        let st = Stations::new(&s.cfg, &StationSpec::default())?;
+        let mut rows = Vec::new();
+        for omega in omegas {
+            let e = encounter(omega, a.cond.speed, heading);
+            let m = s.model.solve(e)?;
+            rows.push((
+                omega,
+                e.omega_e_rad_s,
+                loads::transfer_functions(&s.model, &m, &st),
+            ));
+        }
+        return emit(
+            &a.output,
+            &tables::tf_long_csv(&s.cfg, &st, &rows, s.units, &lines),
+        );
+    }
+    let x_from_aft = match a.station.as_str() {
+        "mid" => s.craft.length_m / 2.0,
+        "cg" => s.cfg.cg_from_aft_m,
+        other => units::parse_length_m(other)
+            .map_err(|e| anyhow::anyhow!("--station: {e} (or `mid`, `cg`)"))?,
+    };
+    let st = Stations::new(
+        &s.cfg,
+        &StationSpec::List {
+            x_from_aft_m: vec![x_from_aft],
+            y_m: vec![0.0],
+        },
+    )?;
+    let mut rows = Vec::new();
+    for omega in omegas {
+        let e = encounter(omega, a.cond.speed, heading);
+        let m = s.model.solve(e)?;
+        let t = loads::transfer_functions(&s.model, &m, &st);
+        rows.push((
+            omega,
+            e.omega_e_rad_s,
+            [
+                t.shear_n[0],
+                t.bending_nm[0],
+                t.torsion_nm[0],
+                t.transverse_shear_n[0],
+                t.transverse_bending_nm[0],
+            ],
+        ));
+    }
+    let mut lines = lines;
+    lines.push(format!(
+        "station x = {} {} from the aft edge; transverse loads at the centreline",
+        report::num(Dim::Length.from_si(x_from_aft, s.units)),
+        Dim::Length.label(s.units)
+    ));
+    emit(&a.output, &tables::tf_station_csv(&rows, s.units, &lines))
+}

@@ -1,0 +1,122 @@
+//! Reports: printed tables and CSV files, returned as strings so they can be snapshot-tested.
+//! Every column name carries its unit suffix in the chosen unit system; every CSV starts with
+//! `#` comment lines stating the sign conventions and what amplitudes are per.
+
+pub mod tables;
+
+use crate::units::{Dim, UnitSystem};
+
+/// A CSV document: comment lines, a header and rows of numbers (or text).
+#[derive(Debug, Clone, Default)]
+pub struct Csv {
+    pub comments: Vec<String>,
+    pub header: Vec<String>,
+    pub rows: Vec<Vec<String>>,
+}
+
+impl Csv {
+    pub fn new(header: Vec<String>) -> Csv {
+        Csv {
+            header,
+            ..Default::default()
+        }
+    }
+    pub fn comment(&mut self, line: impl Into<String>) -> &mut Self {
+        self.comments.push(line.into());
+        self
+    }
+    pub fn push(&mut self, row: Vec<String>) {
+        self.rows.push(row);
+    }
+    pub fn push_numbers(&mut self, row: &[f64]) {
+        self.rows.push(row.iter().map(|v| num(*v)).collect());
+    }
+    /// The bytes of the file. Numbers are written with a fixed format, so the same inputs
+    /// give byte-identical files.
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let mut out = Vec::new();
+        for c in &self.comments {
+            out.extend_from_slice(format!("# {c}\n").as_bytes());
+        }
+        let mut w = csv::Writer::from_writer(Vec::new());
+        // Writing into a Vec cannot fail; a failure here is a bug, not an input problem.
+        w.write_record(&self.header)
+            .expect("csv header into memory");
+        for r in &self.rows {
+            w.write_record(r).expect("csv row into memory");
+        }
+        out.extend(w.into_inner().expect("csv flush into memory"));
+        out
+    }
+}
+
+/// A number for a CSV cell: 10 significant digits, exponent form when very large or small.
+pub fn num(v: f64) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    if !v.is_finite() {
+        return format!("{v}");
+    }
+    let a = v.abs();
+    if (1e-4..1e10).contains(&a) {
+        let digits = (9 - a.log10().floor() as i32).max(0) as usize;
+        let s = format!("{v:.digits$}");
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        }
+    } else {
+        format!("{v:.9e}")
+    }
+}
+
+/// A column name with its unit suffix: `bending_moment` + Moment → `bending_moment_lbft`.
+pub fn col(name: &str, dim: Dim, units: UnitSystem) -> String {
+    let s = dim.suffix(units);
+    if s.is_empty() {
+        name.to_string()
+    } else {
+        format!("{name}_{s}")
+    }
+}
+
+/// Converts an SI value to the report's unit.
+pub fn out(v_si: f64, dim: Dim, units: UnitSystem) -> f64 {
+    dim.from_si(v_si, units)
+}
+
+/// The sign conventions every load file states.
+pub fn sign_convention_lines() -> Vec<String> {
+    vec![
+        "axes: x forward, y starboard, z down; stations x from the cushion's aft edge, y from the centreline".into(),
+        "shear: net downward force on the hull aft of the station (transverse: to port of it)".into(),
+        "bending: positive = hogging (upper fibres in tension); torsion: moment about +x (forward) of the forces aft of the station, positive starboard-down".into(),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_are_stable_and_compact() {
+        assert_eq!(num(0.0), "0");
+        assert_eq!(num(1.5), "1.5");
+        assert_eq!(num(-123456.789), "-123456.789");
+        assert_eq!(num(1.0e12), "1.000000000e12");
+        assert_eq!(num(2.5e-7), "2.500000000e-7");
+    }
+
+    #[test]
+    fn csv_has_comments_then_header() {
+        let mut c = Csv::new(vec!["x_ft".into(), "shear_lb".into()]);
+        c.comment("hello");
+        c.push_numbers(&[1.0, -2.0]);
+        assert_eq!(
+            String::from_utf8(c.to_bytes()).unwrap(),
+            "# hello\nx_ft,shear_lb\n1,-2\n"
+        );
+    }
+}

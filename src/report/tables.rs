@@ -1,0 +1,506 @@
+//! Single-craft reports: derived particulars, RAOs, short-term responses, static loads and
+//! load transfer functions.
+
+use super::{col, num, out, sign_convention_lines, Csv};
+use crate::craft::{Configuration, Craft};
+use crate::dynamics::Model;
+use crate::loads::{LoadKind, Sectional, Stations};
+use crate::stats::Moments;
+use crate::units::{Dim, UnitSystem};
+use num_complex::Complex64;
+use std::fmt::Write;
+
+/// A printed two-column table of name, value and unit.
+struct Rows(Vec<(String, String, String)>);
+
+impl Rows {
+    fn add(&mut self, name: &str, v_si: f64, dim: Dim, u: UnitSystem) {
+        self.0
+            .push((name.into(), fmt_sig(out(v_si, dim, u)), dim.label(u).into()));
+    }
+    fn text(&mut self, name: &str, v: String, unit: &str) {
+        self.0.push((name.into(), v, unit.into()));
+    }
+    fn render(&self) -> String {
+        let w0 = self
+            .0
+            .iter()
+            .map(|r| r.0.chars().count())
+            .max()
+            .unwrap_or(0);
+        let w1 = self
+            .0
+            .iter()
+            .map(|r| r.1.chars().count())
+            .max()
+            .unwrap_or(0);
+        let mut s = String::new();
+        for (a, b, c) in &self.0 {
+            let _ = writeln!(s, "  {a:<w0$}  {b:>w1$}  {c}");
+        }
+        s
+    }
+}
+
+/// Four significant digits, for printed tables.
+pub fn fmt_sig(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let a = v.abs();
+    if (1e-3..1e6).contains(&a) {
+        let digits = (3 - a.log10().floor() as i32).max(0) as usize;
+        format!("{v:.digits$}")
+    } else {
+        format!("{v:.3e}")
+    }
+}
+
+/// `acv-loads craft`: the derived particulars of every weight condition.
+pub fn craft_particulars(craft: &Craft, u: UnitSystem) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "{}", craft.name);
+    let _ = writeln!(
+        s,
+        "cushion {} × {} {}, skirt depth {} {}, cushion volume {} {}",
+        fmt_sig(out(craft.length_m, Dim::Length, u)),
+        fmt_sig(out(craft.beam_m, Dim::Length, u)),
+        Dim::Length.label(u),
+        fmt_sig(out(craft.skirt_depth_m, Dim::Length, u)),
+        Dim::Length.label(u),
+        fmt_sig(out(craft.cushion_volume_m3, Dim::Volume, u)),
+        Dim::Volume.label(u)
+    );
+    let _ = writeln!(
+        s,
+        "skirt bedspring k_a = {} {}, c_a = {} {} (damping on {})",
+        fmt_sig(out(
+            craft.bedspring.stiffness_n_per_m3,
+            Dim::StiffnessPerArea,
+            u
+        )),
+        Dim::StiffnessPerArea.label(u),
+        fmt_sig(out(
+            craft.bedspring.damping_ns_per_m3,
+            Dim::DampingPerArea,
+            u
+        )),
+        Dim::DampingPerArea.label(u),
+        match craft.bedspring.damping_acts_on {
+            crate::craft::SkirtDamping::HullVelocity => "hull velocity, as in the papers",
+            crate::craft::SkirtDamping::RelativeVelocity => "relative velocity of hull and surface",
+        }
+    );
+    for cfg in craft.configurations() {
+        let _ = writeln!(s, "\nweight condition `{}`", cfg.condition);
+        s.push_str(&configuration_rows(&cfg, u).render());
+        if cfg.is_asymmetric() {
+            let _ = writeln!(
+                s,
+                "  note: this condition is port/starboard asymmetric (c.g. off the centreline or a product of inertia); pitch and roll couple"
+            );
+        }
+    }
+    s
+}
+
+fn configuration_rows(cfg: &Configuration, u: UnitSystem) -> Rows {
+    let mut r = Rows(Vec::new());
+    let g = cfg.gravity_mps2;
+    let pf = &cfg.planform;
+    r.add("weight W", cfg.mass_kg * g, Dim::Force, u);
+    r.add("mass M", cfg.mass_kg, Dim::Mass, u);
+    r.add(
+        "c.g. forward of aft edge",
+        cfg.cg_from_aft_m,
+        Dim::Length,
+        u,
+    );
+    r.add("c.g. to starboard", cfg.cg_y_m, Dim::Length, u);
+    r.add("l_b (c.g. to bow edge)", pf.x_fwd_m, Dim::Length, u);
+    r.add("l_s (c.g. to stern edge)", -pf.x_aft_m, Dim::Length, u);
+    r.text("m = l_b/L", format!("{:.4}", cfg.m_ratio()), "-");
+    r.add(
+        "pitch inertia I_θ",
+        cfg.pitch_inertia_kgm2(),
+        Dim::MassMomentOfInertia,
+        u,
+    );
+    r.add(
+        "roll inertia I_φ",
+        cfg.roll_inertia_kgm2(),
+        Dim::MassMomentOfInertia,
+        u,
+    );
+    r.add(
+        "product of inertia I_xy",
+        cfg.product_of_inertia_kgm2(),
+        Dim::MassMomentOfInertia,
+        u,
+    );
+    r.add("cushion pressure p̄_B", cfg.pressure_pa, Dim::Pressure, u);
+    r.add("fan flow Q̄_F", cfg.flow_m3_s, Dim::VolumeFlow, u);
+    r.add(
+        "fan slope F_c",
+        cfg.fan_slope_m5_per_ns,
+        Dim::FlowPerPressure,
+        u,
+    );
+    r.add(
+        "fan conductance R1",
+        cfg.r1_m5_per_ns,
+        Dim::FlowPerPressure,
+        u,
+    );
+    r.add(
+        "adiabatic stiffness C_B",
+        cfg.cb_pa_per_m3,
+        Dim::StiffnessPerArea,
+        u,
+    );
+    r.add("heave leakage G", cfg.g_m2_s, Dim::Area, u);
+    r.0.last_mut().expect("row").2 = format!("{}/s", Dim::Area.label(u));
+    let ka = cfg.bedspring.stiffness_n_per_m3;
+    let ca = cfg.bedspring.damping_ns_per_m3;
+    r.add(
+        "pitch stiffness K_θ",
+        cfg.pitch_stiffness_nm_per_rad(),
+        Dim::RotationalStiffness,
+        u,
+    );
+    r.add(
+        "roll stiffness K_φ",
+        cfg.roll_stiffness_nm_per_rad(),
+        Dim::RotationalStiffness,
+        u,
+    );
+    r.add("heave damping d_z", ca * pf.area_m2(), Dim::Force, u);
+    r.0.last_mut().expect("row").2 = format!("{}/({})", Dim::Force.label(u), Dim::Speed.label(u));
+    r.add("pitch damping d_θ", ca * pf.moment(2, 0), Dim::Moment, u);
+    r.0.last_mut().expect("row").2 = format!("{}·s/rad", Dim::Moment.label(u));
+    r.add("roll damping d_φ", ca * pf.moment(0, 2), Dim::Moment, u);
+    r.0.last_mut().expect("row").2 = format!("{}·s/rad", Dim::Moment.label(u));
+    r.add(
+        "heave bedspring K_θD·L",
+        ka * pf.area_m2(),
+        Dim::ForcePerLength,
+        u,
+    );
+    r.add(
+        "cushion depression p̄_B/ρ_w g",
+        cfg.cushion_depression_m(),
+        Dim::Length,
+        u,
+    );
+    let model = Model::new(cfg);
+    for m in model.modes() {
+        let label = if m.eigenvalue.im > 0.0 {
+            format!("{} mode ω_n", m.dominant())
+        } else {
+            format!("{} real root", m.dominant())
+        };
+        r.text(&label, format!("{:.4}", m.natural_frequency_rad_s), "rad/s");
+        if m.eigenvalue.im > 0.0 {
+            r.text(
+                &format!("{} mode ζ", m.dominant()),
+                format!("{:.4}", m.damping_ratio),
+                "-",
+            );
+        }
+    }
+    if let Ok(st) = model.static_state() {
+        r.text(
+            "static trim θ_s (bow up)",
+            format!("{:.4}", st[1].to_degrees()),
+            "deg",
+        );
+        r.text(
+            "static heel φ_s (stbd down)",
+            format!("{:.4}", st[2].to_degrees()),
+            "deg",
+        );
+    }
+    r
+}
+
+/// One RAO channel for the CSV: name, how to scale the SI value per unit SI amplitude.
+pub struct RaoColumn {
+    pub name: &'static str,
+    pub unit: String,
+    /// Multiplies the SI amplitude per metre of wave amplitude.
+    pub scale: f64,
+}
+
+/// The RAO channels in file order, with the scale from SI-per-metre to report units.
+pub fn rao_columns(u: UnitSystem) -> Vec<RaoColumn> {
+    let per = Dim::Length.factor(u); // metres per report length unit
+    let ls = Dim::Length.suffix(u);
+    let g = crate::units::G_STANDARD_MPS2;
+    vec![
+        RaoColumn {
+            name: "heave",
+            unit: format!("{ls}_{ls}"),
+            scale: 1.0,
+        },
+        RaoColumn {
+            name: "pitch",
+            unit: format!("deg_{ls}"),
+            scale: per.to_degrees(),
+        },
+        RaoColumn {
+            name: "roll",
+            unit: format!("deg_{ls}"),
+            scale: per.to_degrees(),
+        },
+        RaoColumn {
+            name: "cushion_pressure",
+            unit: format!("{}_{ls}", Dim::Pressure.suffix(u)),
+            scale: per / Dim::Pressure.factor(u),
+        },
+        RaoColumn {
+            name: "bow_accel",
+            unit: format!("g_{ls}"),
+            scale: per / g,
+        },
+        RaoColumn {
+            name: "cg_accel",
+            unit: format!("g_{ls}"),
+            scale: per / g,
+        },
+        RaoColumn {
+            name: "bow_rel_sub",
+            unit: format!("{ls}_{ls}"),
+            scale: 1.0,
+        },
+    ]
+}
+
+/// Amplitude and phase (degrees) of a complex amplitude.
+pub fn amp_phase(h: Complex64) -> (f64, f64) {
+    (
+        h.norm(),
+        if h.norm() > 0.0 {
+            h.arg().to_degrees()
+        } else {
+            0.0
+        },
+    )
+}
+
+/// `acv-loads rao`: one row per wave frequency.
+pub fn rao_csv(
+    rows: &[(f64, f64, f64, Vec<Complex64>)],
+    u: UnitSystem,
+    header_lines: &[String],
+) -> Csv {
+    let cols = rao_columns(u);
+    let mut header = vec![
+        "omega_rad_s".to_string(),
+        "omega_e_rad_s".into(),
+        col("wavelength", Dim::Length, u),
+    ];
+    for c in &cols {
+        header.push(format!("{}_amp_{}", c.name, c.unit));
+        header.push(format!("{}_phase_deg", c.name));
+    }
+    let mut csv = Csv::new(header);
+    for l in header_lines {
+        csv.comment(l.clone());
+    }
+    csv.comment("amplitudes per unit wave amplitude; phase of the response relative to the wave elevation at the c.g., time factor exp(+i omega_e t)");
+    csv.comment("heave positive down, pitch bow up, roll starboard down, accelerations positive down, bow_rel_sub = surface + hull displacement at the bow hard point (footprint-averaged), positive closing");
+    csv.comment("omega_e < 0: the craft overtakes the waves; the phases are those of the signed-frequency solution (read time as running with |omega_e|, phases conjugated)");
+    for (omega, we, lambda, hs) in rows {
+        let mut r = vec![num(*omega), num(*we), num(out(*lambda, Dim::Length, u))];
+        for (h, c) in hs.iter().zip(&cols) {
+            let (a, p) = amp_phase(*h * c.scale);
+            r.push(num(a));
+            r.push(num(p));
+        }
+        csv.push(r);
+    }
+    csv
+}
+
+/// Printed rms responses of one sea state.
+pub fn response_summary(names: &[(&str, String, f64)], moments: &[Moments]) -> String {
+    let mut r = Rows(Vec::new());
+    for ((name, unit, scale), m) in names.iter().zip(moments) {
+        r.text(
+            name,
+            format!(
+                "{}  (mean frequency {:.4} Hz)",
+                fmt_sig(m.rms() * scale),
+                m.mean_frequency_hz()
+            ),
+            unit,
+        );
+    }
+    r.render()
+}
+
+/// Longitudinal and transverse load distributions as two CSV documents (real values).
+pub fn distribution_csv(
+    cfg: &Configuration,
+    st: &Stations,
+    columns: &[(&str, Vec<[f64; 5]>)],
+    u: UnitSystem,
+    what: &str,
+) -> (Csv, Csv) {
+    let mut hl = vec![col("x", Dim::Length, u)];
+    let mut ht = vec![col("y", Dim::Length, u)];
+    for (name, _) in columns {
+        for kind in [LoadKind::Shear, LoadKind::Bending, LoadKind::Torsion] {
+            hl.push(col(&format!("{name}{}", kind_name(kind)), kind.dim(), u));
+        }
+        for kind in [LoadKind::TransverseShear, LoadKind::TransverseBending] {
+            ht.push(col(&format!("{name}{}", kind_name(kind)), kind.dim(), u));
+        }
+    }
+    let mut lon = Csv::new(hl);
+    let mut tra = Csv::new(ht);
+    for c in [&mut lon, &mut tra] {
+        c.comment(what.to_string());
+        c.comment(format!("weight condition `{}`", cfg.condition));
+        for l in sign_convention_lines() {
+            c.comment(l);
+        }
+    }
+    for (i, x) in st.x_m.iter().enumerate() {
+        let mut row = vec![out(x + cfg.cg_from_aft_m, Dim::Length, u)];
+        for (_, v) in columns {
+            row.push(out(v[i][0], Dim::Force, u));
+            row.push(out(v[i][1], Dim::Moment, u));
+            row.push(out(v[i][2], Dim::Moment, u));
+        }
+        lon.push_numbers(&row);
+    }
+    for (j, y) in st.y_m.iter().enumerate() {
+        let mut row = vec![out(y + cfg.cg_y_m, Dim::Length, u)];
+        for (_, v) in columns {
+            row.push(out(v[j][3], Dim::Force, u));
+            row.push(out(v[j][4], Dim::Moment, u));
+        }
+        tra.push_numbers(&row);
+    }
+    (lon, tra)
+}
+
+fn kind_name(k: LoadKind) -> &'static str {
+    match k {
+        LoadKind::Shear => "shear",
+        LoadKind::Bending => "bending_moment",
+        LoadKind::Torsion => "torsion",
+        LoadKind::TransverseShear => "transverse_shear",
+        LoadKind::TransverseBending => "transverse_bending_moment",
+    }
+}
+
+/// Per station, the five values of a sectional result (real part), longitudinal stations
+/// first; transverse values indexed by the transverse station (padded with 0 where fewer).
+pub fn real_columns(s: &Sectional) -> Vec<[f64; 5]> {
+    let n = s.shear_n.len().max(s.transverse_shear_n.len());
+    (0..n)
+        .map(|i| {
+            let g = |v: &[Complex64]| v.get(i).map(|c| c.re).unwrap_or(0.0);
+            [
+                g(&s.shear_n),
+                g(&s.bending_nm),
+                g(&s.torsion_nm),
+                g(&s.transverse_shear_n),
+                g(&s.transverse_bending_nm),
+            ]
+        })
+        .collect()
+}
+
+/// `acv-loads tf --all-stations`: long format, one row per frequency, load and station.
+pub fn tf_long_csv(
+    cfg: &Configuration,
+    st: &Stations,
+    rows: &[(f64, f64, Sectional)],
+    u: UnitSystem,
+    header_lines: &[String],
+) -> Csv {
+    let ls = Dim::Length.suffix(u);
+    let mut csv = Csv::new(vec![
+        "omega_rad_s".into(),
+        "omega_e_rad_s".into(),
+        "load".into(),
+        format!("station_{ls}"),
+        "amplitude".into(),
+        "amplitude_unit".into(),
+        "phase_deg".into(),
+    ]);
+    for l in header_lines {
+        csv.comment(l.clone());
+    }
+    csv.comment("amplitude per unit wave amplitude (unit in amplitude_unit); station is x from the aft edge for shear/bending/torsion, y from the centreline for the transverse loads");
+    for l in sign_convention_lines() {
+        csv.comment(l);
+    }
+    let per = Dim::Length.factor(u);
+    for (omega, we, s) in rows {
+        for kind in LoadKind::ALL {
+            let unit = format!("{}_{ls}", kind.dim().suffix(u));
+            let stations: Vec<f64> = if kind.is_transverse() {
+                st.y_m.iter().map(|y| y + cfg.cg_y_m).collect()
+            } else {
+                st.x_m.iter().map(|x| x + cfg.cg_from_aft_m).collect()
+            };
+            for (h, x) in s.get(kind).iter().zip(stations) {
+                let (a, p) = amp_phase(*h * per / kind.dim().factor(u));
+                csv.push(vec![
+                    num(*omega),
+                    num(*we),
+                    kind.name().into(),
+                    num(out(x, Dim::Length, u)),
+                    num(a),
+                    unit.clone(),
+                    num(p),
+                ]);
+            }
+        }
+    }
+    csv
+}
+
+/// `acv-loads tf --station`: one row per frequency, amplitude and phase of the five loads at
+/// one longitudinal station (and the centreline for the transverse loads).
+pub fn tf_station_csv(
+    rows: &[(f64, f64, [Complex64; 5])],
+    u: UnitSystem,
+    header_lines: &[String],
+) -> Csv {
+    let ls = Dim::Length.suffix(u);
+    let mut header = vec!["omega_rad_s".to_string(), "omega_e_rad_s".into()];
+    for kind in LoadKind::ALL {
+        header.push(format!(
+            "{}_amp_{}_{ls}",
+            kind_name(kind),
+            kind.dim().suffix(u)
+        ));
+        header.push(format!("{}_phase_deg", kind_name(kind)));
+    }
+    let mut csv = Csv::new(header);
+    for l in header_lines {
+        csv.comment(l.clone());
+    }
+    csv.comment(
+        "amplitudes per unit wave amplitude; phase relative to the wave elevation at the c.g.",
+    );
+    for l in sign_convention_lines() {
+        csv.comment(l);
+    }
+    let per = Dim::Length.factor(u);
+    for (omega, we, h) in rows {
+        let mut r = vec![num(*omega), num(*we)];
+        for (k, kind) in LoadKind::ALL.iter().enumerate() {
+            let (a, p) = amp_phase(h[k] * per / kind.dim().factor(u));
+            r.push(num(a));
+            r.push(num(p));
+        }
+        csv.push(r);
+    }
+    csv
+}

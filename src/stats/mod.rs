@@ -1,0 +1,168 @@
+//! Spectral moments of every response, and the long-term exceedance statistics built on them.
+//!
+//! Source: Lavis & Bartholomew 1975 (seed 003) Eq. 14 (rms response from the transfer
+//! function and the input spectrum), Eq. 15 (mean frequency of response f_e = √m2/(2πσ)),
+//! Eq. 16 (long-term rate of loads at or above L: f_L(L) = Σ_c P(c) f_e(c) exp(−L²/2σ(c)²)),
+//! the MIL-A-8866 criterion of one exceedance per 50 operating hours. DESIGN.md §6.
+//!
+//! The response integrals run over the input's absolute frequency (ω for sea, μ for
+//! terrain): σ² = Σ w |H|², m2 = Σ w ω_e² |H|², with w the spectral weight of each component.
+//! This is the paper's Eq. 14 with the Jacobian absorbed, and it treats following seas (up
+//! to three wave frequencies per encounter frequency) without any singularity.
+
+pub mod longterm;
+
+use crate::dynamics::{Encounter, Model, Motion};
+use crate::environment::Component;
+use crate::loads::{self, LoadKind, Stations};
+use num_complex::Complex64;
+
+/// Zeroth and second spectral moments of one response.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Moments {
+    /// σ², response units squared.
+    pub m0: f64,
+    /// ∫ ω_e² |H|² S, response units squared per s².
+    pub m2: f64,
+}
+
+impl Moments {
+    fn add(&mut self, h: Complex64, weight: f64, omega_e: f64) {
+        let p = h.norm_sqr() * weight;
+        self.m0 += p;
+        self.m2 += p * omega_e * omega_e;
+    }
+    pub fn rms(&self) -> f64 {
+        self.m0.sqrt()
+    }
+    /// Mean frequency of response f_e = √m2 / (2π σ), Hz (seed 003 Eq. 15); zero-upcrossing rate.
+    pub fn mean_frequency_hz(&self) -> f64 {
+        if self.m0 > 0.0 {
+            (self.m2 / self.m0).sqrt() / (2.0 * std::f64::consts::PI)
+        } else {
+            0.0
+        }
+    }
+}
+
+/// A motion quantity evaluated from a solved [`Motion`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MotionChannel {
+    Heave,
+    Pitch,
+    Roll,
+    Pressure,
+    /// Downward acceleration at a point (c.g. axes).
+    Acceleration {
+        x_m: f64,
+        y_m: f64,
+    },
+    /// Relative submergence η + w averaged over a footprint (length, width), c.g. axes.
+    RelativeSubmergence {
+        x_m: f64,
+        y_m: f64,
+        footprint_m: (f64, f64),
+    },
+    /// Its rate, iω_e (η + w).
+    RelativeVelocity {
+        x_m: f64,
+        y_m: f64,
+        footprint_m: (f64, f64),
+    },
+}
+
+impl MotionChannel {
+    pub fn eval(&self, m: &Motion) -> Complex64 {
+        match *self {
+            MotionChannel::Heave => m.heave,
+            MotionChannel::Pitch => m.pitch,
+            MotionChannel::Roll => m.roll,
+            MotionChannel::Pressure => m.pressure,
+            MotionChannel::Acceleration { x_m, y_m } => m.acceleration(x_m, y_m),
+            MotionChannel::RelativeSubmergence {
+                x_m,
+                y_m,
+                footprint_m,
+            } => m.relative_submergence(x_m, y_m, footprint_m),
+            MotionChannel::RelativeVelocity {
+                x_m,
+                y_m,
+                footprint_m,
+            } => m.relative_velocity(x_m, y_m, footprint_m),
+        }
+    }
+}
+
+/// What one condition (one spectrum, speed, heading, weight) gives.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConditionMoments {
+    pub motions: Vec<Moments>,
+    /// Indexed like [`LoadKind::ALL`], then by station.
+    pub loads: [Vec<Moments>; 5],
+    /// Absolute frequencies at which the model could not be solved (left out of the sums).
+    pub failed_abs_freq: Vec<f64>,
+    pub variance_covered_m2: f64,
+}
+
+impl ConditionMoments {
+    pub fn load(&self, kind: LoadKind) -> &[Moments] {
+        let i = LoadKind::ALL
+            .iter()
+            .position(|k| *k == kind)
+            .expect("kind in ALL");
+        &self.loads[i]
+    }
+}
+
+/// The one spectral integrator: solves the model at every input component once and
+/// accumulates the moments of every motion channel and every sectional load at every station.
+/// With `loads_at` = None only the motions are integrated.
+pub fn condition_moments(
+    model: &Model,
+    components: &[Component],
+    motions: &[MotionChannel],
+    loads_at: Option<&Stations>,
+) -> ConditionMoments {
+    let nx = loads_at.map(|s| s.x_m.len()).unwrap_or(0);
+    let ny = loads_at.map(|s| s.y_m.len()).unwrap_or(0);
+    let mut out = ConditionMoments {
+        motions: vec![Moments::default(); motions.len()],
+        loads: [
+            vec![Moments::default(); nx],
+            vec![Moments::default(); nx],
+            vec![Moments::default(); nx],
+            vec![Moments::default(); ny],
+            vec![Moments::default(); ny],
+        ],
+        failed_abs_freq: Vec::new(),
+        variance_covered_m2: 0.0,
+    };
+    for c in components {
+        let e = Encounter {
+            kx_rad_per_m: c.kx_rad_per_m,
+            ky_rad_per_m: c.ky_rad_per_m,
+            omega_e_rad_s: c.omega_e_rad_s,
+        };
+        // A failed frequency is recorded and left out, not fatal to the sweep.
+        let motion = match model.solve(e) {
+            Ok(m) => m,
+            Err(_) => {
+                out.failed_abs_freq.push(c.abs_freq);
+                continue;
+            }
+        };
+        out.variance_covered_m2 += c.weight_m2;
+        for (acc, ch) in out.motions.iter_mut().zip(motions) {
+            acc.add(ch.eval(&motion), c.weight_m2, e.omega_e_rad_s);
+        }
+        if let Some(st) = loads_at {
+            let s = loads::transfer_functions(model, &motion, st);
+            for (k, kind) in LoadKind::ALL.iter().enumerate() {
+                for (acc, h) in out.loads[k].iter_mut().zip(s.get(*kind)) {
+                    acc.add(*h, c.weight_m2, e.omega_e_rad_s);
+                }
+            }
+        }
+    }
+    out
+}
