@@ -208,6 +208,12 @@ pub struct Configuration {
     /// Heave-dependent leakage G = C_D C (2 p̄/ρ_A)^½.
     pub g_m2_s: f64,
     pub bedspring: Bedspring,
+    /// Added mass per unit planform area acting on the relative motion (floating hull only).
+    pub added_mass_kg_per_m2: f64,
+    /// Depth at which the surface motion acts, e^{−kT} attenuation (floating hull: draft).
+    pub surface_depth_m: f64,
+    /// On cushion (cushion and fan active) or hull-borne.
+    pub on_cushion: bool,
     pub air_density_kg_m3: f64,
     pub water_density_kg_m3: f64,
     pub gravity_mps2: f64,
@@ -833,10 +839,42 @@ impl Craft {
                 * self.leakage_perimeter_m
                 * (2.0 * pressure_pa / rho_a).sqrt(),
             bedspring,
+            added_mass_kg_per_m2: 0.0,
+            surface_depth_m: 0.0,
+            on_cushion: true,
             air_density_kg_m3: rho_a,
             water_density_kg_m3: self.water_density_kg_m3,
             gravity_mps2: g,
         }
+    }
+
+    /// The hull-borne (off-cushion) configuration of a weight condition: the floating box hull
+    /// of DESIGN §5 as a bedspring of ρ_w g per unit waterplane area, with heave added mass
+    /// ρ_w π B/8 per unit area (2-D flat strip of beam B at the free surface, the
+    /// high-frequency limit of Lewis forms for B/T ≫ 1) and a damping that gives the
+    /// uncoupled heave mode the damping ratio `heave_damping_ratio`; all three act on the
+    /// relative motion of hull and water, the water motion attenuated as e^{−kT} at the draft
+    /// T = M/(ρ_w A). Relative-motion strip theory (Korvin-Kroukovsky family); roll and
+    /// pitch restoring omit the c.g.-height term −Mg·(KG − KB), small for B/T ≫ 1.
+    pub fn floating_configuration(&self, condition: usize, heave_damping_ratio: f64) -> Configuration {
+        let mut cfg = self.configuration(condition);
+        let rho = self.water_density_kg_m3;
+        let area = cfg.planform.area_m2();
+        let k = rho * self.gravity_mps2;
+        let added = rho * std::f64::consts::PI * cfg.planform.beam_m() / 8.0;
+        let mass_per_area = cfg.mass_kg / area;
+        cfg.bedspring = Bedspring {
+            stiffness_n_per_m3: k,
+            damping_ns_per_m3: 2.0 * heave_damping_ratio * ((mass_per_area + added) * k).sqrt(),
+            damping_acts_on: DampingForm::RelativeVelocity,
+        };
+        cfg.added_mass_kg_per_m2 = added;
+        cfg.surface_depth_m = cfg.mass_kg / (rho * area);
+        cfg.on_cushion = false;
+        cfg.cb_pa_per_m3 = 0.0;
+        cfg.g_m2_s = 0.0;
+        cfg.pressure_pa = 0.0;
+        cfg
     }
 
     /// All weight conditions' configurations, in file order.

@@ -72,6 +72,8 @@ pub struct WaveIntegrals {
     pub x0: Complex64,
     pub y0: Complex64,
     pub y1: Complex64,
+    /// e^{−kT}: the surface motion felt at depth T (1 on cushion).
+    pub attenuation: f64,
 }
 
 impl WaveIntegrals {
@@ -87,6 +89,7 @@ impl WaveIntegrals {
             x0,
             y0,
             y1,
+            attenuation: 1.0,
         }
     }
 }
@@ -134,7 +137,9 @@ mod tests {
             let w = WaveIntegrals::new(k, k, x, y);
             assert!((w.i1.re - b * l).abs() < 1e-9 * b * l);
             assert!((w.i2.re - b * (m - 0.5) * l * l).abs() < 1e-9 * b * l * l);
-            assert!(w.i3.norm() < 1e-9 * b * b * l);
+            // I3 vanishes linearly: Y1 = −i k_y B³/12 + O(k³) for a centred beam, X0 → L.
+            let first_order = Complex64::new(0.0, -k * b.powi(3) * l / 12.0);
+            assert!((w.i3 - first_order).norm() <= 1e-6 * first_order.norm() + 1e-12 * b * b * l);
         }
     }
 

@@ -132,15 +132,24 @@ impl Model {
         let mut c = Matrix4::zeros();
         for i in 0..3 {
             for j in 0..3 {
-                a[(i, j)] = cfg.mass_matrix[i][j];
+                a[(i, j)] = cfg.mass_matrix[i][j] + cfg.added_mass_kg_per_m2 * p[i][j];
                 b[(i, j)] = ca * p[i][j];
                 c[(i, j)] = ka * p[i][j] + cb * a_vec[i] * a_vec[j];
             }
             c[(i, 3)] = cb * a_vec[i] / rho;
             c[(3, i)] = -rho * (cb * r1 + cfg.g_m2_s / area) * a_vec[i];
         }
-        b[(3, 3)] = 1.0;
-        c[(3, 3)] = -cb * r1;
+        if cfg.on_cushion {
+            b[(3, 3)] = 1.0;
+            c[(3, 3)] = -cb * r1;
+        } else {
+            // Hull-borne: no cushion; m_B = 0 identically keeps the system 4×4.
+            for i in 0..3 {
+                c[(3, i)] = 0.0;
+                c[(i, 3)] = 0.0;
+            }
+            c[(3, 3)] = 1.0;
+        }
         Model {
             cfg: cfg.clone(),
             a,
@@ -152,28 +161,27 @@ impl Model {
 
     pub fn integrals(&self, kx: f64, ky: f64) -> WaveIntegrals {
         let pf = &self.cfg.planform;
-        WaveIntegrals::new(kx, ky, (pf.x_aft_m, pf.x_fwd_m), (pf.y_port_m, pf.y_stbd_m))
+        let mut w = WaveIntegrals::new(kx, ky, (pf.x_aft_m, pf.x_fwd_m), (pf.y_port_m, pf.y_stbd_m));
+        w.attenuation = (-(kx * kx + ky * ky).sqrt() * self.cfg.surface_depth_m).exp();
+        w
     }
 
     /// The forcing D per unit η0 (DESIGN §4; the relative-velocity damping option adds
     /// −iω_e c_a ∫∫ η ψ dA).
     pub fn forcing(&self, w: &WaveIntegrals, omega_e: f64) -> Vector4<Complex64> {
         let cfg = &self.cfg;
-        let ka = cfg.bedspring.stiffness_n_per_m3;
-        let ca = cfg.bedspring.damping_ns_per_m3;
         let cb = cfg.cb_pa_per_m3;
         let j = [w.i1, -w.i2, w.i3];
-        let spring = match cfg.bedspring.damping_acts_on {
-            SkirtDamping::HullVelocity => Complex64::new(ka, 0.0),
-            SkirtDamping::RelativeVelocity => Complex64::new(ka, ca * omega_e),
-        };
+        let spring = surface_spring(cfg, omega_e) * w.attenuation;
         let mut d = Vector4::zeros();
         for i in 0..3 {
             d[i] = -spring * j[i] - w.i1 * cb * self.shape[i];
         }
-        d[3] = w.i1
-            * cfg.air_density_kg_m3
-            * (cb * cfg.r1_m5_per_ns + cfg.g_m2_s / cfg.planform.area_m2());
+        if cfg.on_cushion {
+            d[3] = w.i1
+                * cfg.air_density_kg_m3
+                * (cb * cfg.r1_m5_per_ns + cfg.g_m2_s / cfg.planform.area_m2());
+        }
         d
     }
 
@@ -343,6 +351,26 @@ impl Model {
         ];
         self.pressure(&c, Complex64::new(0.0, 0.0)).re
     }
+}
+
+/// The complex spring per unit area through which the surface acts on the hull:
+/// k_a, plus iω_e c_a when the damping acts on the relative velocity, minus ω_e² times the
+/// added mass per area (hull-borne only).
+pub fn surface_spring(cfg: &Configuration, omega_e: f64) -> Complex64 {
+    let damping = match cfg.bedspring.damping_acts_on {
+        SkirtDamping::HullVelocity => 0.0,
+        SkirtDamping::RelativeVelocity => cfg.bedspring.damping_ns_per_m3 * omega_e,
+    };
+    Complex64::new(cfg.bedspring.stiffness_n_per_m3 - omega_e * omega_e * cfg.added_mass_kg_per_m2, damping)
+}
+
+/// The complex spring per unit area resisting the hull's own displacement w:
+/// k_a + iω_e c_a − ω_e² a_w.
+pub fn hull_spring(cfg: &Configuration, omega_e: f64) -> Complex64 {
+    Complex64::new(
+        cfg.bedspring.stiffness_n_per_m3 - omega_e * omega_e * cfg.added_mass_kg_per_m2,
+        omega_e * cfg.bedspring.damping_ns_per_m3,
+    )
 }
 
 /// Finds the bedspring (k_a, c_a) whose model pitch eigenvalue has natural frequency ω and

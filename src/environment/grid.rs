@@ -9,8 +9,12 @@
 //! fraction of the local frequency (uniform in ln ω). That choice follows from the shape of a
 //! damped resonance mapped back to absolute frequency: its half-power width is 2ζω at zero
 //! speed and ≈ ζω in head seas at high speed (ω_e ≈ ω²U/g), so a relative step resolves every
-//! resonance of a given damping equally well wherever it falls. Weights returned to callers
-//! already contain the spectral density, so σ² = Σ weight·|H|².
+//! resonance of a given damping equally well wherever it falls. The exception is following
+//! seas near ω_e = 0 (ω ≈ g/(U cos χ)), where a low-frequency mode's peak is only ≈ 2ζω_n
+//! wide in ω; that is what [`FrequencyGrid::refine`] / [`GridSpec::refined`] are for. Weights
+//! returned to callers already contain the spectral density, so σ² = Σ weight·|H|². The grid
+//! span comes from the tails of the Ochi & Moran (1979) spectral families (see `sea.rs`) and of
+//! the ridge spectrum (see `terrain.rs`).
 
 use serde::{Deserialize, Serialize};
 
@@ -25,7 +29,8 @@ use super::SpectrumError;
 #[serde(deny_unknown_fields)]
 pub struct GridSpec {
     /// Panel width as a step in ln(frequency), i.e. Δω/ω. The default 0.05 puts about 16
-    /// nodes across the half-power band of a ζ = 0.1 resonance.
+    /// nodes across the half-power band of a ζ = 0.1 resonance; halving it then moves such a
+    /// response variance by < 0.1% except for ζ ≲ 0.05 modes in following seas.
     pub ln_step: f64,
     /// Gauss–Legendre points per panel.
     pub points_per_panel: usize,

@@ -386,4 +386,15 @@ mod tests {
             assert_eq!(back, env, "{json}");
         }
     }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+        #[test]
+        fn any_sea_grid_holds_m0(hs in 0.1f64..15.0, tp in 2.0f64..25.0, gamma in 1.0f64..10.0) {
+            let s = SeaSpectrum::jonswap(hs, tp, gamma).unwrap();
+            let g = FrequencyGrid::new(&s, &GridSpec::default()).unwrap();
+            let rel = (g.integrate(|_| 1.0) - s.m0_m2()) / s.m0_m2();
+            proptest::prop_assert!(rel.abs() < 1e-6, "rel {}", rel);
+        }
+    }
 }

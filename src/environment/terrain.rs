@@ -214,12 +214,12 @@ impl RidgeField {
         2.0 * p.rate_per_m * e
     }
 
-    /// Profile variance about its mean, m²: ν E_h[(2/3) h² a] = (2ν/(3 tan α)) E[h³].
+    /// Profile variance about its mean, m²: ν E_h\[(2/3) h² a\] = (2ν/(3 tan α)) E\[h³\].
     pub fn variance_m2(&self) -> f64 {
         2.0 * self.params.rate_per_m * self.mean_h3_m3 / (3.0 * self.tan_slope)
     }
 
-    /// Mean height of the traversed ridges E[h] on [h0, hmax], m.
+    /// Mean height of the traversed ridges, E\[h\] over h0 ≤ h ≤ hmax, m.
     pub fn mean_ridge_height_m(&self) -> f64 {
         self.mean_h_m
     }

@@ -20,9 +20,9 @@
 //! Because the integrals are exact, the free-end values V(l_b), M(l_b), T(l_b), V(y_stbd),
 //! M(y_stbd) are the residuals of the equations of motion: they vanish to round-off.
 
-use crate::craft::{Configuration, Planform, SkirtDamping};
+use crate::craft::{Configuration, Planform};
 use crate::dynamics::integrals::{f0, f1};
-use crate::dynamics::{Model, Motion};
+use crate::dynamics::{hull_spring, surface_spring, Model, Motion};
 use crate::error::{Error, Result};
 use num_complex::Complex64;
 
@@ -344,31 +344,22 @@ fn add_planform_reaction(field: &mut LoadField, s: Complex64, x: [Complex64; 3])
 
 /// The seaway (or terrain) load field of a solved motion, per unit surface amplitude
 /// (DESIGN §5): q = −P_B − k_a(w + η) − c_a iω_e w [− c_a iω_e η] + ω_e² μ w, plus the
-/// discrete masses' inertia ω_e² m_k w(x_k, y_k).
+/// discrete masses' inertia ω_e² m_k w(x_k, y_k). Hull-borne, the same with P_B = 0, the
+/// added mass a_w on the relative motion and η attenuated to the draft.
 pub fn seaway_field(model: &Model, motion: &Motion) -> LoadField {
     let cfg = &model.cfg;
     let we = motion.encounter.omega_e_rad_s;
-    let ka = cfg.bedspring.stiffness_n_per_m3;
-    let ca = cfg.bedspring.damping_ns_per_m3;
     let mut field = LoadField {
-        poly: [
-            -motion.pressure,
-            Complex64::new(0.0, 0.0),
-            Complex64::new(0.0, 0.0),
-        ],
+        poly: [-motion.pressure, Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0)],
         ..Default::default()
     };
     let x = [motion.heave, motion.pitch, motion.roll];
-    add_planform_reaction(&mut field, Complex64::new(ka, we * ca), x);
+    add_planform_reaction(&mut field, hull_spring(cfg, we), x);
     // ẅ = −ω_e² w, so the inertia −μ ẅ is +ω_e² μ w.
     let acc = x.map(|v| -v * we * we);
     add_rigid_inertia(&mut field, cfg, acc);
-    let surface_spring = match cfg.bedspring.damping_acts_on {
-        SkirtDamping::HullVelocity => Complex64::new(ka, 0.0),
-        SkirtDamping::RelativeVelocity => Complex64::new(ka, we * ca),
-    };
     field.waves.push(WaveTerm {
-        amplitude_pa: -surface_spring,
+        amplitude_pa: -surface_spring(cfg, we) * motion.integrals.attenuation,
         kx_rad_per_m: motion.encounter.kx_rad_per_m,
         ky_rad_per_m: motion.encounter.ky_rad_per_m,
     });
