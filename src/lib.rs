@@ -5,11 +5,13 @@
 //! rad); the `units` module converts at the edges. The library does no file I/O and never
 //! prints: readers take text, writers return bytes.
 
+pub mod combine;
 pub mod craft;
 pub mod dynamics;
 pub mod environment;
 pub mod error;
 pub mod loads;
+pub mod mission;
 pub mod report;
 pub mod slam;
 pub mod stats;

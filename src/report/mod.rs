@@ -2,6 +2,8 @@
 //! Every column name carries its unit suffix in the chosen unit system; every CSV starts with
 //! `#` comment lines stating the sign conventions and what amplitudes are per.
 
+pub mod mission;
+pub mod plot;
 pub mod tables;
 
 use crate::units::{Dim, UnitSystem};

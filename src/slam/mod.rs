@@ -13,7 +13,10 @@
 //! bending `M(s) = ∫₀ˢ V ds'`, so positive bending is hogging. Torsion: a distributed torque
 //! `t(s)` positive about +x (x forward, starboard down), `T(s) = ∫₀ˢ t ds'`.
 
+pub mod cases;
+pub mod law;
 pub mod modes;
+pub mod rate;
 pub mod shock;
 
 /// Invalid input to the slam-dynamics routines; each variant says which quantity and its value.

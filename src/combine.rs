@@ -1,0 +1,288 @@
+//! Combination of static, slam and seaway loads into limit-load envelopes (seed 003 §F;
+//! DESIGN §7).
+//!
+//! At every station, with S the static load, QS the 1/50-hr quasi-static slam load, D the
+//! dynamic slam load and W ≥ 0 the 1/50-hr seaway (or terrain) level — a peak, not an rms —
+//! and R = √(D² + W²):
+//!
+//! - rule `paper` (seed 003 §F, conservative): D = the structural-dynamic total SD (which
+//!   already contains the quasi-static part, so QS is counted twice),
+//!   upper = S + QS + R, lower = S + QS − R;
+//! - rule `consistent` (default): D = the dynamic increment ΔSD = Σ (A_n − 1)·static_n, and since
+//!   the slam is absent most of the time (the paper's own 0.75 probability spike at zero) it
+//!   adds only on the side of its sign: upper = S + max(QS, 0) + R, lower = S + min(QS, 0) − R.
+//! - Torsion, under both rules: the slam may strike either bow corner, so
+//!   S ± (|QS_T| + R) (the paper's rule and ours agree here; they differ only in D).
+//! - Transverse shear and bending: S ± W, no slam (seed 003 §F, after its Ref. 8).
+//!
+//! The paper's R is the root-sum-square of two 1/50-hr peak values. Its argument (seed 003 §F)
+//! is that both components are Gaussian and uncorrelated so their variances add; applied to
+//! peaks rather than rms values this is an engineering rule, not a variance identity (the
+//! 1/50-hr level of a sum is not the RSS of the levels unless both have the same K_σ).
+//!
+//! Sign conventions are the crate's (DESIGN §2, [`crate::loads`]): bending positive = hogging,
+//! so for bending `upper` is the hogging envelope and `lower` the sagging one; for shear and
+//! torsion they are the positive and negative envelopes. All four components of one call are in
+//! the same unit (N or N·m). Every envelope carries the [`Rule`] that produced it.
+
+use crate::error::{Error, Result};
+use crate::loads::LoadKind;
+use crate::slam::cases::SdLoads;
+
+/// How slam loads are combined with the seaway loads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Rule {
+    /// Seed 003 §F as published: SD total with QS added on both sides (double counts QS).
+    Paper,
+    /// DESIGN §7: ΔSD, and QS only on the side of its sign.
+    #[default]
+    Consistent,
+}
+
+impl Rule {
+    pub const ALL: [Rule; 2] = [Rule::Paper, Rule::Consistent];
+
+    /// The name used in outputs and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Rule::Paper => "paper",
+            Rule::Consistent => "consistent",
+        }
+    }
+
+    /// One line for reports.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Rule::Paper => {
+                "paper (seed 003 §F): S + QS ± √(SD² + W²), SD the structural-dynamic total"
+            }
+            Rule::Consistent => {
+                "consistent: S + max(QS,0) + √(ΔSD² + W²) and S + min(QS,0) − √(ΔSD² + W²), ΔSD the dynamic increment"
+            }
+        }
+    }
+
+    /// Parses [`Rule::name`].
+    pub fn from_name(name: &str) -> Result<Rule> {
+        Rule::ALL
+            .into_iter()
+            .find(|r| r.name() == name)
+            .ok_or_else(|| {
+                Error::Request(format!(
+                    "unknown combination rule `{name}`; use `paper` or `consistent`"
+                ))
+            })
+    }
+
+    /// The dynamic slam part D this rule combines: SD total (`paper`) or ΔSD (`consistent`).
+    pub fn dynamic_part(self, sd: &SdLoads) -> &[f64] {
+        match self {
+            Rule::Paper => &sd.total,
+            Rule::Consistent => &sd.increment,
+        }
+    }
+}
+
+/// A contribution to an envelope.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Component {
+    Static,
+    QuasiStaticSlam,
+    DynamicSlam,
+    Seaway,
+}
+
+impl Component {
+    pub fn name(self) -> &'static str {
+        match self {
+            Component::Static => "static",
+            Component::QuasiStaticSlam => "quasi_static_slam",
+            Component::DynamicSlam => "dynamic_slam",
+            Component::Seaway => "seaway",
+        }
+    }
+}
+
+/// Which envelope.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Side {
+    /// Hogging (bending), positive (shear, torsion).
+    Upper,
+    /// Sagging (bending), negative (shear, torsion).
+    Lower,
+}
+
+/// What governs at a station: the side of larger magnitude and the component that contributes
+/// most in that side's direction (R is shared between D and W in proportion to D² and W²).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Governing {
+    pub side: Side,
+    pub component: Component,
+}
+
+/// The per-station inputs of one distribution. `quasi_static` and `dynamic` may be empty
+/// (no slam: zeros); otherwise every slice has the length of `static_load`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Parts<'a> {
+    pub static_load: &'a [f64],
+    pub quasi_static: &'a [f64],
+    pub dynamic: &'a [f64],
+    /// 1/50-hr seaway level, ≥ 0.
+    pub seaway: &'a [f64],
+}
+
+/// Upper and lower limit-load envelopes at the stations.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Envelope {
+    pub rule: Rule,
+    pub kind: LoadKind,
+    pub upper: Vec<f64>,
+    pub lower: Vec<f64>,
+    pub governing: Vec<Governing>,
+}
+
+fn slice<'a>(name: &str, v: &'a [f64], n: usize, may_be_empty: bool) -> Result<Option<&'a [f64]>> {
+    if v.is_empty() && may_be_empty {
+        return Ok(None);
+    }
+    if v.len() != n {
+        return Err(Error::Request(format!(
+            "load combination: {name} has {} stations, the static load {n}",
+            v.len()
+        )));
+    }
+    if let Some(x) = v.iter().find(|x| !x.is_finite()) {
+        return Err(Error::Request(format!(
+            "load combination: {name} contains a non-finite value ({x})"
+        )));
+    }
+    Ok(Some(v))
+}
+
+/// Combines one distribution by `rule` (see the module notes for the formulas per kind).
+///
+/// # Errors
+/// [`Error::Request`] for slices of the wrong length, non-finite values or a negative
+/// seaway level.
+pub fn combine(rule: Rule, kind: LoadKind, parts: &Parts) -> Result<Envelope> {
+    let n = parts.static_load.len();
+    let s = slice("the static load", parts.static_load, n, false)?.unwrap_or(&[]);
+    let w = slice("the seaway level", parts.seaway, n, false)?.unwrap_or(&[]);
+    if let Some(x) = w.iter().find(|x| **x < 0.0) {
+        return Err(Error::Request(format!(
+            "load combination: the seaway level is a magnitude, got {x}"
+        )));
+    }
+    let qs = slice("the quasi-static slam load", parts.quasi_static, n, true)?;
+    let d = slice("the dynamic slam load", parts.dynamic, n, true)?;
+    let transverse = kind.is_transverse();
+    let mut env = Envelope {
+        rule,
+        kind,
+        upper: Vec::with_capacity(n),
+        lower: Vec::with_capacity(n),
+        governing: Vec::with_capacity(n),
+    };
+    for i in 0..n {
+        let (qs_i, d_i) = if transverse {
+            (0.0, 0.0)
+        } else {
+            (qs.map_or(0.0, |v| v[i]), d.map_or(0.0, |v| v[i]))
+        };
+        let r = d_i.hypot(w[i]);
+        let (c_d, c_w) = if r > 0.0 {
+            (r * d_i * d_i / (r * r), r * w[i] * w[i] / (r * r))
+        } else {
+            (0.0, 0.0)
+        };
+        let (qs_up, qs_low) = match (kind, rule) {
+            (LoadKind::Torsion, _) => (qs_i.abs(), -qs_i.abs()),
+            (_, Rule::Paper) => (qs_i, qs_i),
+            (_, Rule::Consistent) => (qs_i.max(0.0), qs_i.min(0.0)),
+        };
+        let up = [s[i], qs_up, c_d, c_w];
+        let low = [s[i], qs_low, -c_d, -c_w];
+        let (u, l) = (up.iter().sum::<f64>(), low.iter().sum::<f64>());
+        env.upper.push(u);
+        env.lower.push(l);
+        let (side, total, c) = if u.abs() >= l.abs() {
+            (Side::Upper, u, up)
+        } else {
+            (Side::Lower, l, low)
+        };
+        env.governing.push(Governing {
+            side,
+            component: governing_component(total, &c),
+        });
+    }
+    Ok(env)
+}
+
+fn governing_component(total: f64, c: &[f64; 4]) -> Component {
+    const ORDER: [Component; 4] = [
+        Component::Static,
+        Component::QuasiStaticSlam,
+        Component::DynamicSlam,
+        Component::Seaway,
+    ];
+    let score = |x: f64| {
+        if total == 0.0 {
+            x.abs()
+        } else {
+            x * total.signum()
+        }
+    };
+    let mut best = 0;
+    for k in 1..4 {
+        if score(c[k]) > score(c[best]) {
+            best = k;
+        }
+    }
+    ORDER[best]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_round_trip_and_default() {
+        for r in Rule::ALL {
+            assert_eq!(Rule::from_name(r.name()).unwrap(), r);
+        }
+        assert_eq!(Rule::default(), Rule::Consistent);
+        assert!(Rule::from_name("rss").is_err());
+    }
+
+    #[test]
+    fn governing_is_the_largest_push() {
+        let parts = Parts {
+            static_load: &[1.0, -10.0],
+            quasi_static: &[-5.0, 0.0],
+            dynamic: &[0.0, 0.0],
+            seaway: &[2.0, 3.0],
+        };
+        let e = combine(Rule::Consistent, LoadKind::Bending, &parts).unwrap();
+        assert_eq!(e.lower, vec![1.0 - 5.0 - 2.0, -13.0]);
+        assert_eq!(e.governing[0].side, Side::Lower);
+        assert_eq!(e.governing[0].component, Component::QuasiStaticSlam);
+        assert_eq!(e.governing[1].component, Component::Static);
+    }
+
+    #[test]
+    fn rejects_bad_slices() {
+        let p = Parts {
+            static_load: &[1.0, 2.0],
+            quasi_static: &[1.0],
+            dynamic: &[],
+            seaway: &[0.0, 0.0],
+        };
+        assert!(combine(Rule::Paper, LoadKind::Shear, &p).is_err());
+        let p = Parts {
+            quasi_static: &[],
+            seaway: &[0.0, -1.0],
+            ..p
+        };
+        assert!(combine(Rule::Paper, LoadKind::Shear, &p).is_err());
+    }
+}

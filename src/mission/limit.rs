@@ -1,0 +1,209 @@
+//! Limit loads of a mission: slam statistics, static, quasi-static slam, structural-dynamic
+//! slam and seaway combined into upper/lower envelopes (seed 003 §§E–F, DESIGN §§6–7), with
+//! the deterministic landing cases beside them.
+//!
+//! Choices (stated in the outputs): the slam statistics use the on-cushion conditions only
+//! (hull-borne slamming is outside the cushion model); the clearance of a hard point is its
+//! height above the skirt hem minus the cushion depression p̄_B/ρ_w g minus the static
+//! trim/heel displacement there; the quasi-static, structural-dynamic and landing cases use
+//! the first (design) weight condition; the static load enters each envelope side with the
+//! weight condition that is worst for that side.
+
+use super::run::MissionResult;
+use super::{Mission, Regime};
+use crate::combine::{combine, Envelope, Parts};
+use crate::dynamics::Model;
+use crate::error::{Error, Result};
+use crate::loads::{integrate, static_loads, LoadKind, StationSpec, Stations};
+use crate::slam::cases::{landing, quasi_static_slam, structural_dynamic_slam, Contact, SdResult};
+use crate::slam::rate::{force_at_rate, slam_rate_per_hour, SlamTerm};
+
+/// Long-term slam statistics of one hard-structure point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointSlam {
+    pub name: String,
+    pub x_from_aft_m: f64,
+    pub y_m: f64,
+    pub terms: Vec<SlamTerm>,
+    /// Slam force exceeded once per return period (0: not reached).
+    pub design_force_n: f64,
+    /// Conditions whose rms relative submergence exceeds a quarter of the skirt depth
+    /// (significant relative motion above the skirt depth: the linear model is doubtful).
+    pub doubtful_conditions: Vec<usize>,
+}
+
+impl PointSlam {
+    /// (force, occurrences per hour) for a long-term slam force curve.
+    pub fn curve(&self, m: &Mission, points: usize) -> Vec<(f64, f64)> {
+        let Some(spec) = &m.craft.slam else { return Vec::new() };
+        let top = (2.0 * self.design_force_n).max(spec.law.force_n(1.0, m.craft.water_density_kg_m3));
+        (1..=points)
+            .map(|i| {
+                let f = top * i as f64 / points as f64;
+                (f, slam_rate_per_hour(&self.terms, &spec.law, m.craft.water_density_kg_m3, f))
+            })
+            .collect()
+    }
+}
+
+/// The five component distributions and the envelopes.
+#[derive(Debug, Clone)]
+pub struct LimitLoads {
+    pub points: Vec<PointSlam>,
+    /// Index of the point whose force drives the bending slam (the largest 1/50-hr force on
+    /// or nearest the centreline), and of the off-centre point driving torsion.
+    pub bending_point: Option<usize>,
+    pub torsion_point: Option<usize>,
+    /// Per kind (LoadKind::ALL order): static upper/lower side, QS, dynamic (rule's), seaway.
+    pub static_upper: [Vec<f64>; 5],
+    pub static_lower: [Vec<f64>; 5],
+    pub quasi_static: [Vec<f64>; 5],
+    pub dynamic: [Vec<f64>; 5],
+    pub sd: Option<SdResult>,
+    pub envelopes: Vec<Envelope>,
+    /// Landing cases: (contact, loads per kind).
+    pub landing: Vec<(Contact, [Vec<f64>; 5])>,
+}
+
+fn kind_values(s: &crate::loads::Sectional) -> [Vec<f64>; 5] {
+    LoadKind::ALL.map(|k| s.get(k).iter().map(|c| c.re).collect())
+}
+
+impl LimitLoads {
+    pub fn compute(m: &Mission, r: &MissionResult) -> Result<LimitLoads> {
+        let craft = &m.craft;
+        let target = r.target_rate_per_h;
+        let spec = StationSpec::List { x_from_aft_m: r.stations_x_m.clone(), y_m: r.stations_y_m.clone() };
+        // Slam statistics per hard point over on-cushion conditions.
+        let mut points = Vec::new();
+        for (hi, h) in craft.hard_points.iter().enumerate() {
+            let mut terms = Vec::new();
+            let mut doubtful = Vec::new();
+            for (ci, c) in r.conditions.iter().enumerate() {
+                if c.condition.regime == Regime::OffCushionWater {
+                    continue;
+                }
+                let cfg = m.configuration(&c.condition);
+                let model = Model::new(&cfg);
+                let st = model.static_state()?;
+                let (x, y) = cfg.to_cg_axes(h.x_from_aft_m, h.y_m);
+                let trim_down = -x * st[1] + y * st[2];
+                let clearance = h.height_m - cfg.cushion_depression_m() - trim_down;
+                let sigma = c.moments.motions[2 * hi].rms();
+                let sigma_dot = c.moments.motions[2 * hi + 1].rms();
+                if 4.0 * sigma > craft.skirt_depth_m && c.condition.probability > 0.0 {
+                    doubtful.push(ci);
+                }
+                terms.push(SlamTerm {
+                    probability: c.condition.probability,
+                    sigma_m: sigma,
+                    sigma_dot_mps: sigma_dot,
+                    clearance_m: clearance.max(0.0),
+                });
+            }
+            let design_force_n = match &craft.slam {
+                Some(s) => force_at_rate(&terms, &s.law, craft.water_density_kg_m3, target),
+                None => 0.0,
+            };
+            points.push(PointSlam {
+                name: h.name.clone(),
+                x_from_aft_m: h.x_from_aft_m,
+                y_m: h.y_m,
+                terms,
+                design_force_n,
+                doubtful_conditions: doubtful,
+            });
+        }
+        let pick = |centre: bool| {
+            points
+                .iter()
+                .enumerate()
+                .filter(|(_, p)| (p.y_m.abs() < 1e-9) == centre)
+                .max_by(|a, b| a.1.design_force_n.total_cmp(&b.1.design_force_n))
+                .map(|(i, _)| i)
+        };
+        let bending_point = pick(true);
+        let torsion_point = pick(false);
+
+        // Static: each side takes the weight condition worst for it.
+        let mut static_upper: [Vec<f64>; 5] = Default::default();
+        let mut static_lower: [Vec<f64>; 5] = Default::default();
+        for (i, cfg) in craft.configurations().iter().enumerate() {
+            let model = Model::new(cfg);
+            let st = Stations::new(cfg, &spec)?;
+            let v = kind_values(&static_loads(&model, &st)?);
+            for k in 0..5 {
+                if i == 0 {
+                    static_upper[k] = v[k].clone();
+                    static_lower[k] = v[k].clone();
+                } else {
+                    for (j, x) in v[k].iter().enumerate() {
+                        static_upper[k][j] = static_upper[k][j].max(*x);
+                        static_lower[k][j] = static_lower[k][j].min(*x);
+                    }
+                }
+            }
+        }
+
+        let design = craft.configuration(0);
+        let st = Stations::new(&design, &spec)?;
+        let zeros = |k: usize| vec![0.0; static_upper[k].len()];
+        let mut quasi_static: [Vec<f64>; 5] = std::array::from_fn(zeros);
+        let mut dynamic: [Vec<f64>; 5] = std::array::from_fn(zeros);
+        let mut sd = None;
+        if let Some(spec_slam) = &craft.slam {
+            let bend = bending_point.map(|i| &points[i]).filter(|p| p.design_force_n > 0.0);
+            let tors = torsion_point.map(|i| &points[i]).filter(|p| p.design_force_n > 0.0);
+            if let Some(p) = bend {
+                let (x, y) = design.to_cg_axes(p.x_from_aft_m, p.y_m);
+                let v = kind_values(&integrate(&quasi_static_slam(&design, p.design_force_n, x, y)?, &design.planform, &st));
+                quasi_static[0] = v[0].clone();
+                quasi_static[1] = v[1].clone();
+            }
+            if let Some(p) = tors {
+                let (x, y) = design.to_cg_axes(p.x_from_aft_m, p.y_m);
+                let v = kind_values(&integrate(&quasi_static_slam(&design, p.design_force_n, x, y)?, &design.planform, &st));
+                quasi_static[2] = v[2].clone();
+            }
+            if craft.hull_beam.is_some() && (bend.is_some() || tors.is_some()) {
+                let (f, xf) = bend.map(|p| (p.design_force_n, p.x_from_aft_m)).unwrap_or((0.0, craft.length_m));
+                let torque = tors.map(|p| -p.design_force_n * (p.y_m - design.cg_y_m)).unwrap_or(0.0);
+                let xs_user: Vec<f64> = st.x_m.iter().map(|x| x + design.cg_from_aft_m).collect();
+                let res = structural_dynamic_slam(craft, &design, f, xf, torque, &xs_user, spec_slam.pulse_duration_s, m.modal_combination)?;
+                dynamic[0] = m.combination.dynamic_part(&res.shear_n).to_vec();
+                dynamic[1] = m.combination.dynamic_part(&res.bending_nm).to_vec();
+                dynamic[2] = m.combination.dynamic_part(&res.torsion_nm).to_vec();
+                sd = Some(res);
+            }
+        }
+
+        let mut envelopes = Vec::new();
+        for (k, kind) in LoadKind::ALL.iter().enumerate() {
+            let w = r.level(*kind);
+            let up = combine(m.combination, *kind, &Parts { static_load: &static_upper[k], quasi_static: &quasi_static[k], dynamic: &dynamic[k], seaway: w })?;
+            let lo = combine(m.combination, *kind, &Parts { static_load: &static_lower[k], quasi_static: &quasi_static[k], dynamic: &dynamic[k], seaway: w })?;
+            envelopes.push(Envelope { upper: up.upper, lower: lo.lower, governing: up.governing, ..lo });
+        }
+
+        let mut landing_cases = Vec::new();
+        for contact in [Contact::BowAndStern, Contact::MidSection, Contact::DiagonalCorners] {
+            let f = landing(&design, m.landing_deceleration_mps2, contact)?;
+            landing_cases.push((contact, kind_values(&integrate(&f, &design.planform, &st))));
+        }
+        if envelopes.len() != 5 {
+            return Err(Error::Model("envelope count".into()));
+        }
+        Ok(LimitLoads {
+            points,
+            bending_point,
+            torsion_point,
+            static_upper,
+            static_lower,
+            quasi_static,
+            dynamic,
+            sd,
+            envelopes,
+            landing: landing_cases,
+        })
+    }
+}

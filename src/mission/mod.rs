@@ -1,0 +1,533 @@
+//! Missions: the operating profile of seed 003 §II.D and the conditions it implies.
+//!
+//! Source: Lavis & Bartholomew 1975 (seed 003): water/terrain fractions P_w, P_t; on/off
+//! cushion fractions P_on, P_off; joint speed–significant-height envelopes per regime with
+//! each cell's probability placed at its upper-right corner (highest speed, highest wave
+//! height) for conservatism; heading probabilities (Table 1) and weight-condition
+//! probabilities (Table 2). A condition's probability is the product
+//! P(regime) · P(cell) · P(heading) · P(weight) (DESIGN §6).
+//!
+//! The library reads no files: `Mission::from_yaml` takes a resolver that returns the text
+//! of a file named relative to the mission (the craft file, envelope CSVs).
+
+pub mod input;
+pub mod limit;
+pub mod run;
+
+use crate::craft::Craft;
+use crate::environment::{RidgeField, RidgeParams, SeaSpectrum, TabulatedPsd, TerrainSpectrum};
+use crate::error::{Error, Result, Source};
+use crate::units::{Dim, UnitSystem};
+use input::{EnvelopeIn, MissionFile, SpectrumIn, TerrainIn, Q};
+use serde_saphyr::Spanned;
+use std::collections::BTreeMap;
+
+/// The three operating regimes of seed 003.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Regime {
+    OffCushionWater,
+    OnCushionWater,
+    OnCushionTerrain,
+}
+
+impl Regime {
+    pub fn name(self) -> &'static str {
+        match self {
+            Regime::OffCushionWater => "off_cushion_water",
+            Regime::OnCushionWater => "on_cushion_water",
+            Regime::OnCushionTerrain => "on_cushion_terrain",
+        }
+    }
+}
+
+/// How a water regime's spectrum follows the cell's significant height.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SeaRule {
+    PiersonMoskowitz,
+    Bretschneider { tp_per_sqrt_hs: f64 },
+    Jonswap { tp_per_sqrt_hs: f64, gamma: f64 },
+}
+
+impl SeaRule {
+    pub fn spectrum(&self, hs_m: f64) -> Result<SeaSpectrum> {
+        let r = match *self {
+            SeaRule::PiersonMoskowitz => SeaSpectrum::pierson_moskowitz(hs_m),
+            SeaRule::Bretschneider { tp_per_sqrt_hs } => SeaSpectrum::bretschneider(hs_m, tp_per_sqrt_hs * hs_m.sqrt()),
+            SeaRule::Jonswap { tp_per_sqrt_hs, gamma } => SeaSpectrum::jonswap(hs_m, tp_per_sqrt_hs * hs_m.sqrt(), gamma),
+        };
+        r.map_err(|e| Error::Request(e.to_string()))
+    }
+    pub fn describe(&self) -> String {
+        match self {
+            SeaRule::PiersonMoskowitz => "Pierson-Moskowitz (Hs only)".into(),
+            SeaRule::Bretschneider { tp_per_sqrt_hs } => format!("Bretschneider, Tp = {tp_per_sqrt_hs} sqrt(Hs[m]) s"),
+            SeaRule::Jonswap { tp_per_sqrt_hs, gamma } => format!("JONSWAP gamma {gamma}, Tp = {tp_per_sqrt_hs} sqrt(Hs[m]) s"),
+        }
+    }
+}
+
+/// One envelope cell, evaluated at its upper-right corner.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cell {
+    pub probability: f64,
+    pub speed_lo_mps: f64,
+    pub speed_hi_mps: f64,
+    pub hs_lo_m: f64,
+    pub hs_hi_m: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Surface {
+    Sea { rule: SeaRule, cells: Vec<Cell> },
+    Terrain { spectrum: TerrainSpectrum, speed_mps: f64 },
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct RegimeSpec {
+    pub regime: Regime,
+    /// P_w·P_on, P_w·P_off or P_t.
+    pub fraction: f64,
+    pub surface: Surface,
+    /// (heading rad, probability).
+    pub headings: Vec<(f64, f64)>,
+    /// (weight condition index, probability).
+    pub weights: Vec<(usize, f64)>,
+    pub heave_damping_ratio: f64,
+}
+
+/// The validated mission.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mission {
+    pub name: String,
+    pub craft: Craft,
+    pub craft_file: String,
+    pub return_period_h: f64,
+    pub regimes: Vec<RegimeSpec>,
+    /// (Hs m, max speed m/s), increasing Hs.
+    pub speed_limit: Vec<(f64, f64)>,
+    pub stations_along: usize,
+    pub stations_across: usize,
+    pub combination: crate::combine::Rule,
+    pub modal_combination: crate::slam::modes::ModalCombination,
+    pub landing_deceleration_mps2: f64,
+}
+
+/// Probabilities must sum to one within this.
+pub const PROBABILITY_TOLERANCE: f64 = 1e-6;
+
+struct V<'a> {
+    src: &'a Source,
+    units: UnitSystem,
+}
+
+impl V<'_> {
+    fn q(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
+        q.value.to_si(dim, self.units).map_err(|m| self.src.invalid(q, field, m))
+    }
+    fn non_negative(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
+        let v = self.q(q, dim, field)?;
+        if v < 0.0 {
+            return Err(self.src.invalid(q, field, format!("must not be negative, got {}", q.value)));
+        }
+        Ok(v)
+    }
+    fn positive(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
+        let v = self.q(q, dim, field)?;
+        if v <= 0.0 {
+            return Err(self.src.invalid(q, field, format!("must be positive, got {}", q.value)));
+        }
+        Ok(v)
+    }
+    fn probability(&self, q: &Q, field: &str) -> Result<f64> {
+        let v = self.non_negative(q, Dim::Dimensionless, field)?;
+        if v > 1.0 + PROBABILITY_TOLERANCE {
+            return Err(self.src.invalid(q, field, format!("a probability cannot exceed 1, got {}", q.value)));
+        }
+        Ok(v)
+    }
+    fn sums_to_one(&self, at: &Q, field: &str, sum: f64) -> Result<()> {
+        if (sum - 1.0).abs() > PROBABILITY_TOLERANCE {
+            return Err(self.src.invalid(at, field, format!("probabilities sum to {sum:.9}, not 1 (within {PROBABILITY_TOLERANCE:e})")));
+        }
+        Ok(())
+    }
+}
+
+/// Returns the text of a file named relative to the mission file, and the name to show for it.
+pub type Resolver<'a> = dyn FnMut(&str) -> std::result::Result<(String, String), String> + 'a;
+
+impl Mission {
+    pub fn from_yaml(file: &str, text: &str, resolve: &mut Resolver<'_>) -> Result<Mission> {
+        let src = Source::new(file);
+        let raw: MissionFile = src.parse_yaml(text)?;
+        let (craft_name, craft_text) = resolve(&raw.craft.value)
+            .map_err(|e| src.invalid(&raw.craft, "craft", format!("cannot read the craft file `{}`: {e}", raw.craft.value)))?;
+        let craft = Craft::from_yaml(&craft_name, &craft_text)?;
+        let units = raw.units.unwrap_or(craft.units);
+        let v = V { src: &src, units };
+
+        let return_period_h = match &raw.return_period {
+            Some(q) => v.positive(q, Dim::Time, "return_period")? / 3600.0,
+            None => 50.0,
+        };
+        let f = &raw.fractions;
+        let p_w = v.probability(&f.water, "fractions.water")?;
+        let p_t = v.probability(&f.terrain, "fractions.terrain")?;
+        v.sums_to_one(&f.water, "fractions.water + fractions.terrain", p_w + p_t)?;
+        let p_on = v.probability(&f.on_cushion, "fractions.on_cushion")?;
+        let p_off = v.probability(&f.off_cushion, "fractions.off_cushion")?;
+        v.sums_to_one(&f.on_cushion, "fractions.on_cushion + fractions.off_cushion", p_on + p_off)?;
+
+        let mut speed_limit = Vec::new();
+        if let Some(sl) = &raw.speed_limit {
+            if sl.wave_height.len() != sl.max_speed.len() || sl.wave_height.is_empty() {
+                return Err(src.invalid_file("speed_limit", "needs as many max_speed values as wave_height values, at least one"));
+            }
+            for (i, (h, s)) in sl.wave_height.iter().zip(&sl.max_speed).enumerate() {
+                let hv = v.non_negative(h, Dim::Length, &format!("speed_limit.wave_height[{i}]"))?;
+                let sv = v.non_negative(s, Dim::Speed, &format!("speed_limit.max_speed[{i}]"))?;
+                if let Some(&(hp, _)) = speed_limit.last() {
+                    if hv <= hp {
+                        return Err(src.invalid(h, "speed_limit.wave_height", "wave heights must increase"));
+                    }
+                }
+                speed_limit.push((hv, sv));
+            }
+        }
+
+        let mut regimes = Vec::new();
+        let r = &raw.regimes;
+        let water_regimes = [
+            (Regime::OnCushionWater, &r.on_cushion_water, p_w * p_on),
+            (Regime::OffCushionWater, &r.off_cushion_water, p_w * p_off),
+        ];
+        for (regime, spec, fraction) in water_regimes {
+            let name = regime.name();
+            match spec {
+                None if fraction > 0.0 => {
+                    return Err(src.invalid_file(
+                        &format!("regimes.{name}"),
+                        format!("the fractions give this regime {fraction:.4} of the operating time, but it is not described"),
+                    ))
+                }
+                None => {}
+                Some(w) => {
+                    let rule = match &w.spectrum {
+                        None | Some(SpectrumIn::PiersonMoskowitz {}) => SeaRule::PiersonMoskowitz,
+                        Some(SpectrumIn::Bretschneider { tp_per_sqrt_hs }) => SeaRule::Bretschneider {
+                            tp_per_sqrt_hs: v.positive(tp_per_sqrt_hs, Dim::Dimensionless, &format!("regimes.{name}.spectrum.tp_per_sqrt_hs"))?,
+                        },
+                        Some(SpectrumIn::Jonswap { tp_per_sqrt_hs, gamma }) => SeaRule::Jonswap {
+                            tp_per_sqrt_hs: v.positive(tp_per_sqrt_hs, Dim::Dimensionless, &format!("regimes.{name}.spectrum.tp_per_sqrt_hs"))?,
+                            gamma: v.positive(gamma, Dim::Dimensionless, &format!("regimes.{name}.spectrum.gamma"))?,
+                        },
+                    };
+                    let cells = envelope(&v, &w.envelope, name, resolve)?;
+                    let heave_damping_ratio = match &w.heave_damping_ratio {
+                        Some(q) => v.positive(q, Dim::Dimensionless, &format!("regimes.{name}.heave_damping_ratio"))?,
+                        None => 0.2,
+                    };
+                    regimes.push(RegimeSpec {
+                        regime,
+                        fraction,
+                        surface: Surface::Sea { rule, cells },
+                        headings: headings(&v, &w.headings, name, false)?,
+                        weights: weights(&v, &craft, &w.weights, name)?,
+                        heave_damping_ratio,
+                    });
+                }
+            }
+        }
+        match &r.on_cushion_terrain {
+            None if p_t > 0.0 => {
+                return Err(src.invalid_file("regimes.on_cushion_terrain", format!("fractions.terrain is {p_t} but no terrain regime is described")))
+            }
+            None => {}
+            Some(t) => {
+                let name = "on_cushion_terrain";
+                let spectrum = match &t.terrain {
+                    TerrainIn::Ridges { min_height, max_height, mean_height, side_slope, mean_spacing } => {
+                        let h0 = v.positive(min_height, Dim::Length, "regimes.on_cushion_terrain.terrain.ridges.min_height")?;
+                        let hmax = v.positive(max_height, Dim::Length, "regimes.on_cushion_terrain.terrain.ridges.max_height")?;
+                        let mean = v.positive(mean_height, Dim::Length, "regimes.on_cushion_terrain.terrain.ridges.mean_height")?;
+                        if mean <= h0 {
+                            return Err(src.invalid(mean_height, "regimes.on_cushion_terrain.terrain.ridges.mean_height", "the mean ridge height of the surveyed population must exceed the cut-off min_height"));
+                        }
+                        let slope = side_slope
+                            .value
+                            .to_si(Dim::Angle, UnitSystem::Si)
+                            .map_err(|m| src.invalid(side_slope, "side_slope", m))?;
+                        // A plain number is degrees: engineers quote sail angles in degrees.
+                        let slope = if matches!(side_slope.value, crate::units::RawQuantity::Plain(_)) { slope.to_radians() } else { slope };
+                        let spacing = v.positive(mean_spacing, Dim::Length, "regimes.on_cushion_terrain.terrain.ridges.mean_spacing")?;
+                        let per_m = 1.0 / spacing;
+                        let params = RidgeParams {
+                            h0_m: h0,
+                            hmax_m: hmax,
+                            lambda_per_m2: crate::environment::hwm_lambda_for_mean(h0, mean),
+                            slope_rad: slope,
+                            rate_per_m: per_m,
+                        };
+                        TerrainSpectrum::Ridges(RidgeField::new(params).map_err(|e| src.invalid(min_height, "regimes.on_cushion_terrain.terrain.ridges", e.to_string()))?)
+                    }
+                    TerrainIn::Table { cycles_per_length, density } => {
+                        if cycles_per_length.len() != density.len() {
+                            return Err(src.invalid_file("regimes.on_cushion_terrain.terrain.table", "needs as many densities as frequencies"));
+                        }
+                        let lf = Dim::Length.factor(units);
+                        let mut rows = Vec::new();
+                        for (m, d) in cycles_per_length.iter().zip(density) {
+                            let mu = v.non_negative(m, Dim::Dimensionless, "terrain.table.cycles_per_length")? / lf;
+                            let s = v.non_negative(d, Dim::Dimensionless, "terrain.table.density")? * lf * lf * lf;
+                            rows.push((mu, s));
+                        }
+                        TerrainSpectrum::Tabulated(TabulatedPsd::new(rows).map_err(|e| src.invalid_file("regimes.on_cushion_terrain.terrain.table", e.to_string()))?)
+                    }
+                };
+                let speed = v.positive(&t.speed, Dim::Speed, "regimes.on_cushion_terrain.speed")?;
+                regimes.push(RegimeSpec {
+                    regime: Regime::OnCushionTerrain,
+                    fraction: p_t,
+                    surface: Surface::Terrain { spectrum, speed_mps: speed },
+                    headings: headings(&v, &t.headings, name, true)?,
+                    weights: weights(&v, &craft, &t.weights, name)?,
+                    heave_damping_ratio: 0.2,
+                });
+            }
+        }
+
+        let (stations_along, stations_across) = match &raw.stations {
+            Some(s) => (s.along.as_ref().map(|a| a.value).unwrap_or(41), s.across.as_ref().map(|a| a.value).unwrap_or(21)),
+            None => (41, 21),
+        };
+        let combination = match &raw.combination {
+            None => crate::combine::Rule::Consistent,
+            Some(s) => match s.value.as_str() {
+                "consistent" => crate::combine::Rule::Consistent,
+                "paper" => crate::combine::Rule::Paper,
+                other => return Err(src.invalid(s, "combination", format!("`{other}` is not a rule; use `consistent` (default) or `paper`"))),
+            },
+        };
+        let modal_combination = match &raw.modal_combination {
+            None => crate::slam::modes::ModalCombination::Signed,
+            Some(s) => match s.value.as_str() {
+                "signed" => crate::slam::modes::ModalCombination::Signed,
+                "absolute_sum" => crate::slam::modes::ModalCombination::AbsoluteSum,
+                "srss" => crate::slam::modes::ModalCombination::Srss,
+                other => return Err(src.invalid(s, "modal_combination", format!("`{other}` is not one of signed, absolute_sum, srss"))),
+            },
+        };
+        let landing_deceleration_mps2 = match &raw.landing_deceleration {
+            Some(q) => v.non_negative(q, Dim::Acceleration, "landing_deceleration")?,
+            None => 2.0 * craft.gravity_mps2,
+        };
+        Ok(Mission {
+            name: raw.name,
+            craft,
+            craft_file: craft_name,
+            return_period_h,
+            regimes,
+            speed_limit,
+            stations_along,
+            stations_across,
+            combination,
+            modal_combination,
+            landing_deceleration_mps2,
+        })
+    }
+
+    /// The craft's highest speed in a significant height (linear between table rows, the
+    /// last row's speed beyond it); None without a table.
+    pub fn speed_limit_mps(&self, hs_m: f64) -> Option<f64> {
+        let t = &self.speed_limit;
+        if t.is_empty() {
+            return None;
+        }
+        if hs_m <= t[0].0 {
+            return Some(t[0].1);
+        }
+        for w in t.windows(2) {
+            if hs_m <= w[1].0 {
+                let f = (hs_m - w[0].0) / (w[1].0 - w[0].0);
+                return Some(w[0].1 + f * (w[1].1 - w[0].1));
+            }
+        }
+        t.last().map(|r| r.1)
+    }
+}
+
+fn headings(v: &V, map: &BTreeMap<String, Q>, regime: &str, terrain: bool) -> Result<Vec<(f64, f64)>> {
+    let field = format!("regimes.{regime}.headings");
+    let mut out = Vec::new();
+    let mut sum = 0.0;
+    let mut first: Option<&Q> = None;
+    for (k, q) in map {
+        first.get_or_insert(q);
+        let deg: f64 = k.trim().parse().map_err(|_| v.src.invalid(q, &field, format!("heading `{k}` is not a number of degrees")))?;
+        if !(0.0..=180.0).contains(&deg) {
+            return Err(v.src.invalid(q, &field, format!("heading {deg}° is outside 0–180° (180 head, 90 beam, 0 following)")));
+        }
+        let p = v.probability(q, &format!("{field}.{k}"))?;
+        if terrain && p > 0.0 && deg <= 90.0 {
+            return Err(v.src.invalid(
+                q,
+                &field,
+                format!("terrain at heading {deg}°: a stationary surface gives no encounter at beam heading, and a following heading only repeats a head one — use 90° < heading ≤ 180°"),
+            ));
+        }
+        sum += p;
+        if p > 0.0 {
+            out.push((deg.to_radians(), p));
+        }
+    }
+    match first {
+        None => Err(v.src.invalid_file(&field, "no headings given")),
+        Some(q) => {
+            v.sums_to_one(q, &field, sum)?;
+            Ok(out)
+        }
+    }
+}
+
+fn weights(v: &V, craft: &Craft, map: &BTreeMap<String, Q>, regime: &str) -> Result<Vec<(usize, f64)>> {
+    let field = format!("regimes.{regime}.weights");
+    let mut out = Vec::new();
+    let mut sum = 0.0;
+    let mut first: Option<&Q> = None;
+    // In the craft's order, so conditions enumerate the same way every run.
+    for (k, q) in map {
+        first.get_or_insert(q);
+        let idx = craft.conditions.iter().position(|c| c == k).ok_or_else(|| {
+            v.src.invalid(q, &field, format!("weight condition `{k}` is not defined by the craft; it defines {}", craft.conditions.join(", ")))
+        })?;
+        let p = v.probability(q, &format!("{field}.{k}"))?;
+        sum += p;
+        if p > 0.0 {
+            out.push((idx, p));
+        }
+    }
+    out.sort_by_key(|w| w.0);
+    match first {
+        None => Err(v.src.invalid_file(&field, "no weight conditions given")),
+        Some(q) => {
+            v.sums_to_one(q, &field, sum)?;
+            Ok(out)
+        }
+    }
+}
+
+fn envelope(v: &V, e: &EnvelopeIn, regime: &str, resolve: &mut Resolver<'_>) -> Result<Vec<Cell>> {
+    let field = format!("regimes.{regime}.envelope");
+    let cells = match &e.csv {
+        Some(path) => envelope_csv(v, path, &field, resolve)?,
+        None => {
+            let edges = |qs: &[Q], dim: Dim, what: &str| -> Result<Vec<f64>> {
+                let mut out: Vec<f64> = Vec::new();
+                for (i, q) in qs.iter().enumerate() {
+                    let x = v.non_negative(q, dim, &format!("{field}.{what}[{i}]"))?;
+                    if let Some(&p) = out.last() {
+                        if x <= p {
+                            return Err(v.src.invalid(q, &format!("{field}.{what}"), "cell edges must increase"));
+                        }
+                    }
+                    out.push(x);
+                }
+                if out.len() < 2 {
+                    return Err(v.src.invalid_file(&format!("{field}.{what}"), "give at least two edges (one band)"));
+                }
+                Ok(out)
+            };
+            let se = edges(&e.speed_edges, Dim::Speed, "speed_edges")?;
+            let he = edges(&e.wave_height_edges, Dim::Length, "wave_height_edges")?;
+            if e.probability.len() != he.len() - 1 {
+                return Err(v.src.invalid_file(
+                    &format!("{field}.probability"),
+                    format!("needs one row per wave-height band ({}), got {}", he.len() - 1, e.probability.len()),
+                ));
+            }
+            let mut cells = Vec::new();
+            for (i, row) in e.probability.iter().enumerate() {
+                if row.len() != se.len() - 1 {
+                    return Err(v.src.invalid_file(
+                        &format!("{field}.probability[{i}]"),
+                        format!("needs one value per speed band ({}), got {}", se.len() - 1, row.len()),
+                    ));
+                }
+                for (j, q) in row.iter().enumerate() {
+                    let p = v.probability(q, &format!("{field}.probability[{i}][{j}]"))?;
+                    if p > 0.0 {
+                        cells.push(Cell { probability: p, speed_lo_mps: se[j], speed_hi_mps: se[j + 1], hs_lo_m: he[i], hs_hi_m: he[i + 1] });
+                    }
+                }
+            }
+            cells
+        }
+    };
+    let sum: f64 = cells.iter().map(|c| c.probability).sum();
+    if (sum - 1.0).abs() > PROBABILITY_TOLERANCE {
+        return Err(v.src.invalid_file(&format!("{field}.probability"), format!("the cell probabilities sum to {sum:.9}, not 1")));
+    }
+    for c in &cells {
+        if c.hs_hi_m <= 0.0 {
+            return Err(v.src.invalid_file(&field, "a cell with non-zero probability has zero significant wave height at its upper edge"));
+        }
+    }
+    Ok(cells)
+}
+
+fn envelope_csv(v: &V, path: &Spanned<String>, field: &str, resolve: &mut Resolver<'_>) -> Result<Vec<Cell>> {
+    let (name, text) = resolve(&path.value).map_err(|e| v.src.invalid(path, field, format!("cannot read `{}`: {e}", path.value)))?;
+    let bad = |line: usize, msg: String| Error::Invalid {
+        place: crate::error::Place { file: name.clone(), line: line as u32, column: 1 },
+        field: "envelope csv".into(),
+        message: msg,
+    };
+    let mut rdr = csv::ReaderBuilder::new().comment(Some(b'#')).trim(csv::Trim::All).from_reader(text.as_bytes());
+    let headers = rdr.headers().map_err(|e| bad(1, e.to_string()))?.clone();
+    let col = |prefix: &str| -> Result<(usize, Dim, Option<&'static str>)> {
+        let (i, h) = headers
+            .iter()
+            .enumerate()
+            .find(|(_, h)| h.starts_with(prefix))
+            .ok_or_else(|| bad(1, format!("no `{prefix}…` column; expected speed_lo, speed_hi, hs_lo, hs_hi, probability")))?;
+        let unit = h.strip_prefix(prefix).unwrap_or("").trim_start_matches('_');
+        let dim = if prefix.starts_with("speed") { Dim::Speed } else if prefix.starts_with("hs") { Dim::Length } else { Dim::Dimensionless };
+        let unit: Option<&'static str> = match unit {
+            "" => None,
+            "kn" => Some("kn"),
+            "ft_s" => Some("ft/s"),
+            "m_s" => Some("m/s"),
+            "ft" => Some("ft"),
+            "m" => Some("m"),
+            other => return Err(bad(1, format!("column `{h}`: unit suffix `{other}` not understood (kn, ft_s, m_s, ft, m)"))),
+        };
+        Ok((i, dim, unit))
+    };
+    let cols = [col("speed_lo")?, col("speed_hi")?, col("hs_lo")?, col("hs_hi")?, col("probability")?];
+    let mut cells = Vec::new();
+    for (n, rec) in rdr.records().enumerate() {
+        let line = rec.as_ref().ok().and_then(|r| r.position()).map(|p| p.line() as usize).unwrap_or(n + 2);
+        let rec = rec.map_err(|e| bad(line, e.to_string()))?;
+        let mut vals = [0.0; 5];
+        for (k, (i, dim, unit)) in cols.iter().enumerate() {
+            let cell = rec.get(*i).unwrap_or("");
+            let x: f64 = cell.parse().map_err(|_| bad(line, format!("`{cell}` in column {} is not a number", headers.get(*i).unwrap_or("?"))))?;
+            let si = match unit {
+                Some(u) => dim.parse_si(&format!("{x} {u}")).map_err(|m| bad(line, m))?,
+                None => x * dim.factor(v.units),
+            };
+            if !(si.is_finite() && si >= 0.0) {
+                return Err(bad(line, format!("`{cell}` in column {} must be a non-negative number", headers.get(*i).unwrap_or("?"))));
+            }
+            vals[k] = si;
+        }
+        if vals[1] < vals[0] || vals[3] < vals[2] {
+            return Err(bad(line, "a cell's upper edge is below its lower edge".into()));
+        }
+        if vals[4] > 0.0 {
+            cells.push(Cell { probability: vals[4], speed_lo_mps: vals[0], speed_hi_mps: vals[1], hs_lo_m: vals[2], hs_hi_m: vals[3] });
+        }
+    }
+    Ok(cells)
+}

@@ -1,0 +1,516 @@
+//! Mission outputs: every file of the output directory as (name, bytes).
+
+use super::{col, num, out, sign_convention_lines, Csv};
+use crate::loads::LoadKind;
+use crate::mission::run::{kind_index, MissionResult};
+use crate::mission::Mission;
+use crate::units::{Dim, UnitSystem};
+use serde_json::json;
+
+/// A file of the output directory.
+pub type OutFile = (String, Vec<u8>);
+
+fn header(m: &Mission, c: &mut Csv) {
+    c.comment(format!(
+        "acv-loads {}: mission `{}`, craft `{}` ({})",
+        env!("CARGO_PKG_VERSION"),
+        m.name,
+        m.craft.name,
+        m.craft_file
+    ));
+    c.comment(format!(
+        "design level: exceeded once per {} operating hours (seed 003 Eq. 16)",
+        num(m.return_period_h)
+    ));
+}
+
+/// The long-term seaway files (the mission issue's outputs).
+pub fn seaway_files(m: &Mission, r: &MissionResult, u: UnitSystem) -> Vec<OutFile> {
+    let mut files = Vec::new();
+    // Exceedance curves at mid-section (longitudinal) and centreline (transverse).
+    let mut ex = Csv::new(vec![
+        "load".into(),
+        "station".into(),
+        "level".into(),
+        "level_unit".into(),
+        "occurrences_per_hour".into(),
+    ]);
+    header(m, &mut ex);
+    ex.comment("long-term exceedance: rate of peaks at or above each level, per operating hour, summed over all conditions");
+    for kind in LoadKind::ALL {
+        let (i, at) = if kind.is_transverse() {
+            (r.centreline_index, format!("y={}", num(out(r.stations_y_m[r.centreline_index], Dim::Length, u))))
+        } else {
+            (r.mid_index, format!("x={}", num(out(r.stations_x_m[r.mid_index], Dim::Length, u))))
+        };
+        for (l, rate) in r.exceedance_curve(kind, i, 61) {
+            ex.push(vec![
+                kind.name().into(),
+                format!("{at} {}", Dim::Length.suffix(u)),
+                num(out(l, kind.dim(), u)),
+                kind.dim().label(u).into(),
+                num(rate),
+            ]);
+        }
+    }
+    files.push(("exceedance_midsection.csv".to_string(), ex.to_bytes()));
+
+    let mut lon = Csv::new(vec![
+        col("x", Dim::Length, u),
+        col("shear", Dim::Force, u),
+        col("bending_moment", Dim::Moment, u),
+        col("torsion", Dim::Moment, u),
+    ]);
+    header(m, &mut lon);
+    lon.comment("seaway load amplitude exceeded once per return period at each station (a peak level, not an rms)");
+    for l in sign_convention_lines() {
+        lon.comment(l);
+    }
+    for (i, x) in r.stations_x_m.iter().enumerate() {
+        lon.push_numbers(&[
+            out(*x, Dim::Length, u),
+            out(r.level(LoadKind::Shear)[i], Dim::Force, u),
+            out(r.level(LoadKind::Bending)[i], Dim::Moment, u),
+            out(r.level(LoadKind::Torsion)[i], Dim::Moment, u),
+        ]);
+    }
+    files.push(("seaway_limit_longitudinal.csv".to_string(), lon.to_bytes()));
+    let mut tra = Csv::new(vec![
+        col("y", Dim::Length, u),
+        col("transverse_shear", Dim::Force, u),
+        col("transverse_bending_moment", Dim::Moment, u),
+    ]);
+    header(m, &mut tra);
+    tra.comment("seaway load amplitude exceeded once per return period at each transverse station");
+    for (i, y) in r.stations_y_m.iter().enumerate() {
+        tra.push_numbers(&[
+            out(*y, Dim::Length, u),
+            out(r.level(LoadKind::TransverseShear)[i], Dim::Force, u),
+            out(r.level(LoadKind::TransverseBending)[i], Dim::Moment, u),
+        ]);
+    }
+    files.push(("seaway_limit_transverse.csv".to_string(), tra.to_bytes()));
+
+    let mut cond = Csv::new(vec![
+        "index".into(),
+        "regime".into(),
+        col("speed", Dim::Speed, u),
+        "speed_kn".into(),
+        col("hs", Dim::Length, u),
+        "heading_deg".into(),
+        "weight".into(),
+        "probability".into(),
+        "speed_limited".into(),
+        col("rms_mid_bending_moment", Dim::Moment, u),
+        "mean_frequency_mid_bending_hz".into(),
+        "failed_frequencies".into(),
+    ]);
+    header(m, &mut cond);
+    cond.comment("every condition of the mission: regime x envelope cell (upper-right corner) x heading x weight; hs is 4 x rms height for terrain");
+    for (i, c) in r.conditions.iter().enumerate() {
+        let mb = c.moments.load(LoadKind::Bending)[r.mid_index];
+        let k = &c.condition;
+        cond.push(vec![
+            i.to_string(),
+            k.regime.name().into(),
+            num(out(k.speed_mps, Dim::Speed, u)),
+            num(k.speed_mps / crate::units::KNOT_MPS),
+            num(out(k.hs_m, Dim::Length, u)),
+            num(k.heading_deg),
+            m.craft.conditions[k.weight].clone(),
+            num(k.probability),
+            k.speed_limited.to_string(),
+            num(out(mb.rms(), Dim::Moment, u)),
+            num(mb.mean_frequency_hz()),
+            c.moments.failed_abs_freq.len().to_string(),
+        ]);
+    }
+    files.push(("conditions.csv".to_string(), cond.to_bytes()));
+    files
+}
+
+/// The seaway part of summary.json.
+pub fn seaway_summary(m: &Mission, r: &MissionResult, u: UnitSystem) -> serde_json::Value {
+    let mut loads = serde_json::Map::new();
+    for kind in LoadKind::ALL {
+        let i = if kind.is_transverse() { r.centreline_index } else { r.mid_index };
+        let level = r.level(kind)[i];
+        let (kf, ks) = r.k_sigma(kind);
+        let dom = r.dominant_condition[kind_index(kind)].map(|d| {
+            let c = &r.conditions[d].condition;
+            json!({
+                "index": d,
+                "regime": c.regime.name(),
+                "speed_kn": c.speed_mps / crate::units::KNOT_MPS,
+                "hs": out(c.hs_m, Dim::Length, u),
+                "heading_deg": c.heading_deg,
+                "weight": m.craft.conditions[c.weight],
+            })
+        });
+        let peak = r.level(kind).iter().cloned().fold(0.0, f64::max);
+        loads.insert(
+            kind.name().to_string(),
+            json!({
+                "unit": kind.dim().label(u),
+                "limit_level_at_mid": out(level, kind.dim(), u),
+                "limit_level_peak_along_hull": out(peak, kind.dim(), u),
+                "k_sigma_most_frequent_condition": kf,
+                "k_sigma_most_severe_condition": ks,
+                "dominant_condition_at_design_level": dom,
+            }),
+        );
+    }
+    let limited = r.conditions.iter().filter(|c| c.condition.speed_limited).count();
+    let failed: usize = r.conditions.iter().map(|c| c.moments.failed_abs_freq.len()).sum();
+    json!({
+        "mission": m.name,
+        "craft": m.craft.name,
+        "units": match u { UnitSystem::Us => "us", UnitSystem::Si => "si" },
+        "return_period_h": m.return_period_h,
+        "target_rate_per_h": r.target_rate_per_h,
+        "conditions": r.conditions.len(),
+        "conditions_evaluated_at_speed_limit": limited,
+        "failed_frequencies": failed,
+        "seaway_limit_loads": loads,
+    })
+}
+
+/// Everything `acv-loads mission` writes, built once.
+pub struct MissionReport<'a> {
+    pub mission: &'a Mission,
+    pub result: &'a MissionResult,
+    pub limits: crate::mission::limit::LimitLoads,
+    pub units: UnitSystem,
+}
+
+const LON: [LoadKind; 3] = [LoadKind::Shear, LoadKind::Bending, LoadKind::Torsion];
+const TRA: [LoadKind; 2] = [LoadKind::TransverseShear, LoadKind::TransverseBending];
+
+fn side_names(kind: LoadKind) -> (&'static str, &'static str) {
+    if matches!(kind, LoadKind::Bending | LoadKind::TransverseBending) {
+        ("hog", "sag")
+    } else {
+        ("positive", "negative")
+    }
+}
+
+impl<'a> MissionReport<'a> {
+    pub fn new(mission: &'a Mission, result: &'a MissionResult, units: UnitSystem) -> crate::Result<Self> {
+        let limits = crate::mission::limit::LimitLoads::compute(mission, result)?;
+        Ok(MissionReport { mission, result, limits, units })
+    }
+
+    /// Upper and lower envelope of one load kind at the stations (SI).
+    pub fn envelope(&self, kind: LoadKind) -> (&[f64], &[f64]) {
+        let e = &self.limits.envelopes[kind_index(kind)];
+        (&e.upper, &e.lower)
+    }
+
+    pub fn files(&self) -> Vec<OutFile> {
+        let (m, r, u, lim) = (self.mission, self.result, self.units, &self.limits);
+        let mut files = seaway_files(m, r, u);
+        let rule = m.combination;
+        let mut header_l = vec![col("x", Dim::Length, u)];
+        for kind in LON {
+            let (a, b) = side_names(kind);
+            let n = kind_label(kind);
+            for part in ["static_upper_side", "static_lower_side", "quasi_static_slam", "dynamic_slam", "seaway"] {
+                header_l.push(col(&format!("{n}_{part}"), kind.dim(), u));
+            }
+            header_l.push(col(&format!("{n}_{a}"), kind.dim(), u));
+            header_l.push(col(&format!("{n}_{b}"), kind.dim(), u));
+            header_l.push(col(&format!("{n}_landing_max"), kind.dim(), u));
+            header_l.push(col(&format!("{n}_landing_min"), kind.dim(), u));
+            header_l.push(format!("{n}_governing"));
+        }
+        let mut lon = Csv::new(header_l);
+        header(m, &mut lon);
+        lon.comment(format!("combination rule: {}", rule.describe()));
+        lon.comment("seaway = 1/return-period peak level; root-sum-square of two peak values is the paper's engineering rule, not a variance identity");
+        lon.comment("dynamic_slam: structural-dynamic slam (the rule's part: total modal peak for `paper`, dynamic increment sum (A_n - 1) static_n for `consistent`)");
+        lon.comment("static_upper_side / static_lower_side: static load of the weight condition that is worst for that side; landing: deterministic cases (bow+stern, mid-section, diagonal corners), reported beside the envelopes, not in them");
+        for l in sign_convention_lines() {
+            lon.comment(l);
+        }
+        for (i, x) in r.stations_x_m.iter().enumerate() {
+            let mut row = vec![num(out(*x, Dim::Length, u))];
+            for kind in LON {
+                let k = kind_index(kind);
+                let d = kind.dim();
+                let e = &lim.envelopes[k];
+                let land: Vec<f64> = lim.landing.iter().map(|(_, v)| v[k][i]).collect();
+                for v in [lim.static_upper[k][i], lim.static_lower[k][i], lim.quasi_static[k][i], lim.dynamic[k][i], r.level(kind)[i], e.upper[i], e.lower[i]] {
+                    row.push(num(out(v, d, u)));
+                }
+                row.push(num(out(land.iter().cloned().fold(f64::NEG_INFINITY, f64::max), d, u)));
+                row.push(num(out(land.iter().cloned().fold(f64::INFINITY, f64::min), d, u)));
+                row.push(e.governing.get(i).map(|g| g.component.name().to_string()).unwrap_or_default());
+            }
+            lon.push(row);
+        }
+        files.push(("envelopes_longitudinal.csv".into(), lon.to_bytes()));
+
+        let mut header_t = vec![col("y", Dim::Length, u)];
+        for kind in TRA {
+            let (a, b) = side_names(kind);
+            let n = kind_label(kind);
+            for part in ["static_upper_side", "static_lower_side", "seaway", a, b] {
+                header_t.push(col(&format!("{n}_{part}"), kind.dim(), u));
+            }
+        }
+        let mut tra = Csv::new(header_t);
+        header(m, &mut tra);
+        tra.comment("transverse loads: static +/- seaway (no slam)");
+        for (j, y) in r.stations_y_m.iter().enumerate() {
+            let mut row = vec![out(*y, Dim::Length, u)];
+            for kind in TRA {
+                let k = kind_index(kind);
+                let e = &lim.envelopes[k];
+                for v in [lim.static_upper[k][j], lim.static_lower[k][j], r.level(kind)[j], e.upper[j], e.lower[j]] {
+                    row.push(out(v, kind.dim(), u));
+                }
+            }
+            tra.push_numbers(&row);
+        }
+        files.push(("envelopes_transverse.csv".into(), tra.to_bytes()));
+
+        let mut slam = Csv::new(vec!["point".into(), col("slam_force", Dim::Force, u), "occurrences_per_hour".into()]);
+        header(m, &mut slam);
+        match &m.craft.slam {
+            Some(s) => {
+                slam.comment(format!("slam force law: {}", s.law.describe()));
+            }
+            None => {
+                slam.comment("the craft file gives no slam force law: no slam loads");
+            }
+        }
+        slam.comment("long-term rate of slams with peak force at or above each level (on-cushion conditions; clearance above the depressed water surface at the running attitude)");
+        for p in &lim.points {
+            for (f, rate) in p.curve(m, 40) {
+                slam.push(vec![p.name.clone(), num(out(f, Dim::Force, u)), num(rate)]);
+            }
+        }
+        files.push(("slam.csv".into(), slam.to_bytes()));
+        files.push(("envelope_bending.svg".into(), super::plot::envelope_svg(self, LoadKind::Bending).into_bytes()));
+        files.push(("envelope_torsion.svg".into(), super::plot::envelope_svg(self, LoadKind::Torsion).into_bytes()));
+        let mut summary = serde_json::to_vec_pretty(&self.summary_json()).unwrap_or_default();
+        summary.push(b'\n');
+        files.push(("summary.json".into(), summary));
+        files.sort_by(|a, b| a.0.cmp(&b.0));
+        files
+    }
+
+    pub fn summary_json(&self) -> serde_json::Value {
+        let (m, r, u, lim) = (self.mission, self.result, self.units, &self.limits);
+        let mut v = seaway_summary(m, r, u);
+        let points: Vec<serde_json::Value> = lim
+            .points
+            .iter()
+            .map(|p| {
+                json!({
+                    "point": p.name,
+                    "design_slam_force": out(p.design_force_n, Dim::Force, u),
+                    "unit": Dim::Force.label(u),
+                    "reached": p.design_force_n > 0.0,
+                    "conditions_with_rms_relative_motion_above_quarter_skirt_depth": p.doubtful_conditions.len(),
+                })
+            })
+            .collect();
+        let sd = lim.sd.as_ref().map(|s| {
+            json!({
+                "pulse_duration_s": s.pulse_s,
+                "bending_modes": s.bending_modes.iter().map(|m| json!({"mode": m.index, "period_s": m.period_s, "tau_over_period": m.tau_over_period, "amplification": m.amplification})).collect::<Vec<_>>(),
+                "torsion_modes": s.torsion_modes.iter().map(|m| json!({"mode": m.index, "period_s": m.period_s, "tau_over_period": m.tau_over_period, "amplification": m.amplification})).collect::<Vec<_>>(),
+            })
+        });
+        let mid = r.mid_index;
+        let mut env = serde_json::Map::new();
+        for kind in LoadKind::ALL {
+            let k = kind_index(kind);
+            let e = &lim.envelopes[k];
+            let i = if kind.is_transverse() { r.centreline_index } else { mid };
+            let peak_up = e.upper.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+            let peak_lo = e.lower.iter().cloned().fold(f64::INFINITY, f64::min);
+            env.insert(kind.name().into(), json!({
+                "unit": kind.dim().label(u),
+                "upper_at_mid": out(e.upper[i], kind.dim(), u),
+                "lower_at_mid": out(e.lower[i], kind.dim(), u),
+                "upper_peak": out(peak_up, kind.dim(), u),
+                "lower_peak": out(peak_lo, kind.dim(), u),
+                "governing_at_mid": e.governing.get(i).map(|g| g.component.name()),
+            }));
+        }
+        let landing: Vec<serde_json::Value> = lim
+            .landing
+            .iter()
+            .map(|(c, v)| json!({"contact": c.name(), "bending_at_mid": out(v[1][mid], Dim::Moment, u), "torsion_peak_abs": out(v[2].iter().map(|x| x.abs()).fold(0.0, f64::max), Dim::Moment, u)}))
+            .collect();
+        v["combination_rule"] = json!(m.combination.name());
+        v["slam_force_law"] = json!(m.craft.slam.as_ref().map(|s| s.law.describe()));
+        v["slam"] = json!(points);
+        v["structural_dynamic"] = json!(sd);
+        v["envelopes"] = serde_json::Value::Object(env);
+        v["landing_load_factor"] = json!(1.0 + m.landing_deceleration_mps2 / m.craft.gravity_mps2);
+        v["landing"] = json!(landing);
+        v
+    }
+
+    pub fn summary_text(&self) -> String {
+        use std::fmt::Write;
+        let (m, r, u, lim) = (self.mission, self.result, self.units, &self.limits);
+        let mut s = String::new();
+        let _ = writeln!(s, "mission `{}`: craft `{}`, {} conditions, design level once per {} h, rule `{}`", m.name, m.craft.name, r.conditions.len(), num(m.return_period_h), m.combination.name());
+        let limited = r.conditions.iter().filter(|c| c.condition.speed_limited).count();
+        if limited > 0 {
+            let _ = writeln!(s, "  note: {limited} conditions had their cell speed above the craft's speed-in-waves limit and were evaluated at the limit");
+        }
+        for p in &lim.points {
+            if p.design_force_n > 0.0 {
+                let _ = writeln!(s, "  1/{}-hr slam force at {}: {} {}", num(m.return_period_h), p.name, super::tables::fmt_sig(out(p.design_force_n, Dim::Force, u)), Dim::Force.label(u));
+            } else {
+                let _ = writeln!(s, "  slam at {}: does not reach the 1/{}-hr level (no slam loads from it)", p.name, num(m.return_period_h));
+            }
+            if !p.doubtful_conditions.is_empty() {
+                let _ = writeln!(s, "  warning: at {} the rms relative motion exceeds a quarter of the skirt depth in {} conditions: the linear model is doubtful there (seed 002)", p.name, p.doubtful_conditions.len());
+            }
+        }
+        let mid = r.mid_index;
+        for kind in LoadKind::ALL {
+            let k = kind_index(kind);
+            let e = &lim.envelopes[k];
+            let i = if kind.is_transverse() { r.centreline_index } else { mid };
+            let (a, b) = side_names(kind);
+            let _ = writeln!(
+                s,
+                "  {:<19} at {}: seaway 1/{}-hr {} {u_}, static {}, {a} {} / {b} {} {u_}",
+                kind.name(),
+                if kind.is_transverse() { "centreline" } else { "mid-section" },
+                num(m.return_period_h),
+                super::tables::fmt_sig(out(r.level(kind)[i], kind.dim(), u)),
+                super::tables::fmt_sig(out(lim.static_upper[k][i], kind.dim(), u)),
+                super::tables::fmt_sig(out(e.upper[i], kind.dim(), u)),
+                super::tables::fmt_sig(out(e.lower[i], kind.dim(), u)),
+                u_ = kind.dim().label(u),
+            );
+        }
+        s
+    }
+}
+
+fn kind_label(k: LoadKind) -> &'static str {
+    match k {
+        LoadKind::Shear => "shear",
+        LoadKind::Bending => "bending_moment",
+        LoadKind::Torsion => "torsion",
+        LoadKind::TransverseShear => "transverse_shear",
+        LoadKind::TransverseBending => "transverse_bending_moment",
+    }
+}
+
+/// `acv-loads compare`: two missions on common stations.
+pub struct Comparison<'a> {
+    pub a: &'a MissionReport<'a>,
+    pub b: &'a MissionReport<'a>,
+}
+
+impl<'a> Comparison<'a> {
+    pub fn new(a: &'a MissionReport<'a>, b: &'a MissionReport<'a>) -> Self {
+        Comparison { a, b }
+    }
+
+    /// Linear interpolation of a distribution onto fractions of the hull length.
+    fn at_fraction(rep: &MissionReport, v: &[f64], frac: f64) -> f64 {
+        let xs = &rep.result.stations_x_m;
+        let l = rep.mission.craft.length_m;
+        let x = frac * l;
+        for w in 0..xs.len().saturating_sub(1) {
+            if x <= xs[w + 1] {
+                let t = if xs[w + 1] > xs[w] { (x - xs[w]) / (xs[w + 1] - xs[w]) } else { 0.0 };
+                return v[w] + t * (v[w + 1] - v[w]);
+            }
+        }
+        v.last().copied().unwrap_or(0.0)
+    }
+
+    pub fn files(&self) -> Vec<OutFile> {
+        let u = self.a.units;
+        let (na, nb) = (&self.a.mission.name, &self.b.mission.name);
+        let mut header_v = vec!["x_over_length".to_string()];
+        for kind in LON {
+            let (s1, s2) = side_names(kind);
+            for n in [na, nb] {
+                header_v.push(col(&format!("{n}_{}_{s1}", kind_label(kind)), kind.dim(), u));
+                header_v.push(col(&format!("{n}_{}_{s2}", kind_label(kind)), kind.dim(), u));
+            }
+        }
+        let mut c = Csv::new(header_v);
+        c.comment(format!("envelopes of missions `{na}` and `{nb}` on common stations (fractions of the cushion length from the aft edge)"));
+        for l in sign_convention_lines() {
+            c.comment(l);
+        }
+        for i in 0..=40 {
+            let f = i as f64 / 40.0;
+            let mut row = vec![f];
+            for kind in LON {
+                for rep in [self.a, self.b] {
+                    let (up, lo) = rep.envelope(kind);
+                    row.push(out(Self::at_fraction(rep, up, f), kind.dim(), u));
+                    row.push(out(Self::at_fraction(rep, lo, f), kind.dim(), u));
+                }
+            }
+            c.push_numbers(&row);
+        }
+        let mut files = vec![("envelopes_compare.csv".to_string(), c.to_bytes())];
+        files.push(("compare_bending.svg".into(), super::plot::compare_svg(self, LoadKind::Bending).into_bytes()));
+        files.push(("compare_torsion.svg".into(), super::plot::compare_svg(self, LoadKind::Torsion).into_bytes()));
+        files.push(("compare.txt".into(), self.table().into_bytes()));
+        files
+    }
+
+    pub fn table(&self) -> String {
+        use std::fmt::Write;
+        let u = self.a.units;
+        let mut s = String::new();
+        let (na, nb) = (&self.a.mission.name, &self.b.mission.name);
+        let _ = writeln!(s, "{:<34} {:>14} {:>14} {:>8}", "", na, nb, "ratio");
+        let row = |s: &mut String, label: &str, va: f64, vb: f64, dim: Dim| {
+            let ratio = if vb.abs() > 0.0 { va / vb } else { f64::NAN };
+            let _ = writeln!(s, "{:<34} {:>14} {:>14} {:>8.2}", format!("{label} ({})", dim.label(u)), super::tables::fmt_sig(out(va, dim, u)), super::tables::fmt_sig(out(vb, dim, u)), ratio);
+        };
+        let mid = |rep: &MissionReport, v: &[f64]| Self::at_fraction(rep, v, 0.5);
+        let (ua, la) = self.a.envelope(LoadKind::Bending);
+        let (ub, lb) = self.b.envelope(LoadKind::Bending);
+        row(&mut s, "mid-section hogging", mid(self.a, ua), mid(self.b, ub), Dim::Moment);
+        row(&mut s, "mid-section sagging", mid(self.a, la), mid(self.b, lb), Dim::Moment);
+        let peak = |rep: &MissionReport| {
+            let (up, lo) = rep.envelope(LoadKind::Torsion);
+            up.iter().chain(lo).map(|x| x.abs()).fold(0.0, f64::max)
+        };
+        row(&mut s, "peak torsion", peak(self.a), peak(self.b), Dim::Moment);
+        // Which component makes the difference at mid-section bending (sag side).
+        let comp = |rep: &MissionReport| {
+            let k = kind_index(LoadKind::Bending);
+            let i = rep.result.mid_index;
+            let l = &rep.limits;
+            [
+                ("static", l.static_lower[k][i].abs()),
+                ("quasi-static slam", l.quasi_static[k][i].abs()),
+                ("dynamic slam", l.dynamic[k][i].abs()),
+                ("seaway", rep.result.level(LoadKind::Bending)[i]),
+            ]
+        };
+        let ca = comp(self.a);
+        let cb = comp(self.b);
+        let (name, diff) = ca
+            .iter()
+            .zip(&cb)
+            .map(|(x, y)| (x.0, x.1 - y.1))
+            .max_by(|p, q| p.1.abs().total_cmp(&q.1.abs()))
+            .unwrap_or(("none", 0.0));
+        for (x, y) in ca.iter().zip(&cb) {
+            row(&mut s, &format!("  mid bending: {}", x.0), x.1, y.1, Dim::Moment);
+        }
+        let _ = writeln!(s, "the component that differs most at mid-section bending: {name} ({} {})", super::tables::fmt_sig(out(diff, Dim::Moment, u)), Dim::Moment.label(u));
+        s
+    }
+}
