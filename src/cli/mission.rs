@@ -35,7 +35,8 @@ pub struct CompareArgs {
 
 /// Reads a mission file; files it names are resolved relative to it.
 pub fn load_mission(path: &Path) -> Result<Mission> {
-    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read mission file {}", path.display()))?;
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read mission file {}", path.display()))?;
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
     let mut resolve = |rel: &str| {
         let p = dir.join(rel);
@@ -43,7 +44,11 @@ pub fn load_mission(path: &Path) -> Result<Mission> {
             .map(|t| (p.display().to_string(), t))
             .map_err(|e| format!("{} ({e})", p.display()))
     };
-    Ok(Mission::from_yaml(&path.display().to_string(), &text, &mut resolve)?)
+    Ok(Mission::from_yaml(
+        &path.display().to_string(),
+        &text,
+        &mut resolve,
+    )?)
 }
 
 /// A progress bar on stderr when it is a terminal and the run takes more than a moment.
@@ -74,15 +79,24 @@ fn progress_observer() -> impl Fn(usize, usize) + Sync {
 
 /// Writes all files into `dir` atomically: a temporary sibling directory, then a rename.
 pub fn write_dir_atomic(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<()> {
-    let parent = dir.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    std::fs::create_dir_all(parent).with_context(|| format!("cannot create output directory {}", parent.display()))?;
-    let name = dir.file_name().context("output directory has no name")?.to_string_lossy().into_owned();
+    let parent = dir
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    std::fs::create_dir_all(parent)
+        .with_context(|| format!("cannot create output directory {}", parent.display()))?;
+    let name = dir
+        .file_name()
+        .context("output directory has no name")?
+        .to_string_lossy()
+        .into_owned();
     let tmp = parent.join(format!(".{name}.tmp-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&tmp);
     let write_all = || -> Result<()> {
         std::fs::create_dir(&tmp).with_context(|| format!("cannot create {}", tmp.display()))?;
         for (f, bytes) in files {
-            std::fs::write(tmp.join(f), bytes).with_context(|| format!("cannot write {}", tmp.join(f).display()))?;
+            std::fs::write(tmp.join(f), bytes)
+                .with_context(|| format!("cannot write {}", tmp.join(f).display()))?;
         }
         Ok(())
     };
@@ -92,7 +106,8 @@ pub fn write_dir_atomic(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<()> {
     }
     let old = parent.join(format!(".{name}.old-{}", std::process::id()));
     if dir.exists() {
-        std::fs::rename(dir, &old).with_context(|| format!("cannot move the previous {} aside", dir.display()))?;
+        std::fs::rename(dir, &old)
+            .with_context(|| format!("cannot move the previous {} aside", dir.display()))?;
     }
     if let Err(e) = std::fs::rename(&tmp, dir) {
         let _ = std::fs::rename(&old, dir);
@@ -106,7 +121,10 @@ pub fn write_dir_atomic(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<()> {
 pub fn mission(a: MissionArgs) -> Result<()> {
     let m = load_mission(&a.mission)?;
     let u = a.units.map(UnitSystem::from).unwrap_or(m.craft.units);
-    let out = a.output.clone().unwrap_or_else(|| PathBuf::from("out").join(&m.name));
+    let out = a
+        .output
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(&m.name));
     let result = m.run(&progress_observer())?;
     let report = mreport::MissionReport::new(&m, &result, u)?;
     write_dir_atomic(&out, &report.files())?;
@@ -119,7 +137,10 @@ pub fn compare(a: CompareArgs) -> Result<()> {
     let m1 = load_mission(&a.first)?;
     let m2 = load_mission(&a.second)?;
     let u = a.units.map(UnitSystem::from).unwrap_or(m1.craft.units);
-    let out = a.output.clone().unwrap_or_else(|| PathBuf::from("out").join("compare"));
+    let out = a
+        .output
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join("compare"));
     let obs = progress_observer();
     let r1 = m1.run(&obs)?;
     let r2 = m2.run(&obs)?;

@@ -856,7 +856,11 @@ impl Craft {
     /// relative motion of hull and water, the water motion attenuated as e^{−kT} at the draft
     /// T = M/(ρ_w A). Relative-motion strip theory (Korvin-Kroukovsky family); roll and
     /// pitch restoring omit the c.g.-height term −Mg·(KG − KB), small for B/T ≫ 1.
-    pub fn floating_configuration(&self, condition: usize, heave_damping_ratio: f64) -> Configuration {
+    pub fn floating_configuration(
+        &self,
+        condition: usize,
+        heave_damping_ratio: f64,
+    ) -> Configuration {
         let mut cfg = self.configuration(condition);
         let rho = self.water_density_kg_m3;
         let area = cfg.planform.area_m2();

@@ -161,7 +161,8 @@ impl Model {
 
     pub fn integrals(&self, kx: f64, ky: f64) -> WaveIntegrals {
         let pf = &self.cfg.planform;
-        let mut w = WaveIntegrals::new(kx, ky, (pf.x_aft_m, pf.x_fwd_m), (pf.y_port_m, pf.y_stbd_m));
+        let mut w =
+            WaveIntegrals::new(kx, ky, (pf.x_aft_m, pf.x_fwd_m), (pf.y_port_m, pf.y_stbd_m));
         w.attenuation = (-(kx * kx + ky * ky).sqrt() * self.cfg.surface_depth_m).exp();
         w
     }
@@ -361,7 +362,10 @@ pub fn surface_spring(cfg: &Configuration, omega_e: f64) -> Complex64 {
         SkirtDamping::HullVelocity => 0.0,
         SkirtDamping::RelativeVelocity => cfg.bedspring.damping_ns_per_m3 * omega_e,
     };
-    Complex64::new(cfg.bedspring.stiffness_n_per_m3 - omega_e * omega_e * cfg.added_mass_kg_per_m2, damping)
+    Complex64::new(
+        cfg.bedspring.stiffness_n_per_m3 - omega_e * omega_e * cfg.added_mass_kg_per_m2,
+        damping,
+    )
 }
 
 /// The complex spring per unit area resisting the hull's own displacement w:
@@ -407,18 +411,25 @@ pub fn match_pitch_mode(
         ))
     };
     let (mut lk, mut lc) = (k0.ln(), c0.ln());
+    let bedspring = |lk: f64, lc: f64| Bedspring {
+        stiffness_n_per_m3: lk.exp(),
+        damping_ns_per_m3: lc.exp(),
+        damping_acts_on: form,
+    };
+    // The eigenvalues themselves are good to ~1e-12 relative, so that is the floor of the match.
+    let mut best = (f64::INFINITY, lk, lc);
     for _ in 0..60 {
         let (r0, r1) = eval(lk, lc).ok_or_else(|| {
             Error::Model(
                 "no oscillatory pitch mode while matching the pitch natural frequency".into(),
             )
         })?;
-        if r0.abs() < 1e-12 && r1.abs() < 1e-12 {
-            return Ok(Bedspring {
-                stiffness_n_per_m3: lk.exp(),
-                damping_ns_per_m3: lc.exp(),
-                damping_acts_on: form,
-            });
+        let res = r0.abs().max(r1.abs());
+        if res < best.0 {
+            best = (res, lk, lc);
+        }
+        if res < 1e-11 {
+            return Ok(bedspring(lk, lc));
         }
         let h = 1e-6;
         let (a0, a1) = eval(lk + h, lc)
@@ -439,6 +450,9 @@ pub fn match_pitch_mode(
         let step = 1.0f64.min(0.5 / dk.abs().max(dc.abs()).max(1e-300));
         lk -= step * dk;
         lc -= step * dc;
+    }
+    if best.0 < 1e-9 {
+        return Ok(bedspring(best.1, best.2));
     }
     Err(Error::Model(format!(
         "could not find a skirt stiffness giving a pitch natural frequency of {omega:.4} rad/s with damping ratio {zeta}; the cushion coupling may not allow it — give the pitch stiffness instead"

@@ -350,7 +350,11 @@ pub fn seaway_field(model: &Model, motion: &Motion) -> LoadField {
     let cfg = &model.cfg;
     let we = motion.encounter.omega_e_rad_s;
     let mut field = LoadField {
-        poly: [-motion.pressure, Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0)],
+        poly: [
+            -motion.pressure,
+            Complex64::new(0.0, 0.0),
+            Complex64::new(0.0, 0.0),
+        ],
         ..Default::default()
     };
     let x = [motion.heave, motion.pitch, motion.roll];

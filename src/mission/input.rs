@@ -94,8 +94,13 @@ pub struct WaterRegimeIn {
 pub enum SpectrumIn {
     PiersonMoskowitz {},
     /// Tp = coefficient × √Hs (Hs in m, Tp in s), e.g. 4.9 for developing seas.
-    Bretschneider { tp_per_sqrt_hs: Q },
-    Jonswap { tp_per_sqrt_hs: Q, gamma: Q },
+    Bretschneider {
+        tp_per_sqrt_hs: Q,
+    },
+    Jonswap {
+        tp_per_sqrt_hs: Q,
+        gamma: Q,
+    },
 }
 
 #[derive(Debug, Deserialize)]
@@ -127,6 +132,7 @@ pub struct TerrainRegimeIn {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "snake_case")]
+#[allow(clippy::large_enum_variant)] // parsed once per file; boxing would only obscure the schema
 pub enum TerrainIn {
     /// Arctic ridge field (truncated-Gaussian heights, Poisson spacings, triangular ridges).
     Ridges {

@@ -35,12 +35,18 @@ pub struct PointSlam {
 impl PointSlam {
     /// (force, occurrences per hour) for a long-term slam force curve.
     pub fn curve(&self, m: &Mission, points: usize) -> Vec<(f64, f64)> {
-        let Some(spec) = &m.craft.slam else { return Vec::new() };
-        let top = (2.0 * self.design_force_n).max(spec.law.force_n(1.0, m.craft.water_density_kg_m3));
+        let Some(spec) = &m.craft.slam else {
+            return Vec::new();
+        };
+        let top =
+            (2.0 * self.design_force_n).max(spec.law.force_n(1.0, m.craft.water_density_kg_m3));
         (1..=points)
             .map(|i| {
                 let f = top * i as f64 / points as f64;
-                (f, slam_rate_per_hour(&self.terms, &spec.law, m.craft.water_density_kg_m3, f))
+                (
+                    f,
+                    slam_rate_per_hour(&self.terms, &spec.law, m.craft.water_density_kg_m3, f),
+                )
             })
             .collect()
     }
@@ -73,7 +79,10 @@ impl LimitLoads {
     pub fn compute(m: &Mission, r: &MissionResult) -> Result<LimitLoads> {
         let craft = &m.craft;
         let target = r.target_rate_per_h;
-        let spec = StationSpec::List { x_from_aft_m: r.stations_x_m.clone(), y_m: r.stations_y_m.clone() };
+        let spec = StationSpec::List {
+            x_from_aft_m: r.stations_x_m.clone(),
+            y_m: r.stations_y_m.clone(),
+        };
         // Slam statistics per hard point over on-cushion conditions.
         let mut points = Vec::new();
         for (hi, h) in craft.hard_points.iter().enumerate() {
@@ -152,24 +161,49 @@ impl LimitLoads {
         let mut dynamic: [Vec<f64>; 5] = std::array::from_fn(zeros);
         let mut sd = None;
         if let Some(spec_slam) = &craft.slam {
-            let bend = bending_point.map(|i| &points[i]).filter(|p| p.design_force_n > 0.0);
-            let tors = torsion_point.map(|i| &points[i]).filter(|p| p.design_force_n > 0.0);
+            let bend = bending_point
+                .map(|i| &points[i])
+                .filter(|p| p.design_force_n > 0.0);
+            let tors = torsion_point
+                .map(|i| &points[i])
+                .filter(|p| p.design_force_n > 0.0);
             if let Some(p) = bend {
                 let (x, y) = design.to_cg_axes(p.x_from_aft_m, p.y_m);
-                let v = kind_values(&integrate(&quasi_static_slam(&design, p.design_force_n, x, y)?, &design.planform, &st));
+                let v = kind_values(&integrate(
+                    &quasi_static_slam(&design, p.design_force_n, x, y)?,
+                    &design.planform,
+                    &st,
+                ));
                 quasi_static[0] = v[0].clone();
                 quasi_static[1] = v[1].clone();
             }
             if let Some(p) = tors {
                 let (x, y) = design.to_cg_axes(p.x_from_aft_m, p.y_m);
-                let v = kind_values(&integrate(&quasi_static_slam(&design, p.design_force_n, x, y)?, &design.planform, &st));
+                let v = kind_values(&integrate(
+                    &quasi_static_slam(&design, p.design_force_n, x, y)?,
+                    &design.planform,
+                    &st,
+                ));
                 quasi_static[2] = v[2].clone();
             }
             if craft.hull_beam.is_some() && (bend.is_some() || tors.is_some()) {
-                let (f, xf) = bend.map(|p| (p.design_force_n, p.x_from_aft_m)).unwrap_or((0.0, craft.length_m));
-                let torque = tors.map(|p| -p.design_force_n * (p.y_m - design.cg_y_m)).unwrap_or(0.0);
+                let (f, xf) = bend
+                    .map(|p| (p.design_force_n, p.x_from_aft_m))
+                    .unwrap_or((0.0, craft.length_m));
+                let torque = tors
+                    .map(|p| -p.design_force_n * (p.y_m - design.cg_y_m))
+                    .unwrap_or(0.0);
                 let xs_user: Vec<f64> = st.x_m.iter().map(|x| x + design.cg_from_aft_m).collect();
-                let res = structural_dynamic_slam(craft, &design, f, xf, torque, &xs_user, spec_slam.pulse_duration_s, m.modal_combination)?;
+                let res = structural_dynamic_slam(
+                    craft,
+                    &design,
+                    f,
+                    xf,
+                    torque,
+                    &xs_user,
+                    spec_slam.pulse_duration_s,
+                    m.modal_combination,
+                )?;
                 dynamic[0] = m.combination.dynamic_part(&res.shear_n).to_vec();
                 dynamic[1] = m.combination.dynamic_part(&res.bending_nm).to_vec();
                 dynamic[2] = m.combination.dynamic_part(&res.torsion_nm).to_vec();
@@ -180,13 +214,40 @@ impl LimitLoads {
         let mut envelopes = Vec::new();
         for (k, kind) in LoadKind::ALL.iter().enumerate() {
             let w = r.level(*kind);
-            let up = combine(m.combination, *kind, &Parts { static_load: &static_upper[k], quasi_static: &quasi_static[k], dynamic: &dynamic[k], seaway: w })?;
-            let lo = combine(m.combination, *kind, &Parts { static_load: &static_lower[k], quasi_static: &quasi_static[k], dynamic: &dynamic[k], seaway: w })?;
-            envelopes.push(Envelope { upper: up.upper, lower: lo.lower, governing: up.governing, ..lo });
+            let up = combine(
+                m.combination,
+                *kind,
+                &Parts {
+                    static_load: &static_upper[k],
+                    quasi_static: &quasi_static[k],
+                    dynamic: &dynamic[k],
+                    seaway: w,
+                },
+            )?;
+            let lo = combine(
+                m.combination,
+                *kind,
+                &Parts {
+                    static_load: &static_lower[k],
+                    quasi_static: &quasi_static[k],
+                    dynamic: &dynamic[k],
+                    seaway: w,
+                },
+            )?;
+            envelopes.push(Envelope {
+                upper: up.upper,
+                lower: lo.lower,
+                governing: up.governing,
+                ..lo
+            });
         }
 
         let mut landing_cases = Vec::new();
-        for contact in [Contact::BowAndStern, Contact::MidSection, Contact::DiagonalCorners] {
+        for contact in [
+            Contact::BowAndStern,
+            Contact::MidSection,
+            Contact::DiagonalCorners,
+        ] {
             let f = landing(&design, m.landing_deceleration_mps2, contact)?;
             landing_cases.push((contact, kind_values(&integrate(&f, &design.planform, &st))));
         }

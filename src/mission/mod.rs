@@ -53,16 +53,26 @@ impl SeaRule {
     pub fn spectrum(&self, hs_m: f64) -> Result<SeaSpectrum> {
         let r = match *self {
             SeaRule::PiersonMoskowitz => SeaSpectrum::pierson_moskowitz(hs_m),
-            SeaRule::Bretschneider { tp_per_sqrt_hs } => SeaSpectrum::bretschneider(hs_m, tp_per_sqrt_hs * hs_m.sqrt()),
-            SeaRule::Jonswap { tp_per_sqrt_hs, gamma } => SeaSpectrum::jonswap(hs_m, tp_per_sqrt_hs * hs_m.sqrt(), gamma),
+            SeaRule::Bretschneider { tp_per_sqrt_hs } => {
+                SeaSpectrum::bretschneider(hs_m, tp_per_sqrt_hs * hs_m.sqrt())
+            }
+            SeaRule::Jonswap {
+                tp_per_sqrt_hs,
+                gamma,
+            } => SeaSpectrum::jonswap(hs_m, tp_per_sqrt_hs * hs_m.sqrt(), gamma),
         };
         r.map_err(|e| Error::Request(e.to_string()))
     }
     pub fn describe(&self) -> String {
         match self {
             SeaRule::PiersonMoskowitz => "Pierson-Moskowitz (Hs only)".into(),
-            SeaRule::Bretschneider { tp_per_sqrt_hs } => format!("Bretschneider, Tp = {tp_per_sqrt_hs} sqrt(Hs[m]) s"),
-            SeaRule::Jonswap { tp_per_sqrt_hs, gamma } => format!("JONSWAP gamma {gamma}, Tp = {tp_per_sqrt_hs} sqrt(Hs[m]) s"),
+            SeaRule::Bretschneider { tp_per_sqrt_hs } => {
+                format!("Bretschneider, Tp = {tp_per_sqrt_hs} sqrt(Hs[m]) s")
+            }
+            SeaRule::Jonswap {
+                tp_per_sqrt_hs,
+                gamma,
+            } => format!("JONSWAP gamma {gamma}, Tp = {tp_per_sqrt_hs} sqrt(Hs[m]) s"),
         }
     }
 }
@@ -79,8 +89,14 @@ pub struct Cell {
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum Surface {
-    Sea { rule: SeaRule, cells: Vec<Cell> },
-    Terrain { spectrum: TerrainSpectrum, speed_mps: f64 },
+    Sea {
+        rule: SeaRule,
+        cells: Vec<Cell>,
+    },
+    Terrain {
+        spectrum: TerrainSpectrum,
+        speed_mps: f64,
+    },
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -123,32 +139,48 @@ struct V<'a> {
 
 impl V<'_> {
     fn q(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
-        q.value.to_si(dim, self.units).map_err(|m| self.src.invalid(q, field, m))
+        q.value
+            .to_si(dim, self.units)
+            .map_err(|m| self.src.invalid(q, field, m))
     }
     fn non_negative(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
         let v = self.q(q, dim, field)?;
         if v < 0.0 {
-            return Err(self.src.invalid(q, field, format!("must not be negative, got {}", q.value)));
+            return Err(self.src.invalid(
+                q,
+                field,
+                format!("must not be negative, got {}", q.value),
+            ));
         }
         Ok(v)
     }
     fn positive(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
         let v = self.q(q, dim, field)?;
         if v <= 0.0 {
-            return Err(self.src.invalid(q, field, format!("must be positive, got {}", q.value)));
+            return Err(self
+                .src
+                .invalid(q, field, format!("must be positive, got {}", q.value)));
         }
         Ok(v)
     }
     fn probability(&self, q: &Q, field: &str) -> Result<f64> {
         let v = self.non_negative(q, Dim::Dimensionless, field)?;
         if v > 1.0 + PROBABILITY_TOLERANCE {
-            return Err(self.src.invalid(q, field, format!("a probability cannot exceed 1, got {}", q.value)));
+            return Err(self.src.invalid(
+                q,
+                field,
+                format!("a probability cannot exceed 1, got {}", q.value),
+            ));
         }
         Ok(v)
     }
     fn sums_to_one(&self, at: &Q, field: &str, sum: f64) -> Result<()> {
         if (sum - 1.0).abs() > PROBABILITY_TOLERANCE {
-            return Err(self.src.invalid(at, field, format!("probabilities sum to {sum:.9}, not 1 (within {PROBABILITY_TOLERANCE:e})")));
+            return Err(self.src.invalid(
+                at,
+                field,
+                format!("probabilities sum to {sum:.9}, not 1 (within {PROBABILITY_TOLERANCE:e})"),
+            ));
         }
         Ok(())
     }
@@ -161,8 +193,13 @@ impl Mission {
     pub fn from_yaml(file: &str, text: &str, resolve: &mut Resolver<'_>) -> Result<Mission> {
         let src = Source::new(file);
         let raw: MissionFile = src.parse_yaml(text)?;
-        let (craft_name, craft_text) = resolve(&raw.craft.value)
-            .map_err(|e| src.invalid(&raw.craft, "craft", format!("cannot read the craft file `{}`: {e}", raw.craft.value)))?;
+        let (craft_name, craft_text) = resolve(&raw.craft.value).map_err(|e| {
+            src.invalid(
+                &raw.craft,
+                "craft",
+                format!("cannot read the craft file `{}`: {e}", raw.craft.value),
+            )
+        })?;
         let craft = Craft::from_yaml(&craft_name, &craft_text)?;
         let units = raw.units.unwrap_or(craft.units);
         let v = V { src: &src, units };
@@ -177,19 +214,31 @@ impl Mission {
         v.sums_to_one(&f.water, "fractions.water + fractions.terrain", p_w + p_t)?;
         let p_on = v.probability(&f.on_cushion, "fractions.on_cushion")?;
         let p_off = v.probability(&f.off_cushion, "fractions.off_cushion")?;
-        v.sums_to_one(&f.on_cushion, "fractions.on_cushion + fractions.off_cushion", p_on + p_off)?;
+        v.sums_to_one(
+            &f.on_cushion,
+            "fractions.on_cushion + fractions.off_cushion",
+            p_on + p_off,
+        )?;
 
         let mut speed_limit = Vec::new();
         if let Some(sl) = &raw.speed_limit {
             if sl.wave_height.len() != sl.max_speed.len() || sl.wave_height.is_empty() {
-                return Err(src.invalid_file("speed_limit", "needs as many max_speed values as wave_height values, at least one"));
+                return Err(src.invalid_file(
+                    "speed_limit",
+                    "needs as many max_speed values as wave_height values, at least one",
+                ));
             }
             for (i, (h, s)) in sl.wave_height.iter().zip(&sl.max_speed).enumerate() {
-                let hv = v.non_negative(h, Dim::Length, &format!("speed_limit.wave_height[{i}]"))?;
+                let hv =
+                    v.non_negative(h, Dim::Length, &format!("speed_limit.wave_height[{i}]"))?;
                 let sv = v.non_negative(s, Dim::Speed, &format!("speed_limit.max_speed[{i}]"))?;
                 if let Some(&(hp, _)) = speed_limit.last() {
                     if hv <= hp {
-                        return Err(src.invalid(h, "speed_limit.wave_height", "wave heights must increase"));
+                        return Err(src.invalid(
+                            h,
+                            "speed_limit.wave_height",
+                            "wave heights must increase",
+                        ));
                     }
                 }
                 speed_limit.push((hv, sv));
@@ -241,16 +290,37 @@ impl Mission {
         }
         match &r.on_cushion_terrain {
             None if p_t > 0.0 => {
-                return Err(src.invalid_file("regimes.on_cushion_terrain", format!("fractions.terrain is {p_t} but no terrain regime is described")))
+                return Err(src.invalid_file(
+                    "regimes.on_cushion_terrain",
+                    format!("fractions.terrain is {p_t} but no terrain regime is described"),
+                ))
             }
             None => {}
             Some(t) => {
                 let name = "on_cushion_terrain";
                 let spectrum = match &t.terrain {
-                    TerrainIn::Ridges { min_height, max_height, mean_height, side_slope, mean_spacing } => {
-                        let h0 = v.positive(min_height, Dim::Length, "regimes.on_cushion_terrain.terrain.ridges.min_height")?;
-                        let hmax = v.positive(max_height, Dim::Length, "regimes.on_cushion_terrain.terrain.ridges.max_height")?;
-                        let mean = v.positive(mean_height, Dim::Length, "regimes.on_cushion_terrain.terrain.ridges.mean_height")?;
+                    TerrainIn::Ridges {
+                        min_height,
+                        max_height,
+                        mean_height,
+                        side_slope,
+                        mean_spacing,
+                    } => {
+                        let h0 = v.positive(
+                            min_height,
+                            Dim::Length,
+                            "regimes.on_cushion_terrain.terrain.ridges.min_height",
+                        )?;
+                        let hmax = v.positive(
+                            max_height,
+                            Dim::Length,
+                            "regimes.on_cushion_terrain.terrain.ridges.max_height",
+                        )?;
+                        let mean = v.positive(
+                            mean_height,
+                            Dim::Length,
+                            "regimes.on_cushion_terrain.terrain.ridges.mean_height",
+                        )?;
                         if mean <= h0 {
                             return Err(src.invalid(mean_height, "regimes.on_cushion_terrain.terrain.ridges.mean_height", "the mean ridge height of the surveyed population must exceed the cut-off min_height"));
                         }
@@ -259,8 +329,17 @@ impl Mission {
                             .to_si(Dim::Angle, UnitSystem::Si)
                             .map_err(|m| src.invalid(side_slope, "side_slope", m))?;
                         // A plain number is degrees: engineers quote sail angles in degrees.
-                        let slope = if matches!(side_slope.value, crate::units::RawQuantity::Plain(_)) { slope.to_radians() } else { slope };
-                        let spacing = v.positive(mean_spacing, Dim::Length, "regimes.on_cushion_terrain.terrain.ridges.mean_spacing")?;
+                        let slope =
+                            if matches!(side_slope.value, crate::units::RawQuantity::Plain(_)) {
+                                slope.to_radians()
+                            } else {
+                                slope
+                            };
+                        let spacing = v.positive(
+                            mean_spacing,
+                            Dim::Length,
+                            "regimes.on_cushion_terrain.terrain.ridges.mean_spacing",
+                        )?;
                         let per_m = 1.0 / spacing;
                         let params = RidgeParams {
                             h0_m: h0,
@@ -269,27 +348,55 @@ impl Mission {
                             slope_rad: slope,
                             rate_per_m: per_m,
                         };
-                        TerrainSpectrum::Ridges(RidgeField::new(params).map_err(|e| src.invalid(min_height, "regimes.on_cushion_terrain.terrain.ridges", e.to_string()))?)
+                        TerrainSpectrum::Ridges(RidgeField::new(params).map_err(|e| {
+                            src.invalid(
+                                min_height,
+                                "regimes.on_cushion_terrain.terrain.ridges",
+                                e.to_string(),
+                            )
+                        })?)
                     }
-                    TerrainIn::Table { cycles_per_length, density } => {
+                    TerrainIn::Table {
+                        cycles_per_length,
+                        density,
+                    } => {
                         if cycles_per_length.len() != density.len() {
-                            return Err(src.invalid_file("regimes.on_cushion_terrain.terrain.table", "needs as many densities as frequencies"));
+                            return Err(src.invalid_file(
+                                "regimes.on_cushion_terrain.terrain.table",
+                                "needs as many densities as frequencies",
+                            ));
                         }
                         let lf = Dim::Length.factor(units);
                         let mut rows = Vec::new();
                         for (m, d) in cycles_per_length.iter().zip(density) {
-                            let mu = v.non_negative(m, Dim::Dimensionless, "terrain.table.cycles_per_length")? / lf;
-                            let s = v.non_negative(d, Dim::Dimensionless, "terrain.table.density")? * lf * lf * lf;
+                            let mu = v.non_negative(
+                                m,
+                                Dim::Dimensionless,
+                                "terrain.table.cycles_per_length",
+                            )? / lf;
+                            let s =
+                                v.non_negative(d, Dim::Dimensionless, "terrain.table.density")?
+                                    * lf
+                                    * lf
+                                    * lf;
                             rows.push((mu, s));
                         }
-                        TerrainSpectrum::Tabulated(TabulatedPsd::new(rows).map_err(|e| src.invalid_file("regimes.on_cushion_terrain.terrain.table", e.to_string()))?)
+                        TerrainSpectrum::Tabulated(TabulatedPsd::new(rows).map_err(|e| {
+                            src.invalid_file(
+                                "regimes.on_cushion_terrain.terrain.table",
+                                e.to_string(),
+                            )
+                        })?)
                     }
                 };
                 let speed = v.positive(&t.speed, Dim::Speed, "regimes.on_cushion_terrain.speed")?;
                 regimes.push(RegimeSpec {
                     regime: Regime::OnCushionTerrain,
                     fraction: p_t,
-                    surface: Surface::Terrain { spectrum, speed_mps: speed },
+                    surface: Surface::Terrain {
+                        spectrum,
+                        speed_mps: speed,
+                    },
                     headings: headings(&v, &t.headings, name, true)?,
                     weights: weights(&v, &craft, &t.weights, name)?,
                     heave_damping_ratio: 0.2,
@@ -298,7 +405,10 @@ impl Mission {
         }
 
         let (stations_along, stations_across) = match &raw.stations {
-            Some(s) => (s.along.as_ref().map(|a| a.value).unwrap_or(41), s.across.as_ref().map(|a| a.value).unwrap_or(21)),
+            Some(s) => (
+                s.along.as_ref().map(|a| a.value).unwrap_or(41),
+                s.across.as_ref().map(|a| a.value).unwrap_or(21),
+            ),
             None => (41, 21),
         };
         let combination = match &raw.combination {
@@ -306,7 +416,13 @@ impl Mission {
             Some(s) => match s.value.as_str() {
                 "consistent" => crate::combine::Rule::Consistent,
                 "paper" => crate::combine::Rule::Paper,
-                other => return Err(src.invalid(s, "combination", format!("`{other}` is not a rule; use `consistent` (default) or `paper`"))),
+                other => {
+                    return Err(src.invalid(
+                        s,
+                        "combination",
+                        format!("`{other}` is not a rule; use `consistent` (default) or `paper`"),
+                    ))
+                }
             },
         };
         let modal_combination = match &raw.modal_combination {
@@ -315,7 +431,13 @@ impl Mission {
                 "signed" => crate::slam::modes::ModalCombination::Signed,
                 "absolute_sum" => crate::slam::modes::ModalCombination::AbsoluteSum,
                 "srss" => crate::slam::modes::ModalCombination::Srss,
-                other => return Err(src.invalid(s, "modal_combination", format!("`{other}` is not one of signed, absolute_sum, srss"))),
+                other => {
+                    return Err(src.invalid(
+                        s,
+                        "modal_combination",
+                        format!("`{other}` is not one of signed, absolute_sum, srss"),
+                    ))
+                }
             },
         };
         let landing_deceleration_mps2 = match &raw.landing_deceleration {
@@ -357,16 +479,31 @@ impl Mission {
     }
 }
 
-fn headings(v: &V, map: &BTreeMap<String, Q>, regime: &str, terrain: bool) -> Result<Vec<(f64, f64)>> {
+fn headings(
+    v: &V,
+    map: &BTreeMap<String, Q>,
+    regime: &str,
+    terrain: bool,
+) -> Result<Vec<(f64, f64)>> {
     let field = format!("regimes.{regime}.headings");
     let mut out = Vec::new();
     let mut sum = 0.0;
     let mut first: Option<&Q> = None;
     for (k, q) in map {
         first.get_or_insert(q);
-        let deg: f64 = k.trim().parse().map_err(|_| v.src.invalid(q, &field, format!("heading `{k}` is not a number of degrees")))?;
+        let deg: f64 = k.trim().parse().map_err(|_| {
+            v.src.invalid(
+                q,
+                &field,
+                format!("heading `{k}` is not a number of degrees"),
+            )
+        })?;
         if !(0.0..=180.0).contains(&deg) {
-            return Err(v.src.invalid(q, &field, format!("heading {deg}° is outside 0–180° (180 head, 90 beam, 0 following)")));
+            return Err(v.src.invalid(
+                q,
+                &field,
+                format!("heading {deg}° is outside 0–180° (180 head, 90 beam, 0 following)"),
+            ));
         }
         let p = v.probability(q, &format!("{field}.{k}"))?;
         if terrain && p > 0.0 && deg <= 90.0 {
@@ -390,7 +527,12 @@ fn headings(v: &V, map: &BTreeMap<String, Q>, regime: &str, terrain: bool) -> Re
     }
 }
 
-fn weights(v: &V, craft: &Craft, map: &BTreeMap<String, Q>, regime: &str) -> Result<Vec<(usize, f64)>> {
+fn weights(
+    v: &V,
+    craft: &Craft,
+    map: &BTreeMap<String, Q>,
+    regime: &str,
+) -> Result<Vec<(usize, f64)>> {
     let field = format!("regimes.{regime}.weights");
     let mut out = Vec::new();
     let mut sum = 0.0;
@@ -398,9 +540,20 @@ fn weights(v: &V, craft: &Craft, map: &BTreeMap<String, Q>, regime: &str) -> Res
     // In the craft's order, so conditions enumerate the same way every run.
     for (k, q) in map {
         first.get_or_insert(q);
-        let idx = craft.conditions.iter().position(|c| c == k).ok_or_else(|| {
-            v.src.invalid(q, &field, format!("weight condition `{k}` is not defined by the craft; it defines {}", craft.conditions.join(", ")))
-        })?;
+        let idx = craft
+            .conditions
+            .iter()
+            .position(|c| c == k)
+            .ok_or_else(|| {
+                v.src.invalid(
+                    q,
+                    &field,
+                    format!(
+                        "weight condition `{k}` is not defined by the craft; it defines {}",
+                        craft.conditions.join(", ")
+                    ),
+                )
+            })?;
         let p = v.probability(q, &format!("{field}.{k}"))?;
         sum += p;
         if p > 0.0 {
@@ -428,13 +581,20 @@ fn envelope(v: &V, e: &EnvelopeIn, regime: &str, resolve: &mut Resolver<'_>) -> 
                     let x = v.non_negative(q, dim, &format!("{field}.{what}[{i}]"))?;
                     if let Some(&p) = out.last() {
                         if x <= p {
-                            return Err(v.src.invalid(q, &format!("{field}.{what}"), "cell edges must increase"));
+                            return Err(v.src.invalid(
+                                q,
+                                &format!("{field}.{what}"),
+                                "cell edges must increase",
+                            ));
                         }
                     }
                     out.push(x);
                 }
                 if out.len() < 2 {
-                    return Err(v.src.invalid_file(&format!("{field}.{what}"), "give at least two edges (one band)"));
+                    return Err(v.src.invalid_file(
+                        &format!("{field}.{what}"),
+                        "give at least two edges (one band)",
+                    ));
                 }
                 Ok(out)
             };
@@ -443,7 +603,11 @@ fn envelope(v: &V, e: &EnvelopeIn, regime: &str, resolve: &mut Resolver<'_>) -> 
             if e.probability.len() != he.len() - 1 {
                 return Err(v.src.invalid_file(
                     &format!("{field}.probability"),
-                    format!("needs one row per wave-height band ({}), got {}", he.len() - 1, e.probability.len()),
+                    format!(
+                        "needs one row per wave-height band ({}), got {}",
+                        he.len() - 1,
+                        e.probability.len()
+                    ),
                 ));
             }
             let mut cells = Vec::new();
@@ -451,13 +615,23 @@ fn envelope(v: &V, e: &EnvelopeIn, regime: &str, resolve: &mut Resolver<'_>) -> 
                 if row.len() != se.len() - 1 {
                     return Err(v.src.invalid_file(
                         &format!("{field}.probability[{i}]"),
-                        format!("needs one value per speed band ({}), got {}", se.len() - 1, row.len()),
+                        format!(
+                            "needs one value per speed band ({}), got {}",
+                            se.len() - 1,
+                            row.len()
+                        ),
                     ));
                 }
                 for (j, q) in row.iter().enumerate() {
                     let p = v.probability(q, &format!("{field}.probability[{i}][{j}]"))?;
                     if p > 0.0 {
-                        cells.push(Cell { probability: p, speed_lo_mps: se[j], speed_hi_mps: se[j + 1], hs_lo_m: he[i], hs_hi_m: he[i + 1] });
+                        cells.push(Cell {
+                            probability: p,
+                            speed_lo_mps: se[j],
+                            speed_hi_mps: se[j + 1],
+                            hs_lo_m: he[i],
+                            hs_hi_m: he[i + 1],
+                        });
                     }
                 }
             }
@@ -466,7 +640,10 @@ fn envelope(v: &V, e: &EnvelopeIn, regime: &str, resolve: &mut Resolver<'_>) -> 
     };
     let sum: f64 = cells.iter().map(|c| c.probability).sum();
     if (sum - 1.0).abs() > PROBABILITY_TOLERANCE {
-        return Err(v.src.invalid_file(&format!("{field}.probability"), format!("the cell probabilities sum to {sum:.9}, not 1")));
+        return Err(v.src.invalid_file(
+            &format!("{field}.probability"),
+            format!("the cell probabilities sum to {sum:.9}, not 1"),
+        ));
     }
     for c in &cells {
         if c.hs_hi_m <= 0.0 {
@@ -476,14 +653,29 @@ fn envelope(v: &V, e: &EnvelopeIn, regime: &str, resolve: &mut Resolver<'_>) -> 
     Ok(cells)
 }
 
-fn envelope_csv(v: &V, path: &Spanned<String>, field: &str, resolve: &mut Resolver<'_>) -> Result<Vec<Cell>> {
-    let (name, text) = resolve(&path.value).map_err(|e| v.src.invalid(path, field, format!("cannot read `{}`: {e}", path.value)))?;
+fn envelope_csv(
+    v: &V,
+    path: &Spanned<String>,
+    field: &str,
+    resolve: &mut Resolver<'_>,
+) -> Result<Vec<Cell>> {
+    let (name, text) = resolve(&path.value).map_err(|e| {
+        v.src
+            .invalid(path, field, format!("cannot read `{}`: {e}", path.value))
+    })?;
     let bad = |line: usize, msg: String| Error::Invalid {
-        place: crate::error::Place { file: name.clone(), line: line as u32, column: 1 },
+        place: crate::error::Place {
+            file: name.clone(),
+            line: line as u32,
+            column: 1,
+        },
         field: "envelope csv".into(),
         message: msg,
     };
-    let mut rdr = csv::ReaderBuilder::new().comment(Some(b'#')).trim(csv::Trim::All).from_reader(text.as_bytes());
+    let mut rdr = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
     let headers = rdr.headers().map_err(|e| bad(1, e.to_string()))?.clone();
     let col = |prefix: &str| -> Result<(usize, Dim, Option<&'static str>)> {
         let (i, h) = headers
@@ -492,7 +684,13 @@ fn envelope_csv(v: &V, path: &Spanned<String>, field: &str, resolve: &mut Resolv
             .find(|(_, h)| h.starts_with(prefix))
             .ok_or_else(|| bad(1, format!("no `{prefix}…` column; expected speed_lo, speed_hi, hs_lo, hs_hi, probability")))?;
         let unit = h.strip_prefix(prefix).unwrap_or("").trim_start_matches('_');
-        let dim = if prefix.starts_with("speed") { Dim::Speed } else if prefix.starts_with("hs") { Dim::Length } else { Dim::Dimensionless };
+        let dim = if prefix.starts_with("speed") {
+            Dim::Speed
+        } else if prefix.starts_with("hs") {
+            Dim::Length
+        } else {
+            Dim::Dimensionless
+        };
         let unit: Option<&'static str> = match unit {
             "" => None,
             "kn" => Some("kn"),
@@ -500,33 +698,76 @@ fn envelope_csv(v: &V, path: &Spanned<String>, field: &str, resolve: &mut Resolv
             "m_s" => Some("m/s"),
             "ft" => Some("ft"),
             "m" => Some("m"),
-            other => return Err(bad(1, format!("column `{h}`: unit suffix `{other}` not understood (kn, ft_s, m_s, ft, m)"))),
+            other => {
+                return Err(bad(
+                    1,
+                    format!(
+                        "column `{h}`: unit suffix `{other}` not understood (kn, ft_s, m_s, ft, m)"
+                    ),
+                ))
+            }
         };
         Ok((i, dim, unit))
     };
-    let cols = [col("speed_lo")?, col("speed_hi")?, col("hs_lo")?, col("hs_hi")?, col("probability")?];
+    let cols = [
+        col("speed_lo")?,
+        col("speed_hi")?,
+        col("hs_lo")?,
+        col("hs_hi")?,
+        col("probability")?,
+    ];
     let mut cells = Vec::new();
     for (n, rec) in rdr.records().enumerate() {
-        let line = rec.as_ref().ok().and_then(|r| r.position()).map(|p| p.line() as usize).unwrap_or(n + 2);
+        let line = rec
+            .as_ref()
+            .ok()
+            .and_then(|r| r.position())
+            .map(|p| p.line() as usize)
+            .unwrap_or(n + 2);
         let rec = rec.map_err(|e| bad(line, e.to_string()))?;
         let mut vals = [0.0; 5];
         for (k, (i, dim, unit)) in cols.iter().enumerate() {
             let cell = rec.get(*i).unwrap_or("");
-            let x: f64 = cell.parse().map_err(|_| bad(line, format!("`{cell}` in column {} is not a number", headers.get(*i).unwrap_or("?"))))?;
+            let x: f64 = cell.parse().map_err(|_| {
+                bad(
+                    line,
+                    format!(
+                        "`{cell}` in column {} is not a number",
+                        headers.get(*i).unwrap_or("?")
+                    ),
+                )
+            })?;
             let si = match unit {
-                Some(u) => dim.parse_si(&format!("{x} {u}")).map_err(|m| bad(line, m))?,
+                Some(u) => dim
+                    .parse_si(&format!("{x} {u}"))
+                    .map_err(|m| bad(line, m))?,
                 None => x * dim.factor(v.units),
             };
             if !(si.is_finite() && si >= 0.0) {
-                return Err(bad(line, format!("`{cell}` in column {} must be a non-negative number", headers.get(*i).unwrap_or("?"))));
+                return Err(bad(
+                    line,
+                    format!(
+                        "`{cell}` in column {} must be a non-negative number",
+                        headers.get(*i).unwrap_or("?")
+                    ),
+                ));
             }
             vals[k] = si;
         }
         if vals[1] < vals[0] || vals[3] < vals[2] {
-            return Err(bad(line, "a cell's upper edge is below its lower edge".into()));
+            return Err(bad(
+                line,
+                "a cell's upper edge is below its lower edge".into(),
+            ));
         }
         if vals[4] > 0.0 {
-            cells.push(Cell { probability: vals[4], speed_lo_mps: vals[0], speed_hi_mps: vals[1], hs_lo_m: vals[2], hs_hi_m: vals[3] });
+            cells.push(Cell {
+                probability: vals[4],
+                speed_lo_mps: vals[0],
+                speed_hi_mps: vals[1],
+                hs_lo_m: vals[2],
+                hs_hi_m: vals[3],
+            });
         }
     }
     Ok(cells)

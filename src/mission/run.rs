@@ -82,9 +82,15 @@ impl MissionResult {
     }
 
     /// The exceedance curve (level, occurrences per hour) of one load at one station.
-    pub fn exceedance_curve(&self, kind: LoadKind, station: usize, points: usize) -> Vec<(f64, f64)> {
+    pub fn exceedance_curve(
+        &self,
+        kind: LoadKind,
+        station: usize,
+        points: usize,
+    ) -> Vec<(f64, f64)> {
         let terms = self.terms(kind, station);
-        let top = 1.5 * self.level(kind)[station].max(terms.iter().map(|t| t.sigma).fold(0.0, f64::max));
+        let top =
+            1.5 * self.level(kind)[station].max(terms.iter().map(|t| t.sigma).fold(0.0, f64::max));
         (0..points)
             .map(|i| {
                 let l = top * i as f64 / (points - 1).max(1) as f64;
@@ -95,7 +101,11 @@ impl MissionResult {
 
     /// Kσ = L_1/50 / σ at mid-section for the most frequent and the most severe condition.
     pub fn k_sigma(&self, kind: LoadKind) -> (f64, f64) {
-        let i = if kind.is_transverse() { self.centreline_index } else { self.mid_index };
+        let i = if kind.is_transverse() {
+            self.centreline_index
+        } else {
+            self.mid_index
+        };
         let level = self.level(kind)[i];
         let sig = |c: &ConditionResult| c.moments.load(kind)[i].rms();
         let frequent = self
@@ -111,7 +121,10 @@ impl MissionResult {
 }
 
 pub(crate) fn kind_index(kind: LoadKind) -> usize {
-    LoadKind::ALL.iter().position(|k| *k == kind).expect("kind in ALL")
+    LoadKind::ALL
+        .iter()
+        .position(|k| *k == kind)
+        .expect("kind in ALL")
 }
 
 impl Mission {
@@ -131,8 +144,17 @@ impl Mission {
                         (Some(i), c.probability, speed, c.hs_hi_m, limited)
                     })
                     .collect(),
-                Surface::Terrain { spectrum, speed_mps } => {
-                    vec![(None, 1.0, *speed_mps, 4.0 * spectrum.variance_m2().sqrt(), false)]
+                Surface::Terrain {
+                    spectrum,
+                    speed_mps,
+                } => {
+                    vec![(
+                        None,
+                        1.0,
+                        *speed_mps,
+                        4.0 * spectrum.variance_m2().sqrt(),
+                        false,
+                    )]
                 }
             };
             for &(cell, pc, speed, hs, limited) in &corners {
@@ -175,7 +197,9 @@ impl Mission {
         let mut xs: Vec<f64> = (0..n).map(|i| l * i as f64 / (n - 1) as f64).collect();
         xs.push(l / 2.0);
         let m = self.stations_across.max(2);
-        let mut ys: Vec<f64> = (0..m).map(|i| -b / 2.0 + b * i as f64 / (m - 1) as f64).collect();
+        let mut ys: Vec<f64> = (0..m)
+            .map(|i| -b / 2.0 + b * i as f64 / (m - 1) as f64)
+            .collect();
         ys.push(0.0);
         for cfg in self.craft.configurations() {
             xs.push(cfg.cg_from_aft_m);
@@ -192,7 +216,10 @@ impl Mission {
     pub fn run(&self, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<MissionResult> {
         let conditions = self.conditions();
         let (xs, ys) = self.station_lists();
-        let spec = StationSpec::List { x_from_aft_m: xs.clone(), y_m: ys.clone() };
+        let spec = StationSpec::List {
+            x_from_aft_m: xs.clone(),
+            y_m: ys.clone(),
+        };
         let total = conditions.len();
         let done = std::sync::atomic::AtomicUsize::new(0);
         let results: Vec<Result<ConditionResult>> = conditions
@@ -219,13 +246,29 @@ impl Mission {
             limit_levels: Default::default(),
             dominant_condition: [None; 5],
             target_rate_per_h: target,
-            hard_points: self.craft.hard_points.iter().map(|h| h.name.clone()).collect(),
+            hard_points: self
+                .craft
+                .hard_points
+                .iter()
+                .map(|h| h.name.clone())
+                .collect(),
         };
         for kind in LoadKind::ALL {
-            let n = if kind.is_transverse() { result.stations_y_m.len() } else { result.stations_x_m.len() };
-            let levels: Vec<f64> = (0..n).map(|i| level_at_rate(&result.terms(kind, i), target)).collect();
-            let at = if kind.is_transverse() { centreline_index } else { mid_index };
-            result.dominant_condition[kind_index(kind)] = dominant_term(&result.terms(kind, at), levels[at]);
+            let n = if kind.is_transverse() {
+                result.stations_y_m.len()
+            } else {
+                result.stations_x_m.len()
+            };
+            let levels: Vec<f64> = (0..n)
+                .map(|i| level_at_rate(&result.terms(kind, i), target))
+                .collect();
+            let at = if kind.is_transverse() {
+                centreline_index
+            } else {
+                mid_index
+            };
+            result.dominant_condition[kind_index(kind)] =
+                dominant_term(&result.terms(kind, at), levels[at]);
             result.limit_levels[kind_index(kind)] = levels;
         }
         Ok(result)
@@ -237,17 +280,29 @@ impl Mission {
         let st = Stations::new(&cfg, spec)?;
         let r = &self.regimes[c.regime_index];
         let (env, grid) = match &r.surface {
-            Surface::Sea { rule, .. } => (Environment::Sea(rule.spectrum(c.hs_m)?), GridSpec::default()),
+            Surface::Sea { rule, .. } => (
+                Environment::Sea(rule.spectrum(c.hs_m)?),
+                GridSpec::default(),
+            ),
             // The ridge spectrum spans many decades of μ; a coarser log step still converges
             // (environment tests: 6e-4 at ln_step 0.1).
-            Surface::Terrain { spectrum, .. } => (Environment::Terrain(spectrum.clone()), GridSpec { ln_step: 0.1, ..GridSpec::default() }),
+            Surface::Terrain { spectrum, .. } => (
+                Environment::Terrain(spectrum.clone()),
+                GridSpec {
+                    ln_step: 0.1,
+                    ..GridSpec::default()
+                },
+            ),
         };
         let comps = env
             .components(c.speed_mps, c.heading_deg.to_radians(), &grid)
             .map_err(|e| Error::Request(format!("condition {c:?}: {e}")))?;
         let channels = hard_point_channels(self, &cfg);
         let moments = condition_moments(&model, &comps, &channels, Some(&st));
-        Ok(ConditionResult { condition: c.clone(), moments })
+        Ok(ConditionResult {
+            condition: c.clone(),
+            moments,
+        })
     }
 }
 
@@ -257,8 +312,16 @@ pub fn hard_point_channels(m: &Mission, cfg: &Configuration) -> Vec<MotionChanne
     for h in &m.craft.hard_points {
         let (x, y) = cfg.to_cg_axes(h.x_from_aft_m, h.y_m);
         let fp = (h.footprint_length_m, h.footprint_width_m);
-        ch.push(MotionChannel::RelativeSubmergence { x_m: x, y_m: y, footprint_m: fp });
-        ch.push(MotionChannel::RelativeVelocity { x_m: x, y_m: y, footprint_m: fp });
+        ch.push(MotionChannel::RelativeSubmergence {
+            x_m: x,
+            y_m: y,
+            footprint_m: fp,
+        });
+        ch.push(MotionChannel::RelativeVelocity {
+            x_m: x,
+            y_m: y,
+            footprint_m: fp,
+        });
     }
     ch
 }

@@ -39,9 +39,21 @@ pub fn seaway_files(m: &Mission, r: &MissionResult, u: UnitSystem) -> Vec<OutFil
     ex.comment("long-term exceedance: rate of peaks at or above each level, per operating hour, summed over all conditions");
     for kind in LoadKind::ALL {
         let (i, at) = if kind.is_transverse() {
-            (r.centreline_index, format!("y={}", num(out(r.stations_y_m[r.centreline_index], Dim::Length, u))))
+            (
+                r.centreline_index,
+                format!(
+                    "y={}",
+                    num(out(r.stations_y_m[r.centreline_index], Dim::Length, u))
+                ),
+            )
         } else {
-            (r.mid_index, format!("x={}", num(out(r.stations_x_m[r.mid_index], Dim::Length, u))))
+            (
+                r.mid_index,
+                format!(
+                    "x={}",
+                    num(out(r.stations_x_m[r.mid_index], Dim::Length, u))
+                ),
+            )
         };
         for (l, rate) in r.exceedance_curve(kind, i, 61) {
             ex.push(vec![
@@ -133,7 +145,11 @@ pub fn seaway_files(m: &Mission, r: &MissionResult, u: UnitSystem) -> Vec<OutFil
 pub fn seaway_summary(m: &Mission, r: &MissionResult, u: UnitSystem) -> serde_json::Value {
     let mut loads = serde_json::Map::new();
     for kind in LoadKind::ALL {
-        let i = if kind.is_transverse() { r.centreline_index } else { r.mid_index };
+        let i = if kind.is_transverse() {
+            r.centreline_index
+        } else {
+            r.mid_index
+        };
         let level = r.level(kind)[i];
         let (kf, ks) = r.k_sigma(kind);
         let dom = r.dominant_condition[kind_index(kind)].map(|d| {
@@ -160,8 +176,16 @@ pub fn seaway_summary(m: &Mission, r: &MissionResult, u: UnitSystem) -> serde_js
             }),
         );
     }
-    let limited = r.conditions.iter().filter(|c| c.condition.speed_limited).count();
-    let failed: usize = r.conditions.iter().map(|c| c.moments.failed_abs_freq.len()).sum();
+    let limited = r
+        .conditions
+        .iter()
+        .filter(|c| c.condition.speed_limited)
+        .count();
+    let failed: usize = r
+        .conditions
+        .iter()
+        .map(|c| c.moments.failed_abs_freq.len())
+        .sum();
     json!({
         "mission": m.name,
         "craft": m.craft.name,
@@ -195,9 +219,18 @@ fn side_names(kind: LoadKind) -> (&'static str, &'static str) {
 }
 
 impl<'a> MissionReport<'a> {
-    pub fn new(mission: &'a Mission, result: &'a MissionResult, units: UnitSystem) -> crate::Result<Self> {
+    pub fn new(
+        mission: &'a Mission,
+        result: &'a MissionResult,
+        units: UnitSystem,
+    ) -> crate::Result<Self> {
         let limits = crate::mission::limit::LimitLoads::compute(mission, result)?;
-        Ok(MissionReport { mission, result, limits, units })
+        Ok(MissionReport {
+            mission,
+            result,
+            limits,
+            units,
+        })
     }
 
     /// Upper and lower envelope of one load kind at the stations (SI).
@@ -214,7 +247,13 @@ impl<'a> MissionReport<'a> {
         for kind in LON {
             let (a, b) = side_names(kind);
             let n = kind_label(kind);
-            for part in ["static_upper_side", "static_lower_side", "quasi_static_slam", "dynamic_slam", "seaway"] {
+            for part in [
+                "static_upper_side",
+                "static_lower_side",
+                "quasi_static_slam",
+                "dynamic_slam",
+                "seaway",
+            ] {
                 header_l.push(col(&format!("{n}_{part}"), kind.dim(), u));
             }
             header_l.push(col(&format!("{n}_{a}"), kind.dim(), u));
@@ -239,12 +278,33 @@ impl<'a> MissionReport<'a> {
                 let d = kind.dim();
                 let e = &lim.envelopes[k];
                 let land: Vec<f64> = lim.landing.iter().map(|(_, v)| v[k][i]).collect();
-                for v in [lim.static_upper[k][i], lim.static_lower[k][i], lim.quasi_static[k][i], lim.dynamic[k][i], r.level(kind)[i], e.upper[i], e.lower[i]] {
+                for v in [
+                    lim.static_upper[k][i],
+                    lim.static_lower[k][i],
+                    lim.quasi_static[k][i],
+                    lim.dynamic[k][i],
+                    r.level(kind)[i],
+                    e.upper[i],
+                    e.lower[i],
+                ] {
                     row.push(num(out(v, d, u)));
                 }
-                row.push(num(out(land.iter().cloned().fold(f64::NEG_INFINITY, f64::max), d, u)));
-                row.push(num(out(land.iter().cloned().fold(f64::INFINITY, f64::min), d, u)));
-                row.push(e.governing.get(i).map(|g| g.component.name().to_string()).unwrap_or_default());
+                row.push(num(out(
+                    land.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+                    d,
+                    u,
+                )));
+                row.push(num(out(
+                    land.iter().cloned().fold(f64::INFINITY, f64::min),
+                    d,
+                    u,
+                )));
+                row.push(
+                    e.governing
+                        .get(i)
+                        .map(|g| g.component.name().to_string())
+                        .unwrap_or_default(),
+                );
             }
             lon.push(row);
         }
@@ -266,7 +326,13 @@ impl<'a> MissionReport<'a> {
             for kind in TRA {
                 let k = kind_index(kind);
                 let e = &lim.envelopes[k];
-                for v in [lim.static_upper[k][j], lim.static_lower[k][j], r.level(kind)[j], e.upper[j], e.lower[j]] {
+                for v in [
+                    lim.static_upper[k][j],
+                    lim.static_lower[k][j],
+                    r.level(kind)[j],
+                    e.upper[j],
+                    e.lower[j],
+                ] {
                     row.push(out(v, kind.dim(), u));
                 }
             }
@@ -274,7 +340,11 @@ impl<'a> MissionReport<'a> {
         }
         files.push(("envelopes_transverse.csv".into(), tra.to_bytes()));
 
-        let mut slam = Csv::new(vec!["point".into(), col("slam_force", Dim::Force, u), "occurrences_per_hour".into()]);
+        let mut slam = Csv::new(vec![
+            "point".into(),
+            col("slam_force", Dim::Force, u),
+            "occurrences_per_hour".into(),
+        ]);
         header(m, &mut slam);
         match &m.craft.slam {
             Some(s) => {
@@ -291,8 +361,14 @@ impl<'a> MissionReport<'a> {
             }
         }
         files.push(("slam.csv".into(), slam.to_bytes()));
-        files.push(("envelope_bending.svg".into(), super::plot::envelope_svg(self, LoadKind::Bending).into_bytes()));
-        files.push(("envelope_torsion.svg".into(), super::plot::envelope_svg(self, LoadKind::Torsion).into_bytes()));
+        files.push((
+            "envelope_bending.svg".into(),
+            super::plot::envelope_svg(self, LoadKind::Bending).into_bytes(),
+        ));
+        files.push((
+            "envelope_torsion.svg".into(),
+            super::plot::envelope_svg(self, LoadKind::Torsion).into_bytes(),
+        ));
         let mut summary = serde_json::to_vec_pretty(&self.summary_json()).unwrap_or_default();
         summary.push(b'\n');
         files.push(("summary.json".into(), summary));
@@ -328,17 +404,24 @@ impl<'a> MissionReport<'a> {
         for kind in LoadKind::ALL {
             let k = kind_index(kind);
             let e = &lim.envelopes[k];
-            let i = if kind.is_transverse() { r.centreline_index } else { mid };
+            let i = if kind.is_transverse() {
+                r.centreline_index
+            } else {
+                mid
+            };
             let peak_up = e.upper.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
             let peak_lo = e.lower.iter().cloned().fold(f64::INFINITY, f64::min);
-            env.insert(kind.name().into(), json!({
-                "unit": kind.dim().label(u),
-                "upper_at_mid": out(e.upper[i], kind.dim(), u),
-                "lower_at_mid": out(e.lower[i], kind.dim(), u),
-                "upper_peak": out(peak_up, kind.dim(), u),
-                "lower_peak": out(peak_lo, kind.dim(), u),
-                "governing_at_mid": e.governing.get(i).map(|g| g.component.name()),
-            }));
+            env.insert(
+                kind.name().into(),
+                json!({
+                    "unit": kind.dim().label(u),
+                    "upper_at_mid": out(e.upper[i], kind.dim(), u),
+                    "lower_at_mid": out(e.lower[i], kind.dim(), u),
+                    "upper_peak": out(peak_up, kind.dim(), u),
+                    "lower_peak": out(peak_lo, kind.dim(), u),
+                    "governing_at_mid": e.governing.get(i).map(|g| g.component.name()),
+                }),
+            );
         }
         let landing: Vec<serde_json::Value> = lim
             .landing
@@ -359,16 +442,40 @@ impl<'a> MissionReport<'a> {
         use std::fmt::Write;
         let (m, r, u, lim) = (self.mission, self.result, self.units, &self.limits);
         let mut s = String::new();
-        let _ = writeln!(s, "mission `{}`: craft `{}`, {} conditions, design level once per {} h, rule `{}`", m.name, m.craft.name, r.conditions.len(), num(m.return_period_h), m.combination.name());
-        let limited = r.conditions.iter().filter(|c| c.condition.speed_limited).count();
+        let _ = writeln!(
+            s,
+            "mission `{}`: craft `{}`, {} conditions, design level once per {} h, rule `{}`",
+            m.name,
+            m.craft.name,
+            r.conditions.len(),
+            num(m.return_period_h),
+            m.combination.name()
+        );
+        let limited = r
+            .conditions
+            .iter()
+            .filter(|c| c.condition.speed_limited)
+            .count();
         if limited > 0 {
             let _ = writeln!(s, "  note: {limited} conditions had their cell speed above the craft's speed-in-waves limit and were evaluated at the limit");
         }
         for p in &lim.points {
             if p.design_force_n > 0.0 {
-                let _ = writeln!(s, "  1/{}-hr slam force at {}: {} {}", num(m.return_period_h), p.name, super::tables::fmt_sig(out(p.design_force_n, Dim::Force, u)), Dim::Force.label(u));
+                let _ = writeln!(
+                    s,
+                    "  1/{}-hr slam force at {}: {} {}",
+                    num(m.return_period_h),
+                    p.name,
+                    super::tables::fmt_sig(out(p.design_force_n, Dim::Force, u)),
+                    Dim::Force.label(u)
+                );
             } else {
-                let _ = writeln!(s, "  slam at {}: does not reach the 1/{}-hr level (no slam loads from it)", p.name, num(m.return_period_h));
+                let _ = writeln!(
+                    s,
+                    "  slam at {}: does not reach the 1/{}-hr level (no slam loads from it)",
+                    p.name,
+                    num(m.return_period_h)
+                );
             }
             if !p.doubtful_conditions.is_empty() {
                 let _ = writeln!(s, "  warning: at {} the rms relative motion exceeds a quarter of the skirt depth in {} conditions: the linear model is doubtful there (seed 002)", p.name, p.doubtful_conditions.len());
@@ -378,13 +485,21 @@ impl<'a> MissionReport<'a> {
         for kind in LoadKind::ALL {
             let k = kind_index(kind);
             let e = &lim.envelopes[k];
-            let i = if kind.is_transverse() { r.centreline_index } else { mid };
+            let i = if kind.is_transverse() {
+                r.centreline_index
+            } else {
+                mid
+            };
             let (a, b) = side_names(kind);
             let _ = writeln!(
                 s,
                 "  {:<19} at {}: seaway 1/{}-hr {} {u_}, static {}, {a} {} / {b} {} {u_}",
                 kind.name(),
-                if kind.is_transverse() { "centreline" } else { "mid-section" },
+                if kind.is_transverse() {
+                    "centreline"
+                } else {
+                    "mid-section"
+                },
                 num(m.return_period_h),
                 super::tables::fmt_sig(out(r.level(kind)[i], kind.dim(), u)),
                 super::tables::fmt_sig(out(lim.static_upper[k][i], kind.dim(), u)),
@@ -425,7 +540,11 @@ impl<'a> Comparison<'a> {
         let x = frac * l;
         for w in 0..xs.len().saturating_sub(1) {
             if x <= xs[w + 1] {
-                let t = if xs[w + 1] > xs[w] { (x - xs[w]) / (xs[w + 1] - xs[w]) } else { 0.0 };
+                let t = if xs[w + 1] > xs[w] {
+                    (x - xs[w]) / (xs[w + 1] - xs[w])
+                } else {
+                    0.0
+                };
                 return v[w] + t * (v[w + 1] - v[w]);
             }
         }
@@ -439,8 +558,16 @@ impl<'a> Comparison<'a> {
         for kind in LON {
             let (s1, s2) = side_names(kind);
             for n in [na, nb] {
-                header_v.push(col(&format!("{n}_{}_{s1}", kind_label(kind)), kind.dim(), u));
-                header_v.push(col(&format!("{n}_{}_{s2}", kind_label(kind)), kind.dim(), u));
+                header_v.push(col(
+                    &format!("{n}_{}_{s1}", kind_label(kind)),
+                    kind.dim(),
+                    u,
+                ));
+                header_v.push(col(
+                    &format!("{n}_{}_{s2}", kind_label(kind)),
+                    kind.dim(),
+                    u,
+                ));
             }
         }
         let mut c = Csv::new(header_v);
@@ -461,8 +588,14 @@ impl<'a> Comparison<'a> {
             c.push_numbers(&row);
         }
         let mut files = vec![("envelopes_compare.csv".to_string(), c.to_bytes())];
-        files.push(("compare_bending.svg".into(), super::plot::compare_svg(self, LoadKind::Bending).into_bytes()));
-        files.push(("compare_torsion.svg".into(), super::plot::compare_svg(self, LoadKind::Torsion).into_bytes()));
+        files.push((
+            "compare_bending.svg".into(),
+            super::plot::compare_svg(self, LoadKind::Bending).into_bytes(),
+        ));
+        files.push((
+            "compare_torsion.svg".into(),
+            super::plot::compare_svg(self, LoadKind::Torsion).into_bytes(),
+        ));
         files.push(("compare.txt".into(), self.table().into_bytes()));
         files
     }
@@ -475,18 +608,43 @@ impl<'a> Comparison<'a> {
         let _ = writeln!(s, "{:<34} {:>14} {:>14} {:>8}", "", na, nb, "ratio");
         let row = |s: &mut String, label: &str, va: f64, vb: f64, dim: Dim| {
             let ratio = if vb.abs() > 0.0 { va / vb } else { f64::NAN };
-            let _ = writeln!(s, "{:<34} {:>14} {:>14} {:>8.2}", format!("{label} ({})", dim.label(u)), super::tables::fmt_sig(out(va, dim, u)), super::tables::fmt_sig(out(vb, dim, u)), ratio);
+            let _ = writeln!(
+                s,
+                "{:<34} {:>14} {:>14} {:>8.2}",
+                format!("{label} ({})", dim.label(u)),
+                super::tables::fmt_sig(out(va, dim, u)),
+                super::tables::fmt_sig(out(vb, dim, u)),
+                ratio
+            );
         };
         let mid = |rep: &MissionReport, v: &[f64]| Self::at_fraction(rep, v, 0.5);
         let (ua, la) = self.a.envelope(LoadKind::Bending);
         let (ub, lb) = self.b.envelope(LoadKind::Bending);
-        row(&mut s, "mid-section hogging", mid(self.a, ua), mid(self.b, ub), Dim::Moment);
-        row(&mut s, "mid-section sagging", mid(self.a, la), mid(self.b, lb), Dim::Moment);
+        row(
+            &mut s,
+            "mid-section hogging",
+            mid(self.a, ua),
+            mid(self.b, ub),
+            Dim::Moment,
+        );
+        row(
+            &mut s,
+            "mid-section sagging",
+            mid(self.a, la),
+            mid(self.b, lb),
+            Dim::Moment,
+        );
         let peak = |rep: &MissionReport| {
             let (up, lo) = rep.envelope(LoadKind::Torsion);
             up.iter().chain(lo).map(|x| x.abs()).fold(0.0, f64::max)
         };
-        row(&mut s, "peak torsion", peak(self.a), peak(self.b), Dim::Moment);
+        row(
+            &mut s,
+            "peak torsion",
+            peak(self.a),
+            peak(self.b),
+            Dim::Moment,
+        );
         // Which component makes the difference at mid-section bending (sag side).
         let comp = |rep: &MissionReport| {
             let k = kind_index(LoadKind::Bending);
@@ -508,9 +666,20 @@ impl<'a> Comparison<'a> {
             .max_by(|p, q| p.1.abs().total_cmp(&q.1.abs()))
             .unwrap_or(("none", 0.0));
         for (x, y) in ca.iter().zip(&cb) {
-            row(&mut s, &format!("  mid bending: {}", x.0), x.1, y.1, Dim::Moment);
+            row(
+                &mut s,
+                &format!("  mid bending: {}", x.0),
+                x.1,
+                y.1,
+                Dim::Moment,
+            );
         }
-        let _ = writeln!(s, "the component that differs most at mid-section bending: {name} ({} {})", super::tables::fmt_sig(out(diff, Dim::Moment, u)), Dim::Moment.label(u));
+        let _ = writeln!(
+            s,
+            "the component that differs most at mid-section bending: {name} ({} {})",
+            super::tables::fmt_sig(out(diff, Dim::Moment, u)),
+            Dim::Moment.label(u)
+        );
         s
     }
 }

@@ -9,7 +9,14 @@ use std::fmt::Write;
 const W: f64 = 720.0;
 const H: f64 = 420.0;
 const PAD: f64 = 60.0;
-const COLOURS: [&str; 6] = ["steelblue", "firebrick", "forestgreen", "purple", "darkorange", "grey"];
+const COLOURS: [&str; 6] = [
+    "steelblue",
+    "firebrick",
+    "forestgreen",
+    "purple",
+    "darkorange",
+    "grey",
+];
 
 struct Series<'a> {
     name: String,
@@ -27,33 +34,88 @@ fn svg(title: &str, x_label: &str, y_label: &str, series: &[Series]) -> String {
             y1 = y1.max(y);
         }
     }
-    if !(x1 > x0) {
+    if x1.partial_cmp(&x0) != Some(std::cmp::Ordering::Greater) {
         x1 = x0 + 1.0;
     }
-    if !(y1 > y0) {
+    if y1.partial_cmp(&y0) != Some(std::cmp::Ordering::Greater) {
         y1 = y0 + 1.0;
     }
     let px = |x: f64| PAD + (x - x0) / (x1 - x0) * (W - 2.0 * PAD);
     let py = |y: f64| H - PAD - (y - y0) / (y1 - y0) * (H - 2.0 * PAD);
     let mut s = String::new();
-    let _ = writeln!(s, r#"<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" viewBox="0 0 {W} {H}" font-family="sans-serif" font-size="12">"#);
+    let _ = writeln!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" viewBox="0 0 {W} {H}" font-family="sans-serif" font-size="12">"#
+    );
     let _ = writeln!(s, r#"<rect width="{W}" height="{H}" fill="white"/>"#);
-    let _ = writeln!(s, r#"<text x="{}" y="20" text-anchor="middle" font-size="14">{title}</text>"#, W / 2.0);
-    let _ = writeln!(s, r#"<line x1="{PAD}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="black"/>"#, py(0.0), W - PAD, py(0.0));
-    let _ = writeln!(s, r#"<rect x="{PAD}" y="{PAD}" width="{}" height="{}" fill="none" stroke="grey"/>"#, W - 2.0 * PAD, H - 2.0 * PAD);
+    let _ = writeln!(
+        s,
+        r#"<text x="{}" y="20" text-anchor="middle" font-size="14">{title}</text>"#,
+        W / 2.0
+    );
+    let _ = writeln!(
+        s,
+        r#"<line x1="{PAD}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="black"/>"#,
+        py(0.0),
+        W - PAD,
+        py(0.0)
+    );
+    let _ = writeln!(
+        s,
+        r#"<rect x="{PAD}" y="{PAD}" width="{}" height="{}" fill="none" stroke="grey"/>"#,
+        W - 2.0 * PAD,
+        H - 2.0 * PAD
+    );
     for i in 0..=4 {
         let f = i as f64 / 4.0;
         let (xv, yv) = (x0 + f * (x1 - x0), y0 + f * (y1 - y0));
-        let _ = writeln!(s, r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text>"#, px(xv), H - PAD + 16.0, super::tables::fmt_sig(xv));
-        let _ = writeln!(s, r#"<text x="{:.1}" y="{:.1}" text-anchor="end">{}</text>"#, PAD - 4.0, py(yv) + 4.0, super::tables::fmt_sig(yv));
+        let _ = writeln!(
+            s,
+            r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text>"#,
+            px(xv),
+            H - PAD + 16.0,
+            super::tables::fmt_sig(xv)
+        );
+        let _ = writeln!(
+            s,
+            r#"<text x="{:.1}" y="{:.1}" text-anchor="end">{}</text>"#,
+            PAD - 4.0,
+            py(yv) + 4.0,
+            super::tables::fmt_sig(yv)
+        );
     }
-    let _ = writeln!(s, r#"<text x="{}" y="{}" text-anchor="middle">{x_label}</text>"#, W / 2.0, H - 16.0);
-    let _ = writeln!(s, r#"<text x="14" y="{}" transform="rotate(-90 14 {})" text-anchor="middle">{y_label}</text>"#, H / 2.0, H / 2.0);
+    let _ = writeln!(
+        s,
+        r#"<text x="{}" y="{}" text-anchor="middle">{x_label}</text>"#,
+        W / 2.0,
+        H - 16.0
+    );
+    let _ = writeln!(
+        s,
+        r#"<text x="14" y="{}" transform="rotate(-90 14 {})" text-anchor="middle">{y_label}</text>"#,
+        H / 2.0,
+        H / 2.0
+    );
     for (k, ser) in series.iter().enumerate() {
         let c = COLOURS[k % COLOURS.len()];
-        let pts: Vec<String> = ser.x.iter().zip(&ser.y).map(|(&x, &y)| format!("{:.1},{:.1}", px(x), py(y))).collect();
-        let _ = writeln!(s, r#"<polyline fill="none" stroke="{c}" stroke-width="1.8" points="{}"/>"#, pts.join(" "));
-        let _ = writeln!(s, r#"<text x="{:.1}" y="{:.1}" fill="{c}">{}</text>"#, W - PAD + 4.0 - 150.0, PAD + 14.0 + 14.0 * k as f64, ser.name);
+        let pts: Vec<String> = ser
+            .x
+            .iter()
+            .zip(&ser.y)
+            .map(|(&x, &y)| format!("{:.1},{:.1}", px(x), py(y)))
+            .collect();
+        let _ = writeln!(
+            s,
+            r#"<polyline fill="none" stroke="{c}" stroke-width="1.8" points="{}"/>"#,
+            pts.join(" ")
+        );
+        let _ = writeln!(
+            s,
+            r#"<text x="{:.1}" y="{:.1}" fill="{c}">{}</text>"#,
+            W - PAD + 4.0 - 150.0,
+            PAD + 14.0 + 14.0 * k as f64,
+            ser.name
+        );
     }
     s.push_str("</svg>\n");
     s
@@ -64,19 +126,57 @@ pub fn envelope_svg(rep: &MissionReport, kind: LoadKind) -> String {
     let u = rep.units;
     let k = kind_index(kind);
     let lim = &rep.limits;
-    let conv = |v: &[f64]| v.iter().map(|x| kind.dim().from_si(*x, u)).collect::<Vec<_>>();
-    let xs: Vec<f64> = rep.result.stations_x_m.iter().map(|x| Dim::Length.from_si(*x, u)).collect();
+    let conv = |v: &[f64]| {
+        v.iter()
+            .map(|x| kind.dim().from_si(*x, u))
+            .collect::<Vec<_>>()
+    };
+    let xs: Vec<f64> = rep
+        .result
+        .stations_x_m
+        .iter()
+        .map(|x| Dim::Length.from_si(*x, u))
+        .collect();
     let e = &lim.envelopes[k];
     let series = vec![
-        Series { name: "upper".into(), x: &xs, y: conv(&e.upper) },
-        Series { name: "lower".into(), x: &xs, y: conv(&e.lower) },
-        Series { name: "static".into(), x: &xs, y: conv(&lim.static_upper[k]) },
-        Series { name: "quasi-static slam".into(), x: &xs, y: conv(&lim.quasi_static[k]) },
-        Series { name: "dynamic slam".into(), x: &xs, y: conv(&lim.dynamic[k]) },
-        Series { name: "seaway 1/50 h".into(), x: &xs, y: conv(rep.result.level(kind)) },
+        Series {
+            name: "upper".into(),
+            x: &xs,
+            y: conv(&e.upper),
+        },
+        Series {
+            name: "lower".into(),
+            x: &xs,
+            y: conv(&e.lower),
+        },
+        Series {
+            name: "static".into(),
+            x: &xs,
+            y: conv(&lim.static_upper[k]),
+        },
+        Series {
+            name: "quasi-static slam".into(),
+            x: &xs,
+            y: conv(&lim.quasi_static[k]),
+        },
+        Series {
+            name: "dynamic slam".into(),
+            x: &xs,
+            y: conv(&lim.dynamic[k]),
+        },
+        Series {
+            name: "seaway 1/50 h".into(),
+            x: &xs,
+            y: conv(rep.result.level(kind)),
+        },
     ];
     svg(
-        &format!("{}: {} envelope (rule {})", rep.mission.name, kind.name(), rep.mission.combination.name()),
+        &format!(
+            "{}: {} envelope (rule {})",
+            rep.mission.name,
+            kind.name(),
+            rep.mission.combination.name()
+        ),
         &format!("x from aft edge ({})", Dim::Length.label(u)),
         &format!("{} ({})", kind.name(), kind.dim().label(u)),
         &series,
@@ -87,13 +187,45 @@ pub fn envelope_svg(rep: &MissionReport, kind: LoadKind) -> String {
 pub fn compare_svg(c: &Comparison, kind: LoadKind) -> String {
     let u = c.a.units;
     let mut series = Vec::new();
-    let xa: Vec<f64> = c.a.result.stations_x_m.iter().map(|x| x / c.a.mission.craft.length_m).collect();
-    let xb: Vec<f64> = c.b.result.stations_x_m.iter().map(|x| x / c.b.mission.craft.length_m).collect();
+    let xa: Vec<f64> =
+        c.a.result
+            .stations_x_m
+            .iter()
+            .map(|x| x / c.a.mission.craft.length_m)
+            .collect();
+    let xb: Vec<f64> =
+        c.b.result
+            .stations_x_m
+            .iter()
+            .map(|x| x / c.b.mission.craft.length_m)
+            .collect();
     for (rep, xs) in [(c.a, &xa), (c.b, &xb)] {
         let (up, lo) = rep.envelope(kind);
-        let conv = |v: &[f64]| v.iter().map(|x| kind.dim().from_si(*x, u)).collect::<Vec<_>>();
-        series.push(Series { name: format!("{} upper", rep.mission.name), x: xs, y: conv(up) });
-        series.push(Series { name: format!("{} lower", rep.mission.name), x: xs, y: conv(lo) });
+        let conv = |v: &[f64]| {
+            v.iter()
+                .map(|x| kind.dim().from_si(*x, u))
+                .collect::<Vec<_>>()
+        };
+        series.push(Series {
+            name: format!("{} upper", rep.mission.name),
+            x: xs,
+            y: conv(up),
+        });
+        series.push(Series {
+            name: format!("{} lower", rep.mission.name),
+            x: xs,
+            y: conv(lo),
+        });
     }
-    svg(&format!("{} envelopes: {} vs {}", kind.name(), c.a.mission.name, c.b.mission.name), "x / L from aft edge", &format!("{} ({})", kind.name(), kind.dim().label(u)), &series)
+    svg(
+        &format!(
+            "{} envelopes: {} vs {}",
+            kind.name(),
+            c.a.mission.name,
+            c.b.mission.name
+        ),
+        "x / L from aft edge",
+        &format!("{} ({})", kind.name(), kind.dim().label(u)),
+        &series,
+    )
 }

@@ -198,8 +198,10 @@ pub struct OffCentreSlam {
 /// # Errors
 /// [`Error::Request`] unless the force and offset are finite and the roll inertia positive.
 pub fn off_centre_slam(force_n: f64, y_m: f64, roll_inertia_kgm2: f64) -> Result<OffCentreSlam> {
-    if !(force_n.is_finite() && y_m.is_finite() && roll_inertia_kgm2 > 0.0)
-        || !roll_inertia_kgm2.is_finite()
+    if !(force_n.is_finite()
+        && y_m.is_finite()
+        && roll_inertia_kgm2 > 0.0
+        && roll_inertia_kgm2.is_finite())
     {
         return Err(Error::Request(format!(
             "off-centre slam needs a finite force and offset and a positive roll inertia; got F = {force_n} N, y = {y_m} m, I_φ = {roll_inertia_kgm2} kg·m²"
