@@ -1,0 +1,143 @@
+//! End-to-end runs of the binary on the shipped files.
+
+use std::path::Path;
+use std::process::Command;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_acv-loads"))
+}
+
+#[test]
+fn mission_runs_and_reruns_byte_identical() {
+    let dir = tempfile::tempdir().unwrap();
+    let a = dir.path().join("a");
+    let b = dir.path().join("b");
+    for out in [&a, &b] {
+        let o = bin()
+            .args(["mission", "missions/aalc.yaml", "-o"])
+            .arg(out)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    for f in [
+        "envelopes_longitudinal.csv",
+        "summary.json",
+        "exceedance_midsection.csv",
+        "slam.csv",
+        "seaway_limit_longitudinal.csv",
+    ] {
+        let x = std::fs::read(a.join(f)).unwrap();
+        let y = std::fs::read(b.join(f)).unwrap();
+        assert_eq!(x, y, "{f} differs between runs");
+    }
+    let env = std::fs::read_to_string(a.join("envelopes_longitudinal.csv")).unwrap();
+    let header = env.lines().find(|l| !l.starts_with('#')).unwrap();
+    assert!(
+        header.starts_with("x_ft,shear_static_upper_side_lb"),
+        "{header}"
+    );
+    assert!(
+        header.contains("bending_moment_hog_lbft") && header.contains("bending_moment_sag_lbft")
+    );
+    // The hogging envelope lies above the sagging one at every station.
+    let cols: Vec<&str> = header.split(',').collect();
+    let hog = cols
+        .iter()
+        .position(|c| *c == "bending_moment_hog_lbft")
+        .unwrap();
+    let sag = cols
+        .iter()
+        .position(|c| *c == "bending_moment_sag_lbft")
+        .unwrap();
+    for line in env.lines().filter(|l| !l.starts_with('#')).skip(1) {
+        let v: Vec<&str> = line.split(',').collect();
+        let (h, s): (f64, f64) = (v[hog].parse().unwrap(), v[sag].parse().unwrap());
+        assert!(h >= s, "{line}");
+    }
+    // No temporary directory is left behind.
+    let leftovers: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().starts_with('.'))
+        .collect();
+    assert!(leftovers.is_empty());
+}
+
+#[test]
+fn rao_long_waves_are_contoured() {
+    let o = bin()
+        .args([
+            "rao",
+            "data/craft/aalc-150.yaml",
+            "--speed",
+            "35kn",
+            "--omega-min",
+            "0.01",
+            "--count",
+            "2",
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    let text = String::from_utf8(o.stdout).unwrap();
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let first: Vec<f64> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|c| c.parse().unwrap())
+        .collect();
+    let heave = header.iter().position(|c| *c == "heave_amp_ft_ft").unwrap();
+    let rel = header
+        .iter()
+        .position(|c| *c == "bow_rel_sub_amp_ft_ft")
+        .unwrap();
+    // ω = 0.01 rad/s: a 2 km wave; heave follows it (|z/η0| → 1), bow submergence → 0.
+    assert!((first[heave] - 1.0).abs() < 1e-3, "{}", first[heave]);
+    assert!(first[rel] < 1e-3, "{}", first[rel]);
+}
+
+#[test]
+fn bad_inputs_get_clear_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let craft = std::fs::read_to_string("data/craft/aalc-150.yaml").unwrap();
+    let cases = [
+        (
+            craft.replace("  beam: 42 ", "  beam: 42\n  bogus: 1 "),
+            "bogus",
+        ),
+        (
+            craft.replace("length: 82.2 ", "length: \"82.2 kn\" "),
+            "not a unit of length",
+        ),
+        (
+            craft.replace(
+                "uniform_weight_per_length: 1581.5",
+                "uniform_weight_per_length: -1581.5",
+            ),
+            "must not be negative",
+        ),
+    ];
+    for (i, (text, needle)) in cases.iter().enumerate() {
+        let p = dir.path().join(format!("c{i}.yaml"));
+        std::fs::write(&p, text).unwrap();
+        let o = bin().arg("craft").arg(&p).output().unwrap();
+        assert!(!o.status.success());
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains(needle), "case {i}: {err}");
+        assert!(
+            err.contains(&format!("c{i}.yaml:")),
+            "names the file with line: {err}"
+        );
+        assert!(!err.contains("panicked"));
+    }
+    let o = bin()
+        .args(["static", "data/craft/aalc-150.yaml", "--weight", "nope"])
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("heavy, light"));
+    assert!(Path::new("missions/asev.yaml").exists());
+}

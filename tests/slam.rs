@@ -1,0 +1,699 @@
+//! Slam statistics, slam and landing load cases, and load combination.
+//!
+//! - Eq. 17 (seed 003) / Eq. 35 (seed 000) against level up-crossings counted on a simulated
+//!   Gaussian process (random-phase cosines, a PRNG written here), Eq. 18 against the fraction
+//!   of time spent below the level and moving down faster than v;
+//! - closure (free-end residual ≤ 1e-9) of every rigid-body case, on the shipped craft and on
+//!   random craft; the quasi-static slam of a uniform craft against the free-beam closed form of
+//!   `slam::modes`; the signs the papers report (a bow slam sags, bow + stern landing sags,
+//!   mid-section landing hogs, diagonal corners twist);
+//! - the combination rules in their limits.
+#![allow(clippy::needless_range_loop)]
+
+mod common;
+
+use acv_loads::combine::{combine, Component, Parts, Rule, Side};
+use acv_loads::craft::{Configuration, Craft, SlamLaw};
+use acv_loads::loads::{closure_residual, integrate, LoadKind, Sectional, StationSpec, Stations};
+use acv_loads::slam::cases::{
+    landing, landing_reactions, quasi_static_slam, rigid_acceleration, structural_dynamic_slam,
+    Contact, BENDING_MODES, TORSION_MODES,
+};
+use acv_loads::slam::modes::{FreeFreeBeam, ModalCombination};
+use acv_loads::slam::rate::{
+    force_at_rate, immersion_rate_per_s, joint_probability, off_centre_slam, reaches_rate,
+    response_at_rate, slam_rate_per_hour, velocity_at_rate, SlamTerm, NOT_REACHED,
+};
+use common::{shipped, Skirt, Spec};
+use proptest::prelude::*;
+use std::f64::consts::PI;
+
+// ---------------------------------------------------------------------------------------
+// Eq. 17 / 18 against a simulated Gaussian process
+// ---------------------------------------------------------------------------------------
+
+/// SplitMix64: a tiny deterministic generator, uniform in [0, 1).
+struct Rng(u64);
+
+impl Rng {
+    fn uniform(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Counts over one long record of s(t) = Σ a_k cos(ω_k t + φ_k).
+struct Record {
+    sigma: f64,
+    sigma_dot: f64,
+    duration_s: f64,
+    /// For each (h, v): up-crossings of h with slope > v, and samples with s > h and ṡ > v.
+    crossings: Vec<u64>,
+    fraction: Vec<f64>,
+}
+
+/// A Pierson–Moskowitz-shaped spectrum ω⁻⁵ exp(−1.25 ω⁻⁴) on [0.5, 3] rad/s, 200 components
+/// with jittered (incommensurate) frequencies, fixed amplitudes √(2SΔω) and random phases, so
+/// the time averages of one record are those of the random-phase ensemble. Levels and slopes
+/// are given in units of σ and σ'.
+fn simulate(levels: &[(f64, f64)], duration_s: f64, seed: u64) -> Record {
+    let mut rng = Rng(seed);
+    let n = 200;
+    let (w_lo, w_hi) = (0.5, 3.0);
+    let dw = (w_hi - w_lo) / n as f64;
+    let mut amp = Vec::with_capacity(n);
+    let mut omega = Vec::with_capacity(n);
+    let mut phase = Vec::with_capacity(n);
+    for k in 0..n {
+        let w: f64 = w_lo + (k as f64 + rng.uniform()) * dw;
+        let s = w.powi(-5) * (-1.25 / w.powi(4)).exp();
+        amp.push((2.0 * s * dw).sqrt());
+        omega.push(w);
+        phase.push(2.0 * PI * rng.uniform());
+    }
+    let sigma = (amp.iter().map(|a| a * a / 2.0).sum::<f64>()).sqrt();
+    let sigma_dot = (amp
+        .iter()
+        .zip(&omega)
+        .map(|(a, w)| a * a * w * w / 2.0)
+        .sum::<f64>())
+    .sqrt();
+    let dt = 0.05;
+    let steps = (duration_s / dt) as usize;
+    // Rotating phasors z_k = e^{i(ω_k t + φ_k)}: s = Σ a Re z, ṡ = −Σ a ω Im z.
+    let (mut re, mut im): (Vec<f64>, Vec<f64>) = phase.iter().map(|p| (p.cos(), p.sin())).unzip();
+    let rot: Vec<(f64, f64)> = omega
+        .iter()
+        .map(|w| ((w * dt).cos(), (w * dt).sin()))
+        .collect();
+    let state = |re: &[f64], im: &[f64]| {
+        let mut s = 0.0;
+        let mut v = 0.0;
+        for k in 0..n {
+            s += amp[k] * re[k];
+            v -= amp[k] * omega[k] * im[k];
+        }
+        (s, v)
+    };
+    let mut crossings = vec![0u64; levels.len()];
+    let mut inside = vec![0u64; levels.len()];
+    let (mut s_prev, mut v_prev) = state(&re, &im);
+    for step in 1..=steps {
+        for k in 0..n {
+            let (c, sn) = rot[k];
+            let r = re[k] * c - im[k] * sn;
+            im[k] = re[k] * sn + im[k] * c;
+            re[k] = r;
+        }
+        if step % 4096 == 0 {
+            for k in 0..n {
+                let m = re[k].hypot(im[k]);
+                re[k] /= m;
+                im[k] /= m;
+            }
+        }
+        let (s, v) = state(&re, &im);
+        for (j, &(h, vt)) in levels.iter().enumerate() {
+            let (h, vt) = (h * sigma, vt * sigma_dot);
+            if s_prev < h && s >= h {
+                let frac = (h - s_prev) / (s - s_prev);
+                let slope = v_prev + frac * (v - v_prev);
+                if slope > vt {
+                    crossings[j] += 1;
+                }
+            }
+            if s > h && v > vt {
+                inside[j] += 1;
+            }
+        }
+        s_prev = s;
+        v_prev = v;
+    }
+    Record {
+        sigma,
+        sigma_dot,
+        duration_s: steps as f64 * dt,
+        crossings,
+        fraction: inside.iter().map(|&c| c as f64 / steps as f64).collect(),
+    }
+}
+
+#[test]
+fn eq17_matches_counted_crossings_and_eq18_the_time_fraction() {
+    let levels = [(0.0, 0.0), (1.5, 0.5), (2.0, 1.0), (1.0, 1.5)];
+    let rec = simulate(&levels, 200_000.0, 0x5EED_1975);
+    for (j, &(h, v)) in levels.iter().enumerate() {
+        let (h, v) = (h * rec.sigma, v * rec.sigma_dot);
+        let expected = immersion_rate_per_s(rec.sigma, rec.sigma_dot, h, v) * rec.duration_s;
+        let counted = rec.crossings[j] as f64;
+        // Poisson counting error √N; 4 standard errors.
+        assert!(
+            (counted - expected).abs() < 4.0 * expected.sqrt(),
+            "h={h:.3} v={v:.3}: counted {counted}, Eq. 17 gives {expected:.1}"
+        );
+        assert!(expected > 1000.0, "record too short for level {j}");
+        let p = joint_probability(rec.sigma, rec.sigma_dot, h, v);
+        assert!(
+            (rec.fraction[j] / p - 1.0).abs() < 0.1,
+            "h={h:.3} v={v:.3}: time fraction {} vs Eq. 18 {p}",
+            rec.fraction[j]
+        );
+    }
+}
+
+#[test]
+fn raising_the_clearance_lowers_the_rate_and_the_force() {
+    let law = SlamLaw::PressureCoefficient {
+        coefficient: 4.0,
+        area_m2: 12.0,
+    };
+    let rho = 1025.0;
+    let mut prev_rate = f64::INFINITY;
+    let mut prev_force = f64::INFINITY;
+    let mut saw_zero = false;
+    for i in 0..60 {
+        let h = 0.05 * i as f64;
+        let terms = [
+            SlamTerm {
+                probability: 0.6,
+                sigma_m: 0.35,
+                sigma_dot_mps: 1.1,
+                clearance_m: h,
+            },
+            SlamTerm {
+                probability: 0.1,
+                sigma_m: 0.6,
+                sigma_dot_mps: 1.9,
+                clearance_m: h,
+            },
+        ];
+        let rate = slam_rate_per_hour(&terms, &law, rho, 2.0e5);
+        assert!(rate < prev_rate, "h={h}: rate must fall with clearance");
+        prev_rate = rate;
+        let f = force_at_rate(&terms, &law, rho, 1.0 / 50.0);
+        if f > 0.0 {
+            assert!(f < prev_force, "h={h}");
+            assert!((slam_rate_per_hour(&terms, &law, rho, f) * 50.0 - 1.0).abs() < 1e-9);
+            assert!(reaches_rate(&terms, 1.0 / 50.0));
+        } else {
+            saw_zero = true;
+            assert!(!reaches_rate(&terms, 1.0 / 50.0));
+            assert_eq!(velocity_at_rate(&terms, 1.0 / 50.0), 0.0);
+        }
+        if f > 0.0 {
+            prev_force = f;
+        }
+    }
+    assert!(
+        saw_zero,
+        "a 3 m clearance should never be slammed once per 50 h"
+    );
+    assert!(NOT_REACHED.contains("1/50-hr"));
+}
+
+#[test]
+fn roll_acceleration_level_with_two_inertias() {
+    // Two weight conditions with different roll inertias: the level of α = F|y|/I_φ solves the
+    // summed rate, and lies between the levels each condition would give alone.
+    let law = SlamLaw::Table {
+        velocity_mps: vec![0.5, 2.0, 4.0],
+        force_n: vec![1.0e4, 2.0e5, 9.0e5],
+    };
+    let t = |p: f64| SlamTerm {
+        probability: p,
+        sigma_m: 0.5,
+        sigma_dot_mps: 1.6,
+        clearance_m: 0.7,
+    };
+    let (i1, i2, y) = (2.0e6, 3.0e6, 5.2);
+    let both = [(t(0.5), y / i1), (t(0.5), y / i2)];
+    let a = response_at_rate(&both, &law, 1025.0, 0.02).unwrap();
+    let f = force_at_rate(&[t(1.0)], &law, 1025.0, 0.02);
+    let a1 = off_centre_slam(f, y, i1).unwrap().roll_acceleration_rad_s2;
+    let a2 = off_centre_slam(f, y, i2).unwrap().roll_acceleration_rad_s2;
+    assert!(a < a1 && a > a2, "{a2} < {a} < {a1}");
+    // Its rate is the target.
+    let rate: f64 = both
+        .iter()
+        .map(|(t, s)| 3600.0 * t.rate_per_s(law.velocity_for_force_mps(a / s, 1025.0)))
+        .sum();
+    assert!((rate / 0.02 - 1.0).abs() < 1e-9);
+}
+
+// ---------------------------------------------------------------------------------------
+// Load cases
+// ---------------------------------------------------------------------------------------
+
+/// The skirt given as a pitch stiffness (≈ M L²/12 · ω², ω = 1.5 rad/s): the slam and landing
+/// cases do not depend on the skirt, and this keeps them independent of the pitch-mode match.
+fn stiff(mut spec: Spec) -> Spec {
+    let m = spec.total_weight_n() / common::G;
+    spec.skirt = Skirt::Stiffness(m * spec.length * spec.length / 12.0 * 1.5 * 1.5);
+    spec
+}
+
+fn uniform_spec() -> Spec {
+    stiff(Spec::plain(24.0, 11.0, 1.5e6))
+}
+
+fn peak(v: &[num_complex::Complex64]) -> f64 {
+    v.iter().map(|c| c.norm()).fold(0.0, f64::max)
+}
+
+fn stations(cfg: &Configuration) -> Stations {
+    Stations::new(cfg, &StationSpec::default()).unwrap()
+}
+
+/// The hard point's position in c.g. axes.
+fn hard_point(craft: &Craft, cfg: &Configuration, name: &str) -> (f64, f64) {
+    let p = craft.hard_points.iter().find(|p| p.name == name).unwrap();
+    cfg.to_cg_axes(p.x_from_aft_m, p.y_m)
+}
+
+#[test]
+fn quasi_static_slam_closes_sags_and_has_no_torsion_on_the_centreline() {
+    let craft = shipped("aalc-150.yaml");
+    for cfg in craft.configurations() {
+        assert!(!cfg.is_asymmetric());
+        let st = stations(&cfg);
+        for p in &craft.hard_points {
+            let (x, y) = cfg.to_cg_axes(p.x_from_aft_m, p.y_m);
+            let field = quasi_static_slam(&cfg, 1.0e6, x, y).unwrap();
+            let res = closure_residual(&field, &cfg.planform, &st);
+            assert!(res <= 1e-9, "{} {}: closure {res:e}", cfg.condition, p.name);
+        }
+        let (x, y) = hard_point(&craft, &cfg, "bow centre");
+        let s = integrate(
+            &quasi_static_slam(&cfg, 1.0e6, x, y).unwrap(),
+            &cfg.planform,
+            &st,
+        );
+        let pm = peak(&s.bending_nm);
+        assert!(pm > 0.0);
+        for (i, m) in s.bending_nm.iter().enumerate() {
+            assert!(
+                m.re <= 1e-9 * pm,
+                "{}: hogging {m} at x = {}",
+                cfg.condition,
+                st.x_m[i]
+            );
+        }
+        assert!(peak(&s.torsion_nm) <= 1e-9 * pm, "centreline slam twists");
+        // A corner slam twists, and the opposite corner twists the other way.
+        let (xs, ys) = hard_point(&craft, &cfg, "bow stbd");
+        let (xp, yp) = hard_point(&craft, &cfg, "bow port");
+        let ts = integrate(
+            &quasi_static_slam(&cfg, 1.0e6, xs, ys).unwrap(),
+            &cfg.planform,
+            &st,
+        );
+        let tp = integrate(
+            &quasi_static_slam(&cfg, 1.0e6, xp, yp).unwrap(),
+            &cfg.planform,
+            &st,
+        );
+        let mid = st.mid_index(&cfg);
+        assert!(ts.torsion_nm[mid].re.abs() > 1e-3 * pm);
+        assert!((ts.torsion_nm[mid].re + tp.torsion_nm[mid].re).abs() < 1e-9 * pm);
+    }
+}
+
+#[test]
+fn quasi_static_slam_of_a_uniform_craft_is_the_free_beam_closed_form() {
+    // Independent check: slam::modes' closed form for a uniform free-free beam,
+    // M = F(s − s_f)₊ − F s²/2L − 6Fe(s³/3 − Ls²/2)/L³ for a downward force F (here −F).
+    let spec = uniform_spec();
+    let cfg = spec.configuration();
+    let l = cfg.length_m();
+    let st = stations(&cfg);
+    let beam = FreeFreeBeam::new(l, 1.0e10, cfg.mass_kg / l).unwrap();
+    for frac in [0.2, 0.55, 0.9, 1.0] {
+        let s_f = frac * l;
+        let (x, y) = cfg.to_cg_axes(s_f, 0.0);
+        let sec = integrate(
+            &quasi_static_slam(&cfg, 3.0e5, x, y).unwrap(),
+            &cfg.planform,
+            &st,
+        );
+        let s_m: Vec<f64> = st
+            .x_m
+            .iter()
+            .map(|x| (x + cfg.cg_from_aft_m).clamp(0.0, l))
+            .collect();
+        let closed = beam.quasi_static_response(-3.0e5, s_f, &s_m).unwrap();
+        for i in 0..s_m.len() {
+            assert!(
+                (sec.bending_nm[i].re - closed.bending_nm[i]).abs() < 1e-9 * 3.0e5 * l,
+                "s_f={s_f} s={}",
+                s_m[i]
+            );
+            assert!((sec.shear_n[i].re - closed.shear_n[i]).abs() < 1e-9 * 3.0e5);
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    #[test]
+    fn every_case_closes_on_random_craft(
+        spec in common::any_craft().prop_map(stiff),
+        fx in 0.0f64..=1.0,
+        fy in -1.0f64..=1.0,
+        a_g in 0.0f64..4.0,
+    ) {
+        let craft = spec.craft();
+        let cfg = craft.configuration(0);
+        let st = stations(&cfg);
+        let pf = cfg.planform;
+        let x = pf.x_aft_m + fx * pf.length_m();
+        let y = 0.5 * (pf.y_port_m + pf.y_stbd_m) + fy * pf.beam_m() / 2.0;
+        let f = quasi_static_slam(&cfg, 7.0e5, x, y).unwrap();
+        prop_assert!(closure_residual(&f, &pf, &st) <= 1e-9);
+        for c in Contact::ALL {
+            let field = landing(&cfg, a_g * cfg.gravity_mps2, c).unwrap();
+            let res = closure_residual(&field, &pf, &st);
+            prop_assert!(res <= 1e-9, "{}: {res:e}", c.name());
+        }
+    }
+
+    #[test]
+    fn bow_end_slam_sags_any_symmetric_craft(spec in common::symmetric_craft(false).prop_map(stiff)) {
+        let cfg = spec.configuration();
+        let st = stations(&cfg);
+        let (x, y) = cfg.to_cg_axes(cfg.length_m(), 0.0);
+        let s = integrate(&quasi_static_slam(&cfg, 5.0e5, x, y).unwrap(), &cfg.planform, &st);
+        let pm = peak(&s.bending_nm);
+        for m in &s.bending_nm {
+            prop_assert!(m.re <= 1e-9 * pm, "hogging {} of peak {}", m.re, pm);
+        }
+    }
+}
+
+#[test]
+fn slam_aft_of_the_bow_end_leaves_a_hogging_overhang() {
+    // The documented exception: forward of the slam point the overhang carries only
+    // downward inertia, M = V = 0 at the free bow, so it hogs.
+    let cfg = uniform_spec().configuration();
+    let st = stations(&cfg);
+    let (x, y) = cfg.to_cg_axes(0.8 * cfg.length_m(), 0.0);
+    let s = integrate(
+        &quasi_static_slam(&cfg, 5.0e5, x, y).unwrap(),
+        &cfg.planform,
+        &st,
+    );
+    let mid = st.mid_index(&cfg);
+    assert!(s.bending_nm[mid].re < 0.0);
+    let fwd: Vec<f64> = (0..st.x_m.len())
+        .filter(|&i| st.x_m[i] > x)
+        .map(|i| s.bending_nm[i].re)
+        .collect();
+    assert!(fwd.iter().all(|&m| m >= -1e-9 * peak(&s.bending_nm)));
+    assert!(fwd.iter().any(|&m| m > 0.0));
+}
+
+fn landing_loads(cfg: &Configuration, c: Contact, st: &Stations) -> Sectional {
+    integrate(
+        &landing(cfg, 2.0 * cfg.gravity_mps2, c).unwrap(),
+        &cfg.planform,
+        st,
+    )
+}
+
+#[test]
+fn landing_cases_close_and_have_the_papers_signs() {
+    let craft = shipped("aalc-150.yaml");
+    for cfg in craft.configurations() {
+        let st = stations(&cfg);
+        let mid = st.mid_index(&cfg);
+        let g = cfg.gravity_mps2;
+        for c in Contact::ALL {
+            let field = landing(&cfg, 2.0 * g, c).unwrap();
+            let res = closure_residual(&field, &cfg.planform, &st);
+            assert!(
+                res <= 1e-9,
+                "{} {}: closure {res:e}",
+                cfg.condition,
+                c.name()
+            );
+            let r = landing_reactions(&cfg, 2.0 * g, c).unwrap();
+            let total: f64 = r.iter().map(|p| -p.force_n.re).sum();
+            assert!(
+                (total / (3.0 * cfg.mass_kg * g) - 1.0).abs() < 1e-12,
+                "n = 3"
+            );
+            assert!(r.iter().all(|p| p.force_n.re <= 0.0), "reactions push up");
+        }
+        let sag = landing_loads(&cfg, Contact::BowAndStern, &st);
+        let hog = landing_loads(&cfg, Contact::MidSection, &st);
+        let twist = landing_loads(&cfg, Contact::DiagonalCorners, &st);
+        assert!(sag.bending_nm[mid].re < 0.0, "bow + stern contact sags");
+        assert!(hog.bending_nm[mid].re > 0.0, "mid-section contact hogs");
+        let pm = peak(&sag.bending_nm);
+        assert!(peak(&sag.torsion_nm) < 1e-9 * pm);
+        assert!(
+            twist.torsion_nm[mid].re.abs() > 1e-2 * pm,
+            "diagonal contact twists"
+        );
+        // Mid-section contact is a pure 2 g upward deceleration; bow + stern puts no pitch.
+        let reactions = landing_reactions(&cfg, 2.0 * g, Contact::MidSection).unwrap();
+        let q = acv_loads::slam::cases::generalized_force(&reactions);
+        let a = rigid_acceleration(&cfg, [q[0] + cfg.mass_kg * g, q[1], q[2]]).unwrap();
+        assert!((a[0] + 2.0 * g).abs() < 1e-12 * g && a[1].abs() < 1e-12 && a[2].abs() < 1e-12);
+        let q = acv_loads::slam::cases::generalized_force(
+            &landing_reactions(&cfg, 2.0 * g, Contact::BowAndStern).unwrap(),
+        );
+        assert!(q[1].abs() < 1e-12 * cfg.mass_kg * g * cfg.length_m());
+    }
+    assert!(landing(&craft.configuration(0), -1.0, Contact::MidSection).is_err());
+    assert!(landing(&craft.configuration(0), f64::NAN, Contact::MidSection).is_err());
+}
+
+#[test]
+fn structural_dynamic_slam_signs_increment_and_summary() {
+    let craft = shipped("aalc-150.yaml");
+    let cfg = craft.configuration(0);
+    let st = stations(&cfg);
+    let mid = st.mid_index(&cfg);
+    let l = craft.length_m;
+    let s_m: Vec<f64> = st.x_m.iter().map(|x| x + cfg.cg_from_aft_m).collect();
+    let f = 1.0e6;
+    let (x, y) = hard_point(&craft, &cfg, "bow stbd");
+    let bow = craft
+        .hard_points
+        .iter()
+        .find(|p| p.name == "bow stbd")
+        .unwrap();
+    let torque = -f * y; // upward F at starboard y: starboard up, negative about +x
+    let pulse = craft.slam.as_ref().unwrap().pulse_duration_s;
+    let sd = structural_dynamic_slam(
+        &craft,
+        &cfg,
+        f,
+        bow.x_from_aft_m,
+        torque,
+        &s_m,
+        pulse,
+        ModalCombination::Signed,
+    )
+    .unwrap();
+    assert_eq!(sd.bending_modes.len(), BENDING_MODES);
+    assert_eq!(sd.torsion_modes.len(), TORSION_MODES);
+    for m in sd.bending_modes.iter().chain(&sd.torsion_modes) {
+        assert!(m.amplification > 0.0 && m.amplification <= 2.0);
+        assert!((m.tau_over_period - pulse / m.period_s).abs() < 1e-12);
+    }
+    assert!(sd
+        .bending_modes
+        .windows(2)
+        .all(|w| w[1].period_s < w[0].period_s));
+    // Same sign as the quasi-static slam at mid-length: a bow slam sags.
+    let qs = integrate(
+        &quasi_static_slam(&cfg, f, x, y).unwrap(),
+        &cfg.planform,
+        &st,
+    );
+    assert!(qs.bending_nm[mid].re < 0.0);
+    assert!(sd.bending_nm.modal_static_sum[mid] < 0.0);
+    assert!(
+        qs.torsion_nm[mid].re.signum() == sd.torsion_nm.modal_static_sum[mid].signum(),
+        "torsion: QS {} vs modal {}",
+        qs.torsion_nm[mid].re,
+        sd.torsion_nm.modal_static_sum[mid]
+    );
+    // Signed: total = static sum + increment.
+    for d in [&sd.shear_n, &sd.bending_nm, &sd.torsion_nm] {
+        for i in 0..s_m.len() {
+            let scale = d.total.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+            assert!((d.total[i] - d.modal_static_sum[i] - d.increment[i]).abs() < 1e-9 * scale);
+        }
+    }
+    // SRSS increment is a magnitude; a very long pulse is quasi-static (A → 1, ΔSD → 0).
+    let slow =
+        structural_dynamic_slam(&craft, &cfg, f, l, 0.0, &s_m, 1.0e4, ModalCombination::Srss)
+            .unwrap();
+    let inc = slow
+        .bending_nm
+        .increment
+        .iter()
+        .fold(0.0f64, |a, v| a.max(*v));
+    let tot = slow.bending_nm.total.iter().fold(0.0f64, |a, v| a.max(*v));
+    assert!(inc < 1e-3 * tot);
+    // Errors: no hull beam, bad pulse, station off the hull.
+    let mut bare = craft.clone();
+    bare.hull_beam = None;
+    assert!(structural_dynamic_slam(
+        &bare,
+        &cfg,
+        f,
+        l,
+        0.0,
+        &s_m,
+        pulse,
+        ModalCombination::Signed
+    )
+    .is_err());
+    assert!(
+        structural_dynamic_slam(&craft, &cfg, f, l, 0.0, &s_m, 0.0, ModalCombination::Signed)
+            .is_err()
+    );
+    assert!(structural_dynamic_slam(
+        &craft,
+        &cfg,
+        f,
+        l,
+        0.0,
+        &[l + 1.0],
+        pulse,
+        ModalCombination::Signed
+    )
+    .is_err());
+}
+
+#[test]
+fn modal_static_sum_approaches_the_quasi_static_slam_on_a_uniform_craft() {
+    // Uniform craft: the rigid-body QS slam is the free-beam one, so the 4-mode static sum is
+    // its truncated modal series (inertia relief); at mid-length it is within 10 %.
+    let spec = uniform_spec();
+    let text = spec.yaml() + "hull_beam: { ei: 2.0e10, gj: 3.0e10 }\n";
+    let craft = Craft::from_yaml("uniform.yaml", &text).unwrap();
+    let cfg = craft.configuration(0);
+    let st = stations(&cfg);
+    let mid = st.mid_index(&cfg);
+    let s_m: Vec<f64> = st.x_m.iter().map(|x| x + cfg.cg_from_aft_m).collect();
+    let l = craft.length_m;
+    let sd = structural_dynamic_slam(
+        &craft,
+        &cfg,
+        4.0e5,
+        l,
+        0.0,
+        &s_m,
+        0.09,
+        ModalCombination::Signed,
+    )
+    .unwrap();
+    let (x, y) = cfg.to_cg_axes(l, 0.0);
+    let qs = integrate(
+        &quasi_static_slam(&cfg, 4.0e5, x, y).unwrap(),
+        &cfg.planform,
+        &st,
+    );
+    let (a, b) = (sd.bending_nm.modal_static_sum[mid], qs.bending_nm[mid].re);
+    assert!((a / b - 1.0).abs() < 0.1, "modal {a} vs QS {b}");
+    assert!(sd.torsion_nm.total.iter().all(|v| *v == 0.0));
+}
+
+// ---------------------------------------------------------------------------------------
+// Combination
+// ---------------------------------------------------------------------------------------
+
+const S: [f64; 4] = [-3.0e6, 1.0e6, 0.0, 2.5e6];
+const W: [f64; 4] = [1.0e6, 2.0e6, 0.5e6, 0.0];
+const QS: [f64; 4] = [-2.0e6, -1.0e6, 0.7e6, 0.0];
+const D: [f64; 4] = [0.6e6, -0.4e6, 0.0, 1.0e6];
+
+#[test]
+fn without_slamming_both_rules_give_static_plus_minus_seaway() {
+    for rule in Rule::ALL {
+        for kind in LoadKind::ALL {
+            for zero_slam in [true, false] {
+                let z = [0.0; 4];
+                let parts = Parts {
+                    static_load: &S,
+                    quasi_static: if zero_slam { &z } else { &[] },
+                    dynamic: if zero_slam { &z } else { &[] },
+                    seaway: &W,
+                };
+                let e = combine(rule, kind, &parts).unwrap();
+                assert_eq!(e.rule, rule);
+                for i in 0..4 {
+                    assert_eq!(e.upper[i], S[i] + W[i], "{} {}", rule.name(), kind.name());
+                    assert_eq!(e.lower[i], S[i] - W[i]);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn without_seaway_and_dynamic_slam_the_rules_differ_by_the_sign_rule() {
+    let z = [0.0; 4];
+    let parts = Parts {
+        static_load: &S,
+        quasi_static: &QS,
+        dynamic: &z,
+        seaway: &z,
+    };
+    for kind in [LoadKind::Shear, LoadKind::Bending] {
+        let p = combine(Rule::Paper, kind, &parts).unwrap();
+        let c = combine(Rule::Consistent, kind, &parts).unwrap();
+        for i in 0..4 {
+            assert_eq!(p.upper[i], S[i] + QS[i]);
+            assert_eq!(p.lower[i], S[i] + QS[i]);
+            assert_eq!(c.upper[i], S[i] + QS[i].max(0.0));
+            assert_eq!(c.lower[i], S[i] + QS[i].min(0.0));
+        }
+    }
+    assert_eq!(Rule::Paper.name(), "paper");
+    assert_eq!(Rule::Consistent.name(), "consistent");
+}
+
+#[test]
+fn full_combination_torsion_and_transverse() {
+    let parts = Parts {
+        static_load: &S,
+        quasi_static: &QS,
+        dynamic: &D,
+        seaway: &W,
+    };
+    let b = combine(Rule::Consistent, LoadKind::Bending, &parts).unwrap();
+    let p = combine(Rule::Paper, LoadKind::Bending, &parts).unwrap();
+    let t = combine(Rule::Consistent, LoadKind::Torsion, &parts).unwrap();
+    let tp = combine(Rule::Paper, LoadKind::Torsion, &parts).unwrap();
+    let tr = combine(Rule::Paper, LoadKind::TransverseBending, &parts).unwrap();
+    for i in 0..4 {
+        let r = D[i].hypot(W[i]);
+        assert!((b.upper[i] - (S[i] + QS[i].max(0.0) + r)).abs() < 1e-6);
+        assert!((b.lower[i] - (S[i] + QS[i].min(0.0) - r)).abs() < 1e-6);
+        assert!((p.upper[i] - (S[i] + QS[i] + r)).abs() < 1e-6);
+        assert!((p.lower[i] - (S[i] + QS[i] - r)).abs() < 1e-6);
+        for e in [&t, &tp] {
+            assert!((e.upper[i] - (S[i] + QS[i].abs() + r)).abs() < 1e-6);
+            assert!((e.lower[i] - (S[i] - QS[i].abs() - r)).abs() < 1e-6);
+        }
+        assert_eq!(tr.upper[i], S[i] + W[i]);
+        assert_eq!(tr.lower[i], S[i] - W[i]);
+        assert!(b.upper[i] >= b.lower[i]);
+    }
+    // Station 0 sags most, from the static load; station 3 hogs, static still the largest part.
+    assert_eq!(b.governing[0].side, Side::Lower);
+    assert_eq!(b.governing[0].component, Component::Static);
+    assert_eq!(b.governing[3].side, Side::Upper);
+    assert_eq!(b.governing[3].component, Component::Static);
+    assert_eq!(tr.governing[1].component, Component::Seaway);
+}
