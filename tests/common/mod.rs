@@ -47,15 +47,17 @@ pub struct Spec {
 }
 
 impl Spec {
-    /// A plain craft: L × B, uniform weight only, ω_θ = 1.5 rad/s, ζ = 0.25.
+    /// A plain craft: L × B, uniform weight only, ζ = 0.25 and the pitch stiffness
+    /// K_θ = I_θ ω² for ω = 1.5 rad/s (I_θ = M L²/12; exact for uniform mass, m = ½).
     pub fn plain(length: f64, beam: f64, total_weight_n: f64) -> Spec {
+        let i_theta = total_weight_n / G * length * length / 12.0;
         Spec {
             length,
             beam,
             depth: 1.5,
             uniform_weight_per_length: total_weight_n / length,
             items: vec![],
-            skirt: Skirt::Frequency(1.5),
+            skirt: Skirt::Stiffness(i_theta * 1.5 * 1.5),
             zeta: 0.25,
             relative_damping: false,
             design_flow: 0.3 * length * beam,
@@ -68,6 +70,15 @@ impl Spec {
     pub fn total_weight_n(&self) -> f64 {
         self.uniform_weight_per_length * self.length
             + self.items.iter().map(|i| i.weight_n).sum::<f64>()
+    }
+
+    /// m = l_b / L from the weights, by hand (c.g. of uniform part at L/2).
+    pub fn m_ratio(&self) -> f64 {
+        let wu = self.uniform_weight_per_length * self.length;
+        let xg = (wu * self.length / 2.0
+            + self.items.iter().map(|i| i.weight_n * i.x).sum::<f64>())
+            / self.total_weight_n();
+        1.0 - xg / self.length
     }
 
     pub fn yaml(&self) -> String {
@@ -129,6 +140,19 @@ impl Spec {
     pub fn configuration(&self) -> Configuration {
         self.craft().configuration(0)
     }
+}
+
+/// Runs `f` on its own thread and gives up after `secs` seconds (for calls that may never
+/// return). The abandoned thread is left to die with the test process.
+pub fn with_timeout<T: Send + 'static>(
+    secs: u64,
+    f: impl FnOnce() -> T + Send + 'static,
+) -> Option<T> {
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(f());
+    });
+    rx.recv_timeout(std::time::Duration::from_secs(secs)).ok()
 }
 
 /// A shipped craft file under data/craft/.
@@ -266,7 +290,26 @@ fn assemble(
         })
         .collect();
     let (q, r, parabolic, per, zeta, rel, omega) = fs;
-    let skirt = if use_stiffness {
+    // A craft whose weight is all uniform has equal pitch and roll natural frequencies
+    // (both k_a/μ), and the crate cannot then match a pitch frequency (see the ignored
+    // `uniform_craft_pitch_frequency_match` test in tests/dynamics.rs); with the c.g. far
+    // from mid-length (m outside 0.4–0.6) heave and pitch share the modes about equally and
+    // the match is sometimes refused ("the cushion coupling may not allow it"; a few % of
+    // random craft at m = 0.3–0.35). Port/starboard asymmetric weights (a product of
+    // inertia) can mix pitch and roll half and half, which makes "the pitch mode" just as
+    // ambiguous. Such craft get their skirt as a stiffness.
+    let wu = share * total;
+    let xg = (wu * l / 2.0 + items.iter().map(|i| i.weight_n * i.x).sum::<f64>()) / total;
+    let m = 1.0 - xg / l;
+    let lateral = items.iter().map(|i| i.weight_n * i.y.abs()).sum::<f64>();
+    let moment_y = items.iter().map(|i| i.weight_n * i.y).sum::<f64>();
+    let product = items
+        .iter()
+        .map(|i| i.weight_n * i.y * (i.x - xg))
+        .sum::<f64>();
+    let asymmetric =
+        moment_y.abs() > 1e-9 * lateral.max(1.0) || product.abs() > 1e-9 * lateral.max(1.0) * l;
+    let skirt = if use_stiffness || asymmetric || items.is_empty() || !(0.4..=0.6).contains(&m) {
         // A pitch spring rate of the order I_θ ω² (I_θ estimated as M L²/12: any positive
         // value is a valid craft, this just keeps the frequency in a realistic range).
         Skirt::Stiffness(total / G * l * l / 12.0 * omega * omega)
