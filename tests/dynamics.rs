@@ -325,14 +325,14 @@ proptest! {
     }
 }
 
-/// Bug (src/dynamics/mod.rs, `Model::modes` ~l. 286–300 / `mode_of` l. 321–325, used by
+/// Regression (was: `Model::modes` / `mode_of`, used by
 /// `match_pitch_mode` l. 407): when all the weight is uniform, K_θ/I_θ = K_φ/I_φ = k_a/μ and
 /// d_θ/K_θ = d_φ/K_φ, so pitch and roll share one eigenvalue. `modes` takes one SVD null
 /// vector per copy of the double root; both come out as pure roll, no mode has a pitch
 /// share, `mode_of(1)` returns the heave–cushion mode, and the craft file is rejected
-/// ("could not find a skirt stiffness …") although k_a = I_θ ω²/∫∫x²dA is exact here.
+/// ("could not find a skirt stiffness …") although k_a = I_θ ω²/∫∫x²dA is exact here. Now
+/// each mode shape comes from inverse iteration started from each degree of freedom.
 #[test]
-#[ignore = "bug: pitch–roll double eigenvalue of an all-uniform craft; mode_of(1) returns heave, pitch-frequency match fails or hangs"]
 fn uniform_craft_pitch_frequency_match() {
     let mut spec = Spec::plain(30.0, 12.0, 1.5e6);
     spec.skirt = Skirt::Frequency(1.4);
@@ -357,14 +357,13 @@ fn uniform_craft_pitch_frequency_match() {
     assert!(mode.energy_share[1] > 0.5);
 }
 
-/// Bug (src/dynamics/mod.rs l. 286, `Model::modes`): `zmat.svd(false, true)` is nalgebra's
+/// Regression (was: `Model::modes`): `zmat.svd(false, true)` is nalgebra's
 /// SVD with no iteration limit (max_niter = 0); for this all-uniform craft with the skirt
 /// values `match_pitch_mode`'s Newton iteration reaches (after the mis-identified mode of
 /// the test above), the complex SVD never converges and `mode_of` spins forever — so
 /// `Craft::from_yaml` hangs on such a craft file. `try_svd` with a cap, returning no mode,
 /// would turn the hang into the error message.
 #[test]
-#[ignore = "bug: Model::modes hangs in an unbounded nalgebra SVD (uniform craft, Newton-reached skirt values)"]
 fn mode_identification_terminates() {
     let l = 34.59198031683198;
     let mut spec = Spec::plain(l, 19.660212185143624, 24101.55623437914 * l);

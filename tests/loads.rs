@@ -79,14 +79,10 @@ proptest! {
     fn seaway_and_static_fields_close_at_the_free_ends(spec in any_craft(), e in any_encounter()) {
         let cfg = spec.configuration();
         let model = Model::new(&cfg);
-        let st = default_stations(&cfg);
         let motion = solve(&model, e);
         let field = loads::seaway_field(&model, &motion);
         // Every free-end value vanishes to round-off of the terms (1e-12 of the term scale,
         // ~1e4 ε: the closed forms add a few dozen terms, the LU solve is backward stable).
-        // Relative to each distribution's own peak (what `closure_residual` measures) this
-        // cannot hold where the loads are a small difference of large terms — see
-        // `closure_residual_relative_to_each_peak`, ignored.
         let ends = loads::integrate(&field, &cfg.planform, &Stations::ends(&cfg.planform));
         let s = term_scale(&cfg, &motion);
         for kind in LoadKind::ALL {
@@ -94,16 +90,9 @@ proptest! {
             let tol = 1e-12 * s * arm(&cfg, kind);
             prop_assert!(v[0].norm() <= tol && v[1].norm() <= tol, "{kind:?} ends {v:?} > {tol} at {e:?}");
         }
-        // And the peak-relative residual where the loads are not cancellation-dominated:
-        // waves shorter than ~60 L, every distribution at least 1e-3 of the term scale.
-        let along = loads::integrate(&field, &cfg.planform, &st);
-        let k = e.kx_rad_per_m.hypot(e.ky_rad_per_m);
-        if k * cfg.length_m() >= 0.1
-            && LoadKind::ALL.iter().all(|&kd| peak(along.get(kd)) >= 1e-3 * s * arm(&cfg, kd))
-        {
-            let r = loads::closure_residual(&field, &cfg.planform, &st);
-            prop_assert!(r <= 1e-9, "seaway closure residual {r} at {e:?}");
-        }
+        // The crate's own closure measure (residual over the gross load) at every encounter.
+        let r = loads::closure_residual(&field, &cfg.planform);
+        prop_assert!(r <= 1e-9, "seaway closure residual {r} at {e:?}");
 
         // Static field: the residual relative to the static load scale M g L always, and
         // relative to the peak (closure_residual) when point weights make the loads nonzero
@@ -116,32 +105,22 @@ proptest! {
             let s = static_scale(&cfg, kind);
             prop_assert!(v[0].norm() <= 1e-12 * s && v[1].norm() <= 1e-9 * s, "static {kind:?} ends {v:?} (scale {s})");
         }
-        let along = loads::integrate(&field, &cfg.planform, &st);
-        if LoadKind::ALL.iter().all(|&kd| peak(along.get(kd)) >= 1e-6 * static_scale(&cfg, kd)) {
-            let r = loads::closure_residual(&field, &cfg.planform, &st);
-            prop_assert!(r <= 1e-9, "static closure residual {r}");
-        }
+        let r = loads::closure_residual(&field, &cfg.planform);
+        prop_assert!(r <= 1e-9, "static closure residual {r}");
     }
 }
 
-/// Bug (src/loads/mod.rs, `closure_residual`, the loop at the end: `scale =
-/// peak.max(f64::MIN_POSITIVE)` per distribution): each free-end residual is divided by
-/// that distribution's own peak. A distribution that is zero by symmetry (torsion of a
-/// port/starboard-symmetric craft in head seas, every static load of an all-uniform craft)
-/// has round-off for both and the "residual" is O(1); in long or beam waves, where one
-/// distribution is a small difference of large terms, it reaches 1e-5–1e-3 although the
-/// equations of motion hold to 1e-16 of the terms. DESIGN §9 asks ≤ 1e-9 over random
-/// frequencies; this literal property test fails (e.g. the 8 m × 2.4 m uniform craft in
-/// head seas, k = 1 rad/m: residual 1). A common scale (largest distribution × its arm, or
-/// the term scale) would make the measure meaningful.
+/// Regression (bug: `closure_residual` divided each distribution by its own peak, so a
+/// load zero by symmetry — torsion of a symmetric craft in head seas, every static load of an
+/// all-uniform craft — gave a residual of O(1), and long or beam waves 1e-5–1e-3, although
+/// the equations of motion hold to round-off). The residual is now relative to the gross
+/// load the integrals sum; this craft and these waves must all be ≤ 1e-9.
 #[test]
-#[ignore = "bug: closure_residual normalises each distribution by its own peak (O(1) for zero-by-symmetry loads, ≫1e-9 in long waves)"]
-fn closure_residual_relative_to_each_peak() {
+fn closure_residual_is_round_off_for_zero_by_symmetry_and_long_wave_loads() {
     let mut spec = Spec::plain(8.0, 2.4, 1920.0 * 8.0);
     spec.depth = 0.5;
     let cfg = spec.configuration();
     let model = Model::new(&cfg);
-    let st = default_stations(&cfg);
     let mut worst: f64 = 0.0;
     for e in [
         wave(1.0, deg(180.0), 0.0),
@@ -149,11 +128,11 @@ fn closure_residual_relative_to_each_peak() {
         wave(3e-3, deg(89.0), 5.0),
     ] {
         let mo = solve(&model, e);
-        let r = loads::closure_residual(&loads::seaway_field(&model, &mo), &cfg.planform, &st);
+        let r = loads::closure_residual(&loads::seaway_field(&model, &mo), &cfg.planform);
         worst = worst.max(r);
     }
     let state = model.static_state().unwrap();
-    let r = loads::closure_residual(&loads::static_field(&model, &state), &cfg.planform, &st);
+    let r = loads::closure_residual(&loads::static_field(&model, &state), &cfg.planform);
     worst = worst.max(r);
     assert!(worst <= 1e-9, "closure residual {worst}");
 }
@@ -672,4 +651,31 @@ fn unknown_weight_condition_lists_the_known_ones() {
         e.contains("nope") && e.contains("heavy") && e.contains("light"),
         "{e}"
     );
+}
+
+/// Regression (bug: a point force standing exactly on the aft or port edge was counted in
+/// that edge's own section, so V, T at the aft end and V(y) at the port side were the force
+/// itself instead of zero). A weight on the aft-port corner must close like any other.
+#[test]
+fn point_weight_on_the_aft_port_corner_closes() {
+    let mut spec = Spec::plain(20.0, 8.0, 2.0e5 * 20.0);
+    spec.items.push(Item {
+        x: 0.0,
+        y: -4.0,
+        weight_n: 6.0e5,
+    });
+    spec.skirt = Skirt::Stiffness(5.0e8);
+    let cfg = spec.configuration();
+    let model = Model::new(&cfg);
+    let state = model.static_state().unwrap();
+    let field = loads::static_field(&model, &state);
+    let ends = loads::integrate(&field, &cfg.planform, &Stations::ends(&cfg.planform));
+    for kind in LoadKind::ALL {
+        assert!(
+            ends.get(kind)[0].norm() <= 1e-9 * 6.0e5 * 20.0,
+            "{kind:?} at the aft/port end: {}",
+            ends.get(kind)[0]
+        );
+    }
+    assert!(loads::closure_residual(&field, &cfg.planform) <= 1e-9);
 }

@@ -283,7 +283,7 @@ fn quasi_static_slam_closes_sags_and_has_no_torsion_on_the_centreline() {
         for p in &craft.hard_points {
             let (x, y) = cfg.to_cg_axes(p.x_from_aft_m, p.y_m);
             let field = quasi_static_slam(&cfg, 1.0e6, x, y).unwrap();
-            let res = closure_residual(&field, &cfg.planform, &st);
+            let res = closure_residual(&field, &cfg.planform);
             assert!(res <= 1e-9, "{} {}: closure {res:e}", cfg.condition, p.name);
         }
         let (x, y) = hard_point(&craft, &cfg, "bow centre");
@@ -368,15 +368,14 @@ proptest! {
     ) {
         let craft = spec.craft();
         let cfg = craft.configuration(0);
-        let st = stations(&cfg);
         let pf = cfg.planform;
         let x = pf.x_aft_m + fx * pf.length_m();
         let y = 0.5 * (pf.y_port_m + pf.y_stbd_m) + fy * pf.beam_m() / 2.0;
         let f = quasi_static_slam(&cfg, 7.0e5, x, y).unwrap();
-        prop_assert!(closure_residual(&f, &pf, &st) <= 1e-9);
+        prop_assert!(closure_residual(&f, &pf) <= 1e-9);
         for c in Contact::ALL {
             let field = landing(&cfg, a_g * cfg.gravity_mps2, c).unwrap();
-            let res = closure_residual(&field, &pf, &st);
+            let res = closure_residual(&field, &pf);
             prop_assert!(res <= 1e-9, "{}: {res:e}", c.name());
         }
     }
@@ -433,7 +432,7 @@ fn landing_cases_close_and_have_the_papers_signs() {
         let g = cfg.gravity_mps2;
         for c in Contact::ALL {
             let field = landing(&cfg, 2.0 * g, c).unwrap();
-            let res = closure_residual(&field, &cfg.planform, &st);
+            let res = closure_residual(&field, &cfg.planform);
             assert!(
                 res <= 1e-9,
                 "{} {}: closure {res:e}",

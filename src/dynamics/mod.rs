@@ -94,15 +94,19 @@ pub struct Mode {
 }
 
 impl Mode {
-    pub fn dominant(&self) -> &'static str {
+    /// 0 heave, 1 pitch, 2 roll: the degree of freedom with the largest energy share.
+    pub fn dominant_index(&self) -> usize {
         let s = &self.energy_share;
         if s[0] >= s[1] && s[0] >= s[2] {
-            "heave"
+            0
         } else if s[1] >= s[2] {
-            "pitch"
+            1
         } else {
-            "roll"
+            2
         }
+    }
+    pub fn dominant(&self) -> &'static str {
+        ["heave", "pitch", "roll"][self.dominant_index()]
     }
 }
 
@@ -262,67 +266,142 @@ impl Model {
     /// All eigenvalues of the free system (7: three rigid-body pairs and the cushion root,
     /// which may pair with heave), ordered by natural frequency.
     pub fn eigenvalues(&self) -> Vec<Complex64> {
-        let mut ev: Vec<Complex64> = self
-            .state_matrix()
-            .complex_eigenvalues()
-            .iter()
-            .copied()
-            .collect();
+        // A bounded Schur iteration: a pathological matrix gives no eigenvalues, not a hang.
+        let Some(schur) = nalgebra::linalg::Schur::try_new(self.state_matrix(), 1e-15, 10_000)
+        else {
+            return Vec::new();
+        };
+        let mut ev: Vec<Complex64> = schur.complex_eigenvalues().iter().copied().collect();
         ev.sort_by(|a, b| a.norm().total_cmp(&b.norm()).then(a.im.total_cmp(&b.im)));
         ev
     }
 
+    /// A vector of the null space of Z(s) = s²A + sB + C by inverse iteration from `start`:
+    /// for a repeated eigenvalue (pitch and roll of an all-uniform craft can coincide) it is
+    /// the part of the eigenspace nearest `start`, so each degree of freedom finds its own
+    /// mode. Three LU solves, so it always terminates.
+    fn null_vector(&self, s: Complex64, start: [Complex64; 4]) -> Option<([Complex64; 4], f64)> {
+        // Shift off the eigenvalue so the solve is regular; the iteration still converges at
+        // a rate of the shift over the gap to the next eigenvalue.
+        let shift = s + Complex64::new(1e-9, 1e-9) * s.norm().max(1e-6);
+        let z = Matrix4::from_fn(|i, j| {
+            shift * shift * self.a[(i, j)] + shift * self.b[(i, j)] + self.c[(i, j)]
+        });
+        let lu = z.lu();
+        let mut v = Vector4::from_row_slice(&start);
+        let mut ln_growth = 0.0;
+        for _ in 0..3 {
+            v = lu.solve(&v)?;
+            let n = v.norm();
+            if !(n.is_finite() && n > 0.0) {
+                return None;
+            }
+            ln_growth += n.ln();
+            v /= Complex64::from(n);
+        }
+        Some(([v[0], v[1], v[2], v[3]], ln_growth))
+    }
+
+    /// The energy share of the mode of eigenvalue `s`. Inverse iteration is started from each
+    /// rigid-body degree of freedom; only starts that excite the mode grow (by ~1/shift per
+    /// step — a start in a decoupled subspace does not), and among those the one preferring
+    /// `prefer` and avoiding `exclude` (dofs already listed for an equal eigenvalue) is kept.
+    fn shape_share(
+        &self,
+        s: Complex64,
+        prefer: Option<usize>,
+        exclude: &[usize],
+    ) -> Option<[f64; 3]> {
+        let runs: Vec<(usize, [f64; 3], f64)> = (0..3)
+            .filter_map(|d| {
+                self.null_vector(s, Self::unit(d))
+                    .map(|(v, g)| (d, self.energy_share(&v), g))
+            })
+            .collect();
+        let top = runs.iter().map(|r| r.2).fold(f64::NEG_INFINITY, f64::max);
+        // Within a factor 1e3 of the largest growth per step: the start excites the mode.
+        runs.into_iter()
+            .filter(|r| r.2 >= top - 3.0 * 1e3f64.ln() && !exclude.contains(&r.0))
+            .max_by(|a, b| {
+                let key = |r: &(usize, [f64; 3], f64)| r.1[prefer.unwrap_or(r.0)];
+                key(a).total_cmp(&key(b))
+            })
+            .map(|r| r.1)
+    }
+
+    /// Share of heave, pitch, roll in the rigid-body kinetic energy of a mode shape.
+    fn energy_share(&self, v: &[Complex64; 4]) -> [f64; 3] {
+        let e: [f64; 3] = std::array::from_fn(|i| self.a[(i, i)] * v[i].norm_sqr());
+        let tot: f64 = e.iter().sum();
+        if tot > 0.0 {
+            e.map(|x| x / tot)
+        } else {
+            [0.0; 3]
+        }
+    }
+
+    fn mode(&self, s: Complex64, share: [f64; 3]) -> Mode {
+        let wn = s.norm();
+        Mode {
+            eigenvalue: s,
+            natural_frequency_rad_s: wn,
+            damping_ratio: if wn > 0.0 { -s.re / wn } else { 1.0 },
+            energy_share: share,
+        }
+    }
+
+    fn unit(dof: usize) -> [Complex64; 4] {
+        std::array::from_fn(|i| Complex64::from(if i == dof { 1.0 } else { 0.0 }))
+    }
+
     /// The oscillatory modes (one per complex pair, Im s > 0) and real roots, with their
-    /// make-up from the null vector of Z(s) = s²A + sB + C.
+    /// make-up. A repeated eigenvalue is listed once per degree of freedom it carries.
     pub fn modes(&self) -> Vec<Mode> {
-        let mut out = Vec::new();
-        for s in self.eigenvalues() {
-            if s.im < -1e-12 * s.norm() {
-                continue;
-            }
-            let zmat = Matrix4::from_fn(|i, j| {
-                s * s * self.a[(i, j)] + s * self.b[(i, j)] + self.c[(i, j)]
-            });
-            let svd = zmat.svd(false, true);
-            let vt = match svd.v_t {
-                Some(v) => v,
-                None => continue,
-            };
-            // The right singular vector of the smallest singular value spans the null space.
-            let (imin, _) = svd
-                .singular_values
+        let ev: Vec<Complex64> = self
+            .eigenvalues()
+            .into_iter()
+            .filter(|s| s.im >= -1e-12 * s.norm())
+            .collect();
+        let mut out: Vec<Mode> = Vec::new();
+        for s in ev {
+            // Degrees of freedom already claimed by an equal eigenvalue listed before.
+            let taken: Vec<usize> = out
                 .iter()
-                .enumerate()
-                .min_by(|a, b| a.1.total_cmp(b.1))
-                .expect("4 singular values");
-            let v: Vec<Complex64> = (0..4).map(|j| vt[(imin, j)].conj()).collect();
-            let mut e = [0.0; 3];
-            for (i, ei) in e.iter_mut().enumerate() {
-                *ei = self.a[(i, i)] * v[i].norm_sqr();
+                .filter(|m| (m.eigenvalue - s).norm() <= 1e-8 * s.norm().max(1e-12))
+                .map(|m| m.dominant_index())
+                .collect();
+            if let Some(share) = self.shape_share(s, None, &taken) {
+                out.push(self.mode(s, share));
             }
-            let tot: f64 = e.iter().sum();
-            let share = if tot > 0.0 {
-                [e[0] / tot, e[1] / tot, e[2] / tot]
-            } else {
-                [0.0; 3]
-            };
-            let wn = s.norm();
-            out.push(Mode {
-                eigenvalue: s,
-                natural_frequency_rad_s: wn,
-                damping_ratio: if wn > 0.0 { -s.re / wn } else { 1.0 },
-                energy_share: share,
-            });
         }
         out
     }
 
-    /// The oscillatory mode with the largest share of `dof` (0 heave, 1 pitch, 2 roll).
+    /// The oscillatory mode with the largest share of `dof` (0 heave, 1 pitch, 2 roll),
+    /// each mode shape found by inverse iteration started from that degree of freedom.
     pub fn mode_of(&self, dof: usize) -> Option<Mode> {
-        self.modes()
+        self.eigenvalues()
             .into_iter()
-            .filter(|m| m.eigenvalue.im > 0.0)
+            .filter(|s| s.im > 0.0)
+            .filter_map(|s| {
+                self.shape_share(s, Some(dof), &[])
+                    .map(|sh| self.mode(s, sh))
+            })
             .max_by(|a, b| a.energy_share[dof].total_cmp(&b.energy_share[dof]))
+    }
+
+    /// The oscillatory mode with a real pitch share (≥ 0.2) whose eigenvalue is nearest `s0`.
+    pub fn pitch_mode_near(&self, s0: Complex64) -> Option<Mode> {
+        self.eigenvalues()
+            .into_iter()
+            .filter(|s| s.im > 0.0)
+            .filter_map(|s| self.shape_share(s, Some(1), &[]).map(|sh| self.mode(s, sh)))
+            .filter(|m| m.energy_share[1] >= 0.2)
+            .min_by(|a, b| {
+                (a.eigenvalue - s0)
+                    .norm()
+                    .total_cmp(&(b.eigenvalue - s0).norm())
+            })
     }
 
     /// Static perturbation [z_s, θ_s, φ_s, m_Bs] that balances the moment the nominal
@@ -352,6 +431,45 @@ impl Model {
         ];
         self.pressure(&c, Complex64::new(0.0, 0.0)).re
     }
+}
+
+/// Newton iteration on two unknowns with a forward-difference Jacobian and damped steps;
+/// converged when both residuals are below 1e-11 (the eigenvalues' own accuracy is ~1e-12),
+/// or, after 60 steps, at the best point if that is below 1e-9.
+fn newton_2d(
+    mut eval: impl FnMut(f64, f64) -> Option<(f64, f64)>,
+    start: (f64, f64),
+) -> Option<(f64, f64)> {
+    let (mut x, mut y) = start;
+    let mut best = (f64::INFINITY, x, y);
+    for _ in 0..60 {
+        let (r0, r1) = eval(x, y)?;
+        let res = r0.abs().max(r1.abs());
+        if res < best.0 {
+            best = (res, x, y);
+        }
+        if res < 1e-11 {
+            return Some((x, y));
+        }
+        let h = 1e-6;
+        let (a0, a1) = eval(x + h, y)?;
+        let (b0, b1) = eval(x, y + h)?;
+        let j = [
+            [(a0 - r0) / h, (b0 - r0) / h],
+            [(a1 - r1) / h, (b1 - r1) / h],
+        ];
+        let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+        if det.abs() < 1e-300 {
+            break;
+        }
+        let dx = (r0 * j[1][1] - r1 * j[0][1]) / det;
+        let dy = (j[0][0] * r1 - j[1][0] * r0) / det;
+        // Damped steps keep the followed mode the same one.
+        let step = 1.0f64.min(0.5 / dx.abs().max(dy.abs()).max(1e-300));
+        x -= step * dx;
+        y -= step * dy;
+    }
+    (best.0 < 1e-9).then_some((best.1, best.2))
 }
 
 /// The complex spring per unit area through which the surface acts on the hull:
@@ -398,61 +516,43 @@ pub fn match_pitch_mode(
     let i_theta = base.pitch_inertia_kgm2();
     let k0 = i_theta * omega * omega / ixx;
     let c0 = 2.0 * zeta * (i_theta * k0 * ixx).sqrt() / ixx;
-    let eval = |lk: f64, lc: f64| -> Option<(f64, f64)> {
-        let bs = Bedspring {
-            stiffness_n_per_m3: lk.exp(),
-            damping_ns_per_m3: lc.exp(),
-            damping_acts_on: form,
-        };
-        let m = Model::new(&craft.configuration_with(condition, bs)).mode_of(1)?;
-        Some((
-            m.natural_frequency_rad_s.ln() - omega.ln(),
-            m.damping_ratio - zeta,
-        ))
-    };
-    let (mut lk, mut lc) = (k0.ln(), c0.ln());
     let bedspring = |lk: f64, lc: f64| Bedspring {
         stiffness_n_per_m3: lk.exp(),
         damping_ns_per_m3: lc.exp(),
         damping_acts_on: form,
     };
-    // The eigenvalues themselves are good to ~1e-12 relative, so that is the floor of the match.
-    let mut best = (f64::INFINITY, lk, lc);
-    for _ in 0..60 {
-        let (r0, r1) = eval(lk, lc).ok_or_else(|| {
-            Error::Model(
-                "no oscillatory pitch mode while matching the pitch natural frequency".into(),
-            )
-        })?;
-        let res = r0.abs().max(r1.abs());
-        if res < best.0 {
-            best = (res, lk, lc);
+    let model_at =
+        |lk: f64, lc: f64| Model::new(&craft.configuration_with(condition, bedspring(lk, lc)));
+    let residual = |m: &Mode| {
+        (
+            m.natural_frequency_rad_s.ln() - omega.ln(),
+            m.damping_ratio - zeta,
+        )
+    };
+    // Two ways to pick the mode each Newton step: follow the eigenvalue continuously from the
+    // decoupled first guess (re-selecting can jump to a mixed or cushion mode), or take the
+    // most pitch-like mode each time. A result counts only if, at the end, the most
+    // pitch-like mode of the craft — what `acv-loads craft` reports — has ω and ζ.
+    for follow in [true, false] {
+        let followed = std::cell::Cell::new(None::<Complex64>);
+        let eval = |lk: f64, lc: f64| -> Option<(f64, f64)> {
+            let model = model_at(lk, lc);
+            let m = match followed.get() {
+                Some(prev) if follow => model.pitch_mode_near(prev)?,
+                _ => model.mode_of(1)?,
+            };
+            followed.set(Some(m.eigenvalue));
+            Some(residual(&m))
+        };
+        let Some((lk, lc)) = newton_2d(eval, (k0.ln(), c0.ln())) else {
+            continue;
+        };
+        if let Some(m) = model_at(lk, lc).mode_of(1) {
+            let (r0, r1) = residual(&m);
+            if r0.abs().max(r1.abs()) < 1e-9 {
+                return Ok(bedspring(lk, lc));
+            }
         }
-        if res < 1e-11 {
-            return Ok(bedspring(lk, lc));
-        }
-        let h = 1e-6;
-        let (a0, a1) = eval(lk + h, lc)
-            .ok_or_else(|| Error::Model("pitch mode lost while matching".into()))?;
-        let (b0, b1) = eval(lk, lc + h)
-            .ok_or_else(|| Error::Model("pitch mode lost while matching".into()))?;
-        let j = [
-            [(a0 - r0) / h, (b0 - r0) / h],
-            [(a1 - r1) / h, (b1 - r1) / h],
-        ];
-        let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
-        if det.abs() < 1e-300 {
-            break;
-        }
-        let dk = (r0 * j[1][1] - r1 * j[0][1]) / det;
-        let dc = (j[0][0] * r1 - j[1][0] * r0) / det;
-        // Damped steps: the pitch mode must stay the one being followed.
-        let step = 1.0f64.min(0.5 / dk.abs().max(dc.abs()).max(1e-300));
-        lk -= step * dk;
-        lc -= step * dc;
-    }
-    if best.0 < 1e-9 {
-        return Ok(bedspring(best.1, best.2));
     }
     Err(Error::Model(format!(
         "could not find a skirt stiffness giving a pitch natural frequency of {omega:.4} rad/s with damping ratio {zeta}; the cushion coupling may not allow it — give the pitch stiffness instead"

@@ -49,6 +49,9 @@ pub struct LoadField {
     pub poly: [Complex64; 3],
     pub waves: Vec<WaveTerm>,
     pub points: Vec<PointForce>,
+    /// Magnitude of the physical terms merged into the field so far (weight and pressure that
+    /// cancel in `poly`, say), N: the scale round-off in the free-end values follows.
+    pub gross_n: f64,
 }
 
 /// The five distributions at the requested stations.
@@ -278,7 +281,8 @@ pub fn integrate(field: &LoadField, pf: &Planform, st: &Stations) -> Sectional {
             t += w.amplitude_pa * yf1 * e0;
         }
         for p in &field.points {
-            if p.x_m <= x {
+            // At the aft end itself nothing lies aft, even a force standing on the edge.
+            if p.x_m <= x && x > x0 {
                 v += p.force_n;
                 m += p.force_n * (x - p.x_m);
                 t += p.force_n * p.y_m;
@@ -300,7 +304,7 @@ pub fn integrate(field: &LoadField, pf: &Planform, st: &Stations) -> Sectional {
             m += w.amplitude_pa * xf0 * f1(w.ky_rad_per_m, y0, y);
         }
         for p in &field.points {
-            if p.y_m <= y {
+            if p.y_m <= y && y > y0 {
                 v += p.force_n;
                 m += p.force_n * (y - p.y_m);
             }
@@ -321,6 +325,7 @@ pub fn integrate(field: &LoadField, pf: &Planform, st: &Stations) -> Sectional {
 /// acceleration a(x, y) = a_z − x α_θ + y α_φ (downward), complex amplitudes allowed.
 pub fn add_rigid_inertia(field: &mut LoadField, cfg: &Configuration, acc: [Complex64; 3]) {
     let mu = cfg.mass_per_area_kg_m2;
+    field.gross_n += mu * abs_linear_integral(&cfg.planform, acc.map(|a| a.norm()));
     field.poly[0] -= acc[0] * mu;
     field.poly[1] += acc[1] * mu;
     field.poly[2] -= acc[2] * mu;
@@ -336,7 +341,8 @@ pub fn add_rigid_inertia(field: &mut LoadField, cfg: &Configuration, acc: [Compl
 
 /// Adds a uniform bedspring reaction −s·w over the planform for a rigid displacement
 /// w = z − xθ + yφ with complex spring s (stiffness, damping, inertia per area).
-fn add_planform_reaction(field: &mut LoadField, s: Complex64, x: [Complex64; 3]) {
+fn add_planform_reaction(field: &mut LoadField, pf: &Planform, s: Complex64, x: [Complex64; 3]) {
+    field.gross_n += s.norm() * abs_linear_integral(pf, x.map(|v| v.norm()));
     field.poly[0] -= s * x[0];
     field.poly[1] += s * x[1];
     field.poly[2] -= s * x[2];
@@ -358,7 +364,8 @@ pub fn seaway_field(model: &Model, motion: &Motion) -> LoadField {
         ..Default::default()
     };
     let x = [motion.heave, motion.pitch, motion.roll];
-    add_planform_reaction(&mut field, hull_spring(cfg, we), x);
+    field.gross_n = motion.pressure.norm() * cfg.planform.area_m2();
+    add_planform_reaction(&mut field, &cfg.planform, hull_spring(cfg, we), x);
     // ẅ = −ω_e² w, so the inertia −μ ẅ is +ω_e² μ w.
     let acc = x.map(|v| -v * we * we);
     add_rigid_inertia(&mut field, cfg, acc);
@@ -385,8 +392,10 @@ pub fn static_field(model: &Model, state: &[f64; 4]) -> LoadField {
         ..Default::default()
     };
     let x = [state[0], state[1], state[2]].map(Complex64::from);
+    field.gross_n = cfg.mass_kg * g + p_total.abs() * cfg.planform.area_m2();
     add_planform_reaction(
         &mut field,
+        &cfg.planform,
         Complex64::from(cfg.bedspring.stiffness_n_per_m3),
         x,
     );
@@ -415,18 +424,49 @@ pub fn transfer_functions(model: &Model, motion: &Motion, st: &Stations) -> Sect
     integrate(&seaway_field(model, motion), &model.cfg.planform, st)
 }
 
-/// Largest |residual| at the free ends relative to the largest value along the hull, for
-/// each distribution; the closure check of seed 000 Eqs. 29–32.
-pub fn closure_residual(field: &LoadField, pf: &Planform, st: &Stations) -> f64 {
-    let along = integrate(field, pf, st);
+/// The closure check of seed 000 Eqs. 29–32: the largest free-end value (at either end) of
+/// any distribution, relative to the gross load the integrals sum — the total magnitude of
+/// the field's terms, ∫∫|q| dA + Σ|F| (times the lever, L or B, for the moments).
+///
+/// The free-end values are differences of those terms, so round-off scales with them, not
+/// with the (possibly zero-by-symmetry, or cancellation-small) distribution itself: a
+/// residual relative to each distribution's own peak is O(1) for torsion of a symmetric
+/// craft in head seas, which says nothing about equilibrium.
+pub fn closure_residual(field: &LoadField, pf: &Planform) -> f64 {
     let ends = integrate(field, pf, &Stations::ends(pf));
+    let gross = gross_load_n(field, pf).max(f64::MIN_POSITIVE);
+    let (l, b) = (pf.length_m(), pf.beam_m());
     let mut worst: f64 = 0.0;
     for kind in LoadKind::ALL {
-        let peak = along.get(kind).iter().map(|v| v.norm()).fold(0.0, f64::max);
-        let end = ends.get(kind)[1].norm();
-        let start = ends.get(kind)[0].norm();
-        let scale = peak.max(f64::MIN_POSITIVE);
-        worst = worst.max(end / scale).max(start / scale);
+        let arm = match kind {
+            LoadKind::Shear | LoadKind::TransverseShear => 1.0,
+            LoadKind::Bending => l,
+            LoadKind::Torsion | LoadKind::TransverseBending => b,
+        };
+        for v in ends.get(kind) {
+            worst = worst.max(v.norm() / (gross * arm));
+        }
     }
     worst
+}
+
+/// Upper bound of ∫∫ |a0 + a1 x + a2 y| dA from the magnitudes a_i.
+fn abs_linear_integral(pf: &Planform, a: [f64; 3]) -> f64 {
+    let abs_int = |u: f64, v: f64| (u * u.abs() - v * v.abs()).abs() / 2.0;
+    a[0] * pf.area_m2()
+        + a[1] * abs_int(pf.x_fwd_m, pf.x_aft_m) * pf.beam_m()
+        + a[2] * abs_int(pf.y_stbd_m, pf.y_port_m) * pf.length_m()
+}
+
+/// ∫∫|q| dA + Σ|F| bounded term by term: |c0| A + |c_x| ∫∫|x| + |c_y| ∫∫|y| + Σ|a| A + Σ|F|.
+pub fn gross_load_n(field: &LoadField, pf: &Planform) -> f64 {
+    let [c0, cx, cy] = field.poly;
+    let terms = abs_linear_integral(pf, [c0.norm(), cx.norm(), cy.norm()])
+        + field
+            .waves
+            .iter()
+            .map(|w| w.amplitude_pa.norm() * pf.area_m2())
+            .sum::<f64>()
+        + field.points.iter().map(|p| p.force_n.norm()).sum::<f64>();
+    terms.max(field.gross_n)
 }

@@ -77,17 +77,6 @@ fn check_point(cfg: &Configuration, what: &str, x_m: f64, y_m: f64) -> Result<()
     }
 }
 
-/// The integrator counts a point force exactly at a station as aft of (to port of) it, which
-/// is right at the bow and starboard edges but would load the sections at the stern and port
-/// edges themselves, where nothing lies aft (to port). A force on those edges is therefore
-/// applied 1e-12 of the length (beam) inside them — no visible change to any load.
-fn inside_edges(cfg: &Configuration, x_m: f64, y_m: f64) -> (f64, f64) {
-    let pf = &cfg.planform;
-    let dx = 1e-12 * pf.length_m();
-    let dy = 1e-12 * pf.beam_m();
-    (x_m.max(pf.x_aft_m + dx), y_m.max(pf.y_port_m + dy))
-}
-
 /// Adds the inertia that balances the field's point forces and `extra` generalised force.
 fn balance(field: &mut LoadField, cfg: &Configuration, extra: [f64; 3]) -> Result<[f64; 3]> {
     let mut q = generalized_force(&field.points);
@@ -130,7 +119,6 @@ pub fn quasi_static_slam(
         )));
     }
     check_point(cfg, "the slam point", x_m, y_m)?;
-    let (x_m, y_m) = inside_edges(cfg, x_m, y_m);
     let mut field = LoadField {
         points: vec![PointForce {
             force_n: Complex64::from(-force_n),
@@ -204,10 +192,10 @@ pub fn landing_reactions(
         x_m,
         y_m,
     };
-    // Bow and stern points (edge-adjusted), split so their moment about the c.g. vanishes.
+    // Bow and stern points, split so their moment about the c.g. vanishes.
     let pair = |y_bow: f64, y_stern: f64| {
-        let b = inside_edges(cfg, pf.x_fwd_m, y_bow);
-        let s = inside_edges(cfg, pf.x_aft_m, y_stern);
+        let b = (pf.x_fwd_m, y_bow);
+        let s = (pf.x_aft_m, y_stern);
         let span = b.0 - s.0;
         vec![up(total * -s.0 / span, b), up(total * b.0 / span, s)]
     };
