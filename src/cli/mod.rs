@@ -346,8 +346,6 @@ pub fn response(a: ResponseArgs) -> Result<()> {
     let s = setup(&a.cond.craft, &a.cond.weight, a.cond.units)?;
     let heading = check_heading(a.cond.heading)?;
     let env = Environment::Sea(a.sea.spectrum()?);
-    let grid = GridSpec::default();
-    let comps = env.components(a.cond.speed, heading, &grid)?;
     let st = Stations::new(
         &s.cfg,
         &StationSpec::Count {
@@ -356,7 +354,16 @@ pub fn response(a: ResponseArgs) -> Result<()> {
         },
     )?;
     let channels = motion_channels(&s.craft, &s.cfg);
-    let res = stats::condition_moments(&s.model, &comps, &channels, Some(&st));
+    let (res, conv) = stats::converged_condition_moments(
+        &s.model,
+        &env,
+        a.cond.speed,
+        heading,
+        &GridSpec::default(),
+        &channels,
+        Some(&st),
+        1e-3,
+    )?;
     let u = s.units;
     for l in condition_lines(&s, a.cond.speed, a.cond.heading) {
         println!("{l}");
@@ -366,6 +373,10 @@ pub fn response(a: ResponseArgs) -> Result<()> {
         a.sea.spectrum,
         report::num(Dim::Length.from_si(a.sea.hs, u)),
         Dim::Length.label(u)
+    );
+    println!(
+        "frequency grid: converged, halving the step changed every rms by at most {:.4} %",
+        100.0 * conv.relative_change
     );
     if !res.failed_abs_freq.is_empty() {
         println!(

@@ -59,6 +59,9 @@ pub struct MissionResult {
     pub target_rate_per_h: f64,
     /// Hard-structure point names, in motion-channel order (submergence, velocity pairs).
     pub hard_points: Vec<String>,
+    /// Frequency-grid check on the condition dominating mid-section bending: the largest
+    /// relative rms change when the step is halved (Err: it did not converge, and why).
+    pub grid_check: Option<(usize, std::result::Result<f64, String>)>,
 }
 
 impl MissionResult {
@@ -252,6 +255,7 @@ impl Mission {
                 .iter()
                 .map(|h| h.name.clone())
                 .collect(),
+            grid_check: None,
         };
         for kind in LoadKind::ALL {
             let n = if kind.is_transverse() {
@@ -271,15 +275,17 @@ impl Mission {
                 dominant_term(&result.terms(kind, at), levels[at]);
             result.limit_levels[kind_index(kind)] = levels;
         }
+        if let Some(d) = result.dominant_condition[kind_index(LoadKind::Bending)] {
+            let c = &result.conditions[d].condition;
+            let check = self.grid_check(c, &spec).map_err(|e| e.to_string());
+            result.grid_check = Some((d, check));
+        }
         Ok(result)
     }
 
-    fn run_condition(&self, c: &Condition, spec: &StationSpec) -> Result<ConditionResult> {
-        let cfg = self.configuration(c);
-        let model = Model::new(&cfg);
-        let st = Stations::new(&cfg, spec)?;
-        let r = &self.regimes[c.regime_index];
-        let (env, grid) = match &r.surface {
+    /// The environment of a condition and the grid the mission integrates it on.
+    fn environment(&self, c: &Condition) -> Result<(Environment, GridSpec)> {
+        Ok(match &self.regimes[c.regime_index].surface {
             Surface::Sea { rule, .. } => (
                 Environment::Sea(rule.spectrum(c.hs_m)?),
                 GridSpec::default(),
@@ -293,7 +299,34 @@ impl Mission {
                     ..GridSpec::default()
                 },
             ),
-        };
+        })
+    }
+
+    /// Re-runs one condition on finer grids until the rms settles (0.1 %).
+    pub fn grid_check(&self, c: &Condition, spec: &StationSpec) -> Result<f64> {
+        let cfg = self.configuration(c);
+        let model = Model::new(&cfg);
+        let st = Stations::new(&cfg, spec)?;
+        let (env, grid) = self.environment(c)?;
+        let channels = hard_point_channels(self, &cfg);
+        crate::stats::converged_condition_moments(
+            &model,
+            &env,
+            c.speed_mps,
+            c.heading_deg.to_radians(),
+            &grid,
+            &channels,
+            Some(&st),
+            1e-3,
+        )
+        .map(|(_, conv)| conv.relative_change)
+    }
+
+    fn run_condition(&self, c: &Condition, spec: &StationSpec) -> Result<ConditionResult> {
+        let cfg = self.configuration(c);
+        let model = Model::new(&cfg);
+        let st = Stations::new(&cfg, spec)?;
+        let (env, grid) = self.environment(c)?;
         let comps = env
             .components(c.speed_mps, c.heading_deg.to_radians(), &grid)
             .map_err(|e| Error::Request(format!("condition {c:?}: {e}")))?;

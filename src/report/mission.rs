@@ -195,6 +195,10 @@ pub fn seaway_summary(m: &Mission, r: &MissionResult, u: UnitSystem) -> serde_js
         "conditions": r.conditions.len(),
         "conditions_evaluated_at_speed_limit": limited,
         "failed_frequencies": failed,
+        "grid_check_on_dominant_condition": r.grid_check.as_ref().map(|(d, c)| match c {
+            Ok(change) => json!({"condition": d, "relative_rms_change_on_halving": change}),
+            Err(e) => json!({"condition": d, "not_converged": e}),
+        }),
         "seaway_limit_loads": loads,
     })
 }

@@ -166,3 +166,86 @@ pub fn condition_moments(
     }
     out
 }
+
+/// The outcome of a frequency-grid convergence check.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Convergence {
+    /// Largest relative change of any rms (motions: of the channel; loads: of the
+    /// distribution's largest rms) when the grid step was last halved.
+    pub relative_change: f64,
+    /// The grid the returned moments were computed on.
+    pub grid: crate::environment::GridSpec,
+}
+
+fn largest_change(a: &ConditionMoments, b: &ConditionMoments) -> f64 {
+    let rel = |x: f64, y: f64, scale: f64| {
+        if scale > 0.0 {
+            (x - y).abs() / scale
+        } else {
+            0.0
+        }
+    };
+    let mut worst: f64 = 0.0;
+    // A response that is zero by symmetry (roll in head seas) is round-off; 1e-10 in SI
+    // (m, rad, Pa, m/s²) is far below any real response to a sea state.
+    for (p, q) in a.motions.iter().zip(&b.motions) {
+        worst = worst.max(rel(p.rms(), q.rms(), q.rms().max(1e-10)));
+    }
+    // Loads: relative to the distribution's largest rms, but not below 1e-6 of the largest
+    // load of the same kind (force or moment), for the same reason.
+    let peak = |k: usize| b.loads[k].iter().map(|m| m.rms()).fold(0.0, f64::max);
+    let force = peak(0).max(peak(3));
+    let moment = peak(1).max(peak(2)).max(peak(4));
+    for (k, (pa, qa)) in a.loads.iter().zip(&b.loads).enumerate() {
+        let floor = 1e-6 * if matches!(k, 0 | 3) { force } else { moment };
+        let scale = peak(k).max(floor);
+        for (p, q) in pa.iter().zip(qa) {
+            worst = worst.max(rel(p.rms(), q.rms(), scale));
+        }
+    }
+    worst
+}
+
+/// [`condition_moments`] on `grid`, then on grids of half the step, until halving changes
+/// no rms by more than `tolerance` (relative); an error names the change reached when four
+/// halvings do not get there, so no unconverged figure is reported as an answer.
+#[allow(clippy::too_many_arguments)]
+pub fn converged_condition_moments(
+    model: &Model,
+    env: &crate::environment::Environment,
+    speed_mps: f64,
+    heading_rad: f64,
+    grid: &crate::environment::GridSpec,
+    motions: &[MotionChannel],
+    loads_at: Option<&Stations>,
+    tolerance: f64,
+) -> crate::Result<(ConditionMoments, Convergence)> {
+    let comps = |g: &crate::environment::GridSpec| {
+        env.components(speed_mps, heading_rad, g)
+            .map_err(|e| crate::Error::Request(e.to_string()))
+    };
+    let mut g = *grid;
+    let mut prev = condition_moments(model, &comps(&g)?, motions, loads_at);
+    let mut change = f64::INFINITY;
+    for _ in 0..4 {
+        let finer = g.refined();
+        let next = condition_moments(model, &comps(&finer)?, motions, loads_at);
+        change = largest_change(&prev, &next);
+        g = finer;
+        prev = next;
+        if change <= tolerance {
+            return Ok((
+                prev,
+                Convergence {
+                    relative_change: change,
+                    grid: g,
+                },
+            ));
+        }
+    }
+    Err(crate::Error::Request(format!(
+        "the response integrals do not converge: after four halvings of the frequency step the rms still changes by {:.3} % (limit {:.3} %); the transfer function is too sharp for this spectrum — check the damping inputs",
+        100.0 * change,
+        100.0 * tolerance
+    )))
+}
