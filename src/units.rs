@@ -370,7 +370,11 @@ impl RawQuantity {
     pub fn to_si(&self, dim: Dim, system: UnitSystem) -> Result<f64, String> {
         let v = match self {
             RawQuantity::Plain(v) => v * dim.factor(system),
-            RawQuantity::WithUnit(s) => dim.parse_si(s)?,
+            // A quoted number without a unit is still a plain number of the file's system.
+            RawQuantity::WithUnit(s) => match s.trim().parse::<f64>() {
+                Ok(v) => v * dim.factor(system),
+                Err(_) => dim.parse_si(s)?,
+            },
         };
         if v.is_finite() {
             Ok(v)
@@ -433,6 +437,16 @@ mod tests {
         assert!(RawQuantity::Plain(f64::NAN)
             .to_si(Dim::Length, UnitSystem::Si)
             .is_err());
+    }
+
+    #[test]
+    fn quoted_number_without_unit_follows_the_file_system() {
+        // Regression: `beam: "42"` in a `us` file was read as 42 m.
+        let quoted = RawQuantity::WithUnit("42".into());
+        assert_eq!(
+            quoted.to_si(Dim::Length, UnitSystem::Us).unwrap(),
+            42.0 * FT_M
+        );
     }
 
     #[test]

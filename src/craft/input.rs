@@ -28,8 +28,6 @@ pub struct CraftFile {
     pub hull_beam: Option<HullBeamIn>,
     #[serde(default)]
     pub slam: Option<SlamIn>,
-    #[serde(default)]
-    pub off_cushion: Option<OffCushionIn>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -39,7 +37,8 @@ pub struct CushionIn {
     pub length: Q,
     /// Cushion beam B.
     pub beam: Q,
-    /// Skirt (cushion) depth: hard structure above the skirt hem.
+    /// Skirt (cushion) depth: sets the default cushion volume and the linearity warning
+    /// (slam clearances use each hard point's own `height`).
     pub depth: Q,
     /// Cushion air volume; defaults to L·B·depth.
     #[serde(default)]
@@ -97,7 +96,7 @@ pub enum FanIn {
         f3: Option<Q>,
     },
     /// Design flow at the design condition's cushion pressure and the cut-off (zero-flow)
-    /// pressure as a ratio to that pressure; `shape` fixes the slope (see docs/craft-file.md).
+    /// pressure as a ratio to that pressure; `shape` fixes the slope (see docs/input-format.md).
     DesignPoint {
         design_flow: Q,
         cutoff_pressure_ratio: Q,
@@ -147,7 +146,7 @@ pub struct SkirtIn {
     /// Either the pitch natural frequency (matched to the model's pitch eigenvalue)…
     #[serde(default)]
     pub pitch_natural_frequency: Option<Q>,
-    /// …or the pitch spring rate K_θ about the c.g. of the design condition.
+    /// …or the pitch spring rate K_θ about the c.g. of the `measured_at` condition.
     #[serde(default)]
     pub pitch_stiffness: Option<Q>,
     pub pitch_damping_ratio: Q,
@@ -208,18 +207,4 @@ pub enum SlamLawIn {
     PressureCoefficient { coefficient: Q, area: Q },
     /// Peak vertical force against impact velocity, rows (velocity, force).
     Table { velocity: Vec<Q>, force: Vec<Q> },
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct OffCushionIn {
-    /// Hull draft when floating off cushion; defaults to the displacement draft.
-    #[serde(default)]
-    pub draft: Option<Q>,
-    /// Added-mass coefficient per unit waterplane area as a fraction of ρ_w·B (default 0.5·π/4).
-    #[serde(default)]
-    pub added_mass_coefficient: Option<Q>,
-    /// Heave damping ratio of the floating hull (default 0.2).
-    #[serde(default)]
-    pub damping_ratio: Option<Q>,
 }

@@ -4,7 +4,7 @@
 //!
 //! Source: Lavis, Bartholomew & Jones 1972 (seed 000) — mass properties Eq. 33, lift system
 //! Eqs. A10–A20 (fan curve A10, fan conductance R1 and adiabatic stiffness C_B A19, leakage
-//! parameter G), the bedspring analogy with K_θD/B = K_φD/L (A15); DESIGN.md §3.
+//! parameter G), the bedspring analogy with K_θD/B = K_φD/L (A15); docs/DESIGN.md §3.
 //!
 //! Conventions: the user writes x forward from the cushion's aft edge and y to starboard of
 //! the cushion centreline. Derived quantities live in c.g. axes (x forward, y starboard, z
@@ -136,7 +136,8 @@ pub struct HullBeam {
 pub enum SlamLaw {
     /// F = ½ ρ_w C_s A v².
     PressureCoefficient { coefficient: f64, area_m2: f64 },
-    /// Monotone table (velocity m/s, force N), linear between rows, quadratic beyond the last.
+    /// Monotone table (velocity m/s, force N), linear between rows, F ∝ v² below the first
+    /// and beyond the last row.
     Table {
         velocity_mps: Vec<f64>,
         force_n: Vec<f64>,

@@ -1,7 +1,7 @@
 //! The linear heave–pitch–roll–cushion-flow model of an ACV in waves or over terrain.
 //!
 //! Source: Lavis, Bartholomew & Jones 1972 (seed 000) Eqs. 1–15 and A1–A23, restated in
-//! DESIGN.md §4: `[−ω_e² A + iω_e B + C] X = D`, X = [z, θ, φ, m_B] per unit surface
+//! docs/DESIGN.md §4: `[−ω_e² A + iω_e B + C] X = D`, X = [z, θ, φ, m_B] per unit surface
 //! amplitude η0, with the pressure perturbation of Eq. A18. The rigid-body blocks are built
 //! in general form from the shape functions ψ = (1, −x, y) of w = z − xθ + yφ, so an
 //! asymmetric craft (c.g. off the centreline, product of inertia) is handled; for a

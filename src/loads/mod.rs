@@ -1,7 +1,7 @@
 //! Sectional loads: one closed-form integrator for every load case.
 //!
 //! Source: seed 000 Eqs. 18–33 (distributed load equations, their boundary conditions 29–32),
-//! seed 003 Eqs. 8–13 (static loads); DESIGN.md §5. Every load case is a field of vertical
+//! seed 003 Eqs. 8–13 (static loads); docs/DESIGN.md §5. Every load case is a field of vertical
 //! force per unit planform area — a polynomial c0 + c_x x + c_y y over the rectangle plus
 //! plane-wave terms a·e^{−i(k_x x + k_y y)} — plus point forces; the D'Alembert inertia of the
 //! distributed and discrete masses is part of the field. The integrator returns, at stations

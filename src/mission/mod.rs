@@ -205,7 +205,11 @@ impl Mission {
         let v = V { src: &src, units };
 
         let return_period_h = match &raw.return_period {
-            Some(q) => v.positive(q, Dim::Time, "return_period")? / 3600.0,
+            // Operating hours: a plain number is hours, whatever the unit system.
+            Some(q) => match &q.value {
+                crate::units::RawQuantity::Plain(h) if *h > 0.0 && h.is_finite() => *h,
+                _ => v.positive(q, Dim::Time, "return_period")? / 3600.0,
+            },
             None => 50.0,
         };
         let f = &raw.fractions;
@@ -269,7 +273,13 @@ impl Mission {
                         },
                         Some(SpectrumIn::Jonswap { tp_per_sqrt_hs, gamma }) => SeaRule::Jonswap {
                             tp_per_sqrt_hs: v.positive(tp_per_sqrt_hs, Dim::Dimensionless, &format!("regimes.{name}.spectrum.tp_per_sqrt_hs"))?,
-                            gamma: v.positive(gamma, Dim::Dimensionless, &format!("regimes.{name}.spectrum.gamma"))?,
+                            gamma: {
+                                let g = v.positive(gamma, Dim::Dimensionless, &format!("regimes.{name}.spectrum.gamma"))?;
+                                if !(1.0..=100.0).contains(&g) {
+                                    return Err(src.invalid(gamma, &format!("regimes.{name}.spectrum.gamma"), format!("JONSWAP peak enhancement must lie in [1, 100], got {g}")));
+                                }
+                                g
+                            },
                         },
                     };
                     let cells = envelope(&v, &w.envelope, name, resolve)?;
@@ -329,12 +339,16 @@ impl Mission {
                             .to_si(Dim::Angle, UnitSystem::Si)
                             .map_err(|m| src.invalid(side_slope, "side_slope", m))?;
                         // A plain number is degrees: engineers quote sail angles in degrees.
-                        let slope =
-                            if matches!(side_slope.value, crate::units::RawQuantity::Plain(_)) {
-                                slope.to_radians()
-                            } else {
-                                slope
-                            };
+                        let slope = if match &side_slope.value {
+                            crate::units::RawQuantity::Plain(_) => true,
+                            crate::units::RawQuantity::WithUnit(t) => {
+                                t.trim().parse::<f64>().is_ok()
+                            }
+                        } {
+                            slope.to_radians()
+                        } else {
+                            slope
+                        };
                         let spacing = v.positive(
                             mean_spacing,
                             Dim::Length,

@@ -165,7 +165,7 @@ pub fn envelope_svg(rep: &MissionReport, kind: LoadKind) -> String {
             y: conv(&lim.dynamic[k]),
         },
         Series {
-            name: "seaway 1/50 h".into(),
+            name: format!("seaway 1/{} h", super::num(rep.mission.return_period_h)),
             x: &xs,
             y: conv(rep.result.level(kind)),
         },

@@ -29,7 +29,7 @@ use statrs::function::erf::erfc;
 use std::f64::consts::{PI, SQRT_2};
 
 /// What reports say when [`force_at_rate`] returns 0.
-pub const NOT_REACHED: &str = "slam does not reach the 1/50-hr level";
+pub const NOT_REACHED: &str = "slam does not reach the design (once per return period) level";
 
 /// Eq. 17 / 35: immersions per second of a point of clearance `clearance_m` with downward
 /// relative velocity at least `v_mps`; 0 if σ or σ' is not positive.

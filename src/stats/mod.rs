@@ -3,7 +3,7 @@
 //! Source: Lavis & Bartholomew 1975 (seed 003) Eq. 14 (rms response from the transfer
 //! function and the input spectrum), Eq. 15 (mean frequency of response f_e = √m2/(2πσ)),
 //! Eq. 16 (long-term rate of loads at or above L: f_L(L) = Σ_c P(c) f_e(c) exp(−L²/2σ(c)²)),
-//! the MIL-A-8866 criterion of one exceedance per 50 operating hours. DESIGN.md §6.
+//! the MIL-A-8866 criterion of one exceedance per 50 operating hours. docs/DESIGN.md §6.
 //!
 //! The response integrals run over the input's absolute frequency (ω for sea, μ for
 //! terrain): σ² = Σ w |H|², m2 = Σ w ω_e² |H|², with w the spectral weight of each component.
