@@ -111,9 +111,37 @@ impl Source {
 fn first_message_line(rendered: &str) -> String {
     let msg = rendered.lines().next().unwrap_or("").trim();
     let msg = msg.strip_prefix("error: ").unwrap_or(msg);
-    // The location is reported separately; drop a trailing "at line X, column Y".
+    // The location is reported separately; drop serde-saphyr's own "line X column Y: "
+    // prefix and a trailing "at line X, column Y".
+    let msg = match msg
+        .strip_prefix("line ")
+        .and_then(|rest| rest.find(": ").map(|i| &rest[i + 2..]))
+    {
+        Some(rest) if msg.contains(" column ") => rest,
+        _ => msg,
+    };
     match msg.find(" at line ") {
         Some(i) => msg[..i].to_string(),
         None => msg.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::first_message_line;
+
+    #[test]
+    fn location_is_not_repeated_in_the_message() {
+        // Regression: "file:4:1: line 4 column 1: unknown field" said the place twice.
+        assert_eq!(
+            first_message_line(
+                "error: line 4 column 1: unknown field `bogus`, expected one of `a`, `b`"
+            ),
+            "unknown field `bogus`, expected one of `a`, `b`"
+        );
+        assert_eq!(
+            first_message_line("invalid type at line 3, column 2"),
+            "invalid type"
+        );
     }
 }

@@ -9,7 +9,7 @@
 //! the first (design) weight condition; the static load enters each envelope side with the
 //! weight condition that is worst for that side.
 
-use super::run::MissionResult;
+use super::run::{hard_point_channel_index, MissionResult};
 use super::{Mission, Regime};
 use crate::combine::{combine, Envelope, Parts};
 use crate::dynamics::Model;
@@ -27,6 +27,9 @@ pub struct PointSlam {
     pub terms: Vec<SlamTerm>,
     /// Slam force exceeded once per return period (0: not reached).
     pub design_force_n: f64,
+    /// Design force with the footprint halved and doubled (sensitivity; DESIGN §6).
+    pub design_force_half_footprint_n: f64,
+    pub design_force_double_footprint_n: f64,
     /// Conditions whose rms relative submergence exceeds a quarter of the skirt depth
     /// (significant relative motion above the skirt depth: the linear model is doubtful).
     pub doubtful_conditions: Vec<usize>,
@@ -85,41 +88,56 @@ impl LimitLoads {
         };
         // Slam statistics per hard point over on-cushion conditions.
         let mut points = Vec::new();
-        for (hi, h) in craft.hard_points.iter().enumerate() {
-            let mut terms = Vec::new();
-            let mut doubtful = Vec::new();
-            for (ci, c) in r.conditions.iter().enumerate() {
-                if c.condition.regime == Regime::OffCushionWater {
-                    continue;
-                }
-                let cfg = m.configuration(&c.condition);
-                let model = Model::new(&cfg);
-                let st = model.static_state()?;
+        // Clearance of each point per condition (independent of the footprint).
+        let mut clearances = vec![Vec::new(); craft.hard_points.len()];
+        for c in &r.conditions {
+            let cfg = m.configuration(&c.condition);
+            let st = Model::new(&cfg).static_state()?;
+            for (hi, h) in craft.hard_points.iter().enumerate() {
                 let (x, y) = cfg.to_cg_axes(h.x_from_aft_m, h.y_m);
                 let trim_down = -x * st[1] + y * st[2];
-                let clearance = h.height_m - cfg.cushion_depression_m() - trim_down;
-                let sigma = c.moments.motions[2 * hi].rms();
-                let sigma_dot = c.moments.motions[2 * hi + 1].rms();
-                if 4.0 * sigma > craft.skirt_depth_m && c.condition.probability > 0.0 {
-                    doubtful.push(ci);
-                }
-                terms.push(SlamTerm {
-                    probability: c.condition.probability,
-                    sigma_m: sigma,
-                    sigma_dot_mps: sigma_dot,
-                    clearance_m: clearance.max(0.0),
-                });
+                clearances[hi].push(h.height_m - cfg.cushion_depression_m() - trim_down);
             }
-            let design_force_n = match &craft.slam {
-                Some(s) => force_at_rate(&terms, &s.law, craft.water_density_kg_m3, target),
-                None => 0.0,
-            };
+        }
+        let on_cushion =
+            |c: &super::run::ConditionResult| c.condition.regime != Regime::OffCushionWater;
+        let terms_for = |hi: usize, scale: usize| -> Vec<SlamTerm> {
+            let (is, iv) = hard_point_channel_index(hi, scale);
+            r.conditions
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| on_cushion(c))
+                .map(|(ci, c)| SlamTerm {
+                    probability: c.condition.probability,
+                    sigma_m: c.moments.motions[is].rms(),
+                    sigma_dot_mps: c.moments.motions[iv].rms(),
+                    clearance_m: clearances[hi][ci].max(0.0),
+                })
+                .collect()
+        };
+        let force = |terms: &[SlamTerm]| match &craft.slam {
+            Some(s) => force_at_rate(terms, &s.law, craft.water_density_kg_m3, target),
+            None => 0.0,
+        };
+        for (hi, h) in craft.hard_points.iter().enumerate() {
+            let terms = terms_for(hi, 0);
+            let (is, _) = hard_point_channel_index(hi, 0);
+            let doubtful = r
+                .conditions
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| on_cushion(c) && c.condition.probability > 0.0)
+                .filter(|(_, c)| 4.0 * c.moments.motions[is].rms() > craft.skirt_depth_m)
+                .map(|(ci, _)| ci)
+                .collect();
             points.push(PointSlam {
                 name: h.name.clone(),
                 x_from_aft_m: h.x_from_aft_m,
                 y_m: h.y_m,
+                design_force_n: force(&terms),
+                design_force_half_footprint_n: force(&terms_for(hi, 1)),
+                design_force_double_footprint_n: force(&terms_for(hi, 2)),
                 terms,
-                design_force_n,
                 doubtful_conditions: doubtful,
             });
         }

@@ -654,10 +654,17 @@ fn envelope(v: &V, e: &EnvelopeIn, regime: &str, resolve: &mut Resolver<'_>) -> 
     };
     let sum: f64 = cells.iter().map(|c| c.probability).sum();
     if (sum - 1.0).abs() > PROBABILITY_TOLERANCE {
-        return Err(v.src.invalid_file(
-            &format!("{field}.probability"),
-            format!("the cell probabilities sum to {sum:.9}, not 1"),
-        ));
+        let message = format!("the cell probabilities sum to {sum:.9}, not 1");
+        return Err(match e.probability.first().and_then(|row| row.first()) {
+            // Point at the matrix where the file holds it; a CSV envelope names its file.
+            Some(first) => v
+                .src
+                .invalid(first, &format!("{field}.probability"), message),
+            None => match &e.csv {
+                Some(path) => v.src.invalid(path, &format!("{field}.csv"), message),
+                None => v.src.invalid_file(&format!("{field}.probability"), message),
+            },
+        });
     }
     for c in &cells {
         if c.hs_hi_m <= 0.0 {

@@ -339,22 +339,36 @@ impl Mission {
     }
 }
 
-/// For each hard-structure point: footprint-averaged relative submergence and its velocity.
+/// For each hard-structure point and footprint scale: footprint-averaged relative
+/// submergence and its velocity.
 pub fn hard_point_channels(m: &Mission, cfg: &Configuration) -> Vec<MotionChannel> {
     let mut ch = Vec::new();
     for h in &m.craft.hard_points {
         let (x, y) = cfg.to_cg_axes(h.x_from_aft_m, h.y_m);
-        let fp = (h.footprint_length_m, h.footprint_width_m);
-        ch.push(MotionChannel::RelativeSubmergence {
-            x_m: x,
-            y_m: y,
-            footprint_m: fp,
-        });
-        ch.push(MotionChannel::RelativeVelocity {
-            x_m: x,
-            y_m: y,
-            footprint_m: fp,
-        });
+        for scale in FOOTPRINT_SCALES {
+            let fp = (scale * h.footprint_length_m, scale * h.footprint_width_m);
+            ch.push(MotionChannel::RelativeSubmergence {
+                x_m: x,
+                y_m: y,
+                footprint_m: fp,
+            });
+            ch.push(MotionChannel::RelativeVelocity {
+                x_m: x,
+                y_m: y,
+                footprint_m: fp,
+            });
+        }
     }
     ch
+}
+
+/// Footprint scales integrated for every hard point: the given footprint first, then half
+/// and double it, so the sensitivity of the slam statistics to the footprint is reported.
+pub const FOOTPRINT_SCALES: [f64; 3] = [1.0, 0.5, 2.0];
+
+/// Index of (submergence, velocity) of hard point `point` at footprint scale index `scale`
+/// in the motion channels of [`hard_point_channels`].
+pub fn hard_point_channel_index(point: usize, scale: usize) -> (usize, usize) {
+    let base = 2 * (FOOTPRINT_SCALES.len() * point + scale);
+    (base, base + 1)
 }

@@ -392,6 +392,10 @@ impl<'a> MissionReport<'a> {
                     "design_slam_force": out(p.design_force_n, Dim::Force, u),
                     "unit": Dim::Force.label(u),
                     "reached": p.design_force_n > 0.0,
+                    "footprint_sensitivity": {
+                        "design_slam_force_half_footprint": out(p.design_force_half_footprint_n, Dim::Force, u),
+                        "design_slam_force_double_footprint": out(p.design_force_double_footprint_n, Dim::Force, u),
+                    },
                     "conditions_with_rms_relative_motion_above_quarter_skirt_depth": p.doubtful_conditions.len(),
                 })
             })
@@ -467,11 +471,13 @@ impl<'a> MissionReport<'a> {
             if p.design_force_n > 0.0 {
                 let _ = writeln!(
                     s,
-                    "  1/{}-hr slam force at {}: {} {}",
+                    "  1/{}-hr slam force at {}: {} {} (footprint halved: {}, doubled: {})",
                     num(m.return_period_h),
                     p.name,
                     super::tables::fmt_sig(out(p.design_force_n, Dim::Force, u)),
-                    Dim::Force.label(u)
+                    Dim::Force.label(u),
+                    super::tables::fmt_sig(out(p.design_force_half_footprint_n, Dim::Force, u)),
+                    super::tables::fmt_sig(out(p.design_force_double_footprint_n, Dim::Force, u)),
                 );
             } else {
                 let _ = writeln!(

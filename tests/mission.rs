@@ -1,0 +1,891 @@
+//! Mission-level integration tests: condition enumeration and probability bookkeeping, the
+//! per-condition moments against an independent computation, the long-term level against the
+//! one-condition closed form, Rice's crossing formula against a synthesised time history,
+//! thread-count invariance, the speed-in-waves limit, the terrain regime, and the error
+//! messages of bad mission files (DESIGN §6–§7, seed 003 Eqs. 14–16).
+
+use acv_loads::craft::Craft;
+use acv_loads::dynamics::{Encounter, Model};
+use acv_loads::environment::{Environment, GridSpec, SeaSpectrum};
+use acv_loads::loads::{self, LoadKind, StationSpec, Stations};
+use acv_loads::mission::run::MissionResult;
+use acv_loads::mission::{Mission, Regime};
+use acv_loads::stats::longterm::{exceedance_rate_per_hour, level_at_rate, RateTerm};
+use acv_loads::stats::{condition_moments, Moments};
+use std::f64::consts::TAU;
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+const KN: f64 = 1852.0 / 3600.0;
+const FT: f64 = 0.3048;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Resolves names relative to `missions/`, as the CLI does for a mission file there.
+fn resolver() -> impl FnMut(&str) -> Result<(String, String), String> {
+    let base = root().join("missions");
+    move |rel: &str| {
+        let p = base.join(rel);
+        std::fs::read_to_string(&p)
+            .map(|t| (p.display().to_string(), t))
+            .map_err(|e| e.to_string())
+    }
+}
+
+fn parse(name: &str, text: &str) -> acv_loads::Result<Mission> {
+    let mut r = resolver();
+    Mission::from_yaml(name, text, &mut r)
+}
+
+fn shipped_text(file: &str) -> String {
+    std::fs::read_to_string(root().join("missions").join(file)).unwrap()
+}
+
+/// A shipped mission with 11 × 5 stations instead of 41 × 21 (same conditions, cheaper).
+fn small_text(file: &str) -> String {
+    let t = shipped_text(file);
+    let from = "stations: { along: 41, across: 21 }";
+    assert!(t.contains(from), "{file} no longer holds `{from}`");
+    t.replace(from, "stations: { along: 11, across: 5 }")
+}
+
+fn aalc_craft() -> Craft {
+    let p = root().join("data/craft/aalc-150.yaml");
+    Craft::from_yaml("aalc-150.yaml", &std::fs::read_to_string(p).unwrap()).unwrap()
+}
+
+/// The small AALC mission, run once and shared.
+fn aalc() -> &'static (Mission, MissionResult) {
+    static R: OnceLock<(Mission, MissionResult)> = OnceLock::new();
+    R.get_or_init(|| {
+        let m = parse("aalc.yaml", &small_text("aalc.yaml")).unwrap();
+        let r = m.run(&|_, _| {}).unwrap();
+        (m, r)
+    })
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / a.abs().max(b.abs()).max(f64::MIN_POSITIVE)
+}
+
+/// One on-cushion water cell (20–30 kn, Hs 2–4 ft), probability 1; one heading, one weight.
+const ONE: &str = r#"name: one
+craft: ../data/craft/aalc-150.yaml
+units: us
+fractions: { water: 1.0, terrain: 0.0, on_cushion: 1.0, off_cushion: 0.0 }
+regimes:
+  on_cushion_water:
+    spectrum: { pierson_moskowitz: {} }
+    envelope:
+      speed_edges: ["20 kn", "30 kn"]
+      wave_height_edges: [2, 4]
+      probability: [[1.0]]
+    headings: { 135: 1.0 }
+    weights: { heavy: 1.0 }
+stations: { along: 11, across: 5 }
+"#;
+
+/// Moments of every load at the given stations, by hand: σ² = Σ w|H|², m2 = Σ w ω_e²|H|².
+fn hand_moments(
+    model: &Model,
+    comps: &[acv_loads::environment::Component],
+    st: &Stations,
+) -> [Vec<Moments>; 5] {
+    let mut out: [Vec<Moments>; 5] = std::array::from_fn(|k| {
+        let n = if LoadKind::ALL[k].is_transverse() {
+            st.y_m.len()
+        } else {
+            st.x_m.len()
+        };
+        vec![Moments::default(); n]
+    });
+    for c in comps {
+        let e = Encounter {
+            kx_rad_per_m: c.kx_rad_per_m,
+            ky_rad_per_m: c.ky_rad_per_m,
+            omega_e_rad_s: c.omega_e_rad_s,
+        };
+        let s = loads::transfer_functions(model, &model.solve(e).unwrap(), st);
+        for (k, kind) in LoadKind::ALL.iter().enumerate() {
+            for (m, h) in out[k].iter_mut().zip(s.get(*kind)) {
+                let p = c.weight_m2 * h.norm_sqr();
+                m.m0 += p;
+                m.m2 += p * c.omega_e_rad_s * c.omega_e_rad_s;
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn one_condition_mission_matches_independent_moments_and_closed_form_level() {
+    let m = parse("one.yaml", ONE).unwrap();
+    let conds = m.conditions();
+    assert_eq!(conds.len(), 1);
+    let c = &conds[0];
+    assert_eq!(c.regime, Regime::OnCushionWater);
+    assert!(!c.speed_limited);
+    assert!(rel(c.probability, 1.0) < 1e-15);
+    // Upper-right corner of the cell: 30 kn, Hs 4 ft.
+    assert!(rel(c.speed_mps, 30.0 * KN) < 1e-14, "{}", c.speed_mps);
+    assert!(rel(c.hs_m, 4.0 * FT) < 1e-14, "{}", c.hs_m);
+    assert!((c.heading_deg - 135.0).abs() < 1e-12);
+    let r = m.run(&|_, _| {}).unwrap();
+    assert_eq!(r.conditions.len(), 1);
+
+    // Independent set-up: the craft file read by itself, heavy condition, PM at 4 ft, 30 kn.
+    let craft = aalc_craft();
+    let cfg = craft.configuration(craft.condition_index("heavy").unwrap());
+    let model = Model::new(&cfg);
+    let comps = Environment::Sea(SeaSpectrum::pierson_moskowitz(4.0 * FT).unwrap())
+        .components(30.0 * KN, 135f64.to_radians(), &GridSpec::default())
+        .unwrap();
+    // (a) All of the mission's stations, every load kind.
+    let all = Stations::new(
+        &cfg,
+        &StationSpec::List {
+            x_from_aft_m: r.stations_x_m.clone(),
+            y_m: r.stations_y_m.clone(),
+        },
+    )
+    .unwrap();
+    let cm = condition_moments(&model, &comps, &[], Some(&all));
+    assert!(cm.failed_abs_freq.is_empty());
+    let mine = &r.conditions[0].moments;
+    for kind in LoadKind::ALL {
+        for (i, (a, b)) in mine.load(kind).iter().zip(cm.load(kind)).enumerate() {
+            // Same arithmetic on inputs that differ at most by the degree↔radian round trip
+            // of the heading (1 ulp): 1e-12 leaves ~4 decades of margin.
+            assert!(
+                rel(a.rms(), b.rms()) < 1e-12,
+                "{kind:?}[{i}] σ {} vs {}",
+                a.rms(),
+                b.rms()
+            );
+            let (fa, fb) = (a.mean_frequency_hz(), b.mean_frequency_hz());
+            assert!(rel(fa, fb) < 1e-12, "{kind:?}[{i}] f_e {fa} vs {fb}");
+        }
+    }
+    // (b) Mid-section bending from a one-station list at L/2, and by a hand sum.
+    let l = craft.length_m;
+    assert!((r.stations_x_m[r.mid_index] - l / 2.0).abs() < 1e-12 * l);
+    let mid = Stations::new(
+        &cfg,
+        &StationSpec::List {
+            x_from_aft_m: vec![l / 2.0],
+            y_m: vec![0.0],
+        },
+    )
+    .unwrap();
+    let one = condition_moments(&model, &comps, &[], Some(&mid)).load(LoadKind::Bending)[0];
+    let hand = hand_moments(&model, &comps, &mid)[1][0];
+    let got = mine.load(LoadKind::Bending)[r.mid_index];
+    for (what, x) in [("condition_moments", one), ("hand sum", hand)] {
+        // The hand sum adds the same terms in the same order; allow summation round-off.
+        assert!(
+            rel(got.rms(), x.rms()) < 1e-12,
+            "{what}: σ {} vs {}",
+            got.rms(),
+            x.rms()
+        );
+        assert!(
+            rel(got.mean_frequency_hz(), x.mean_frequency_hz()) < 1e-12,
+            "{what}: f_e {} vs {}",
+            got.mean_frequency_hz(),
+            x.mean_frequency_hz()
+        );
+    }
+    let (sigma, fe) = (hand.rms(), hand.mean_frequency_hz());
+    assert!(sigma > 0.0 && fe > 0.0);
+
+    // One condition: f_e exp(−L²/2σ²) = 1/(50 h) ⇒ L = σ √(2 ln(f_e · 50 h · 3600 s/h)).
+    assert!(
+        rel(m.return_period_h, 50.0) < 1e-15,
+        "default return period"
+    );
+    let exact = sigma * (2.0 * (fe * 50.0 * 3600.0).ln()).sqrt();
+    let level = r.level(LoadKind::Bending)[r.mid_index];
+    // Bisection to round-off; σ, f_e agree to ~1e-15: 1e-9 is generous.
+    assert!(rel(level, exact) < 1e-9, "L {level} vs closed form {exact}");
+    let rate = exceedance_rate_per_hour(&r.terms(LoadKind::Bending, r.mid_index), level);
+    assert!(rel(rate, 1.0 / 50.0) < 1e-9, "rate at L {rate}");
+    let (kf, ks) = r.k_sigma(LoadKind::Bending);
+    let k = (2.0 * (fe * 50.0 * 3600.0).ln()).sqrt();
+    assert!(
+        rel(kf, k) < 1e-9 && rel(ks, k) < 1e-9,
+        "Kσ {kf} {ks} vs {k}"
+    );
+    // The curve falls monotonically and crosses 1/50 per hour at L.
+    let curve = r.exceedance_curve(LoadKind::Bending, r.mid_index, 61);
+    assert!(
+        rel(curve[0].1, 3600.0 * fe) < 1e-12,
+        "rate at 0 is f_e per hour"
+    );
+    assert!(curve.windows(2).all(|w| w[1].0 > w[0].0 && w[1].1 < w[0].1));
+    let cross = curve.windows(2).find(|w| w[1].1 <= 0.02).unwrap();
+    assert!(cross[0].0 <= level && level <= cross[1].0);
+}
+
+#[test]
+fn probabilities_sum_to_one_and_regimes_get_their_fractions() {
+    // (mission, [(regime, fraction)], conditions) — fractions and counts from the YAML:
+    // AALC 12 + 6 non-zero cells × 4 headings × 2 weights; ASEV 12 cells × 4 × 1 + 1 × 2 × 2.
+    let cases = [
+        (
+            "aalc.yaml",
+            vec![
+                (Regime::OnCushionWater, 0.8),
+                (Regime::OffCushionWater, 0.2),
+            ],
+            12 * 4 * 2 + 6 * 4 * 2,
+        ),
+        (
+            "asev.yaml",
+            vec![
+                (Regime::OnCushionWater, 0.2),
+                (Regime::OnCushionTerrain, 0.8),
+            ],
+            12 * 4 + 2 * 2,
+        ),
+    ];
+    for (file, shares, n) in cases {
+        let m = parse(file, &shipped_text(file)).unwrap();
+        let conds = m.conditions();
+        assert_eq!(conds.len(), n, "{file}");
+        let total: f64 = conds.iter().map(|c| c.probability).sum();
+        assert!((total - 1.0).abs() < 1e-9, "{file}: Σ P = {total}");
+        for (regime, frac) in shares {
+            let s: f64 = conds
+                .iter()
+                .filter(|c| c.regime == regime)
+                .map(|c| c.probability)
+                .sum();
+            assert!((s - frac).abs() < 1e-9, "{file} {regime:?}: {s} vs {frac}");
+            let spec = m.regimes.iter().find(|r| r.regime == regime).unwrap();
+            assert!((spec.fraction - frac).abs() < 1e-15);
+        }
+    }
+    // Marginals of the AALC on-cushion regime: heading 90 carries 0.8 × 0.15, light 0.8 × 0.4.
+    let m = parse("aalc.yaml", &shipped_text("aalc.yaml")).unwrap();
+    let conds = m.conditions();
+    let on = |c: &&acv_loads::mission::run::Condition| c.regime == Regime::OnCushionWater;
+    let h90: f64 = conds
+        .iter()
+        .filter(on)
+        .filter(|c| (c.heading_deg - 90.0).abs() < 1e-9)
+        .map(|c| c.probability)
+        .sum();
+    assert!((h90 - 0.8 * 0.15).abs() < 1e-9, "{h90}");
+    let light = m.craft.condition_index("light").unwrap();
+    let pl: f64 = conds
+        .iter()
+        .filter(on)
+        .filter(|c| c.weight == light)
+        .map(|c| c.probability)
+        .sum();
+    assert!((pl - 0.8 * 0.4).abs() < 1e-9, "{pl}");
+    // One condition by hand: cell Hs 4.10–8.20 ft × 10–20 kn (0.18848), head seas, heavy.
+    let c = conds
+        .iter()
+        .find(|c| {
+            on(c)
+                && rel(c.hs_m, 8.2 * FT) < 1e-12
+                && rel(c.speed_mps, 20.0 * KN) < 1e-12
+                && (c.heading_deg - 180.0).abs() < 1e-9
+                && c.weight == 0
+        })
+        .expect("the 10–20 kn cell of the top band");
+    assert!(rel(c.probability, 0.8 * 0.18848 * 0.35 * 0.6) < 1e-12);
+}
+
+#[test]
+fn moving_heading_probability_moves_the_level_the_right_way() {
+    let (base_m, base) = aalc();
+    let mid = base.mid_index;
+    let sig =
+        |r: &MissionResult, i: usize| r.conditions[i].moments.load(LoadKind::Bending)[mid].rms();
+    // Precondition: every condition at 135° has a larger mid bending σ than its 90° twin
+    // (same regime, cell, weight) — so 135° is unambiguously the "larger σ" heading.
+    let conds = &base.conditions;
+    let mut pairs = 0;
+    for (i, a) in conds.iter().enumerate() {
+        if (a.condition.heading_deg - 135.0).abs() > 1e-9 {
+            continue;
+        }
+        let j = conds
+            .iter()
+            .position(|b| {
+                (b.condition.heading_deg - 90.0).abs() < 1e-9
+                    && b.condition.regime == a.condition.regime
+                    && b.condition.cell == a.condition.cell
+                    && b.condition.weight == a.condition.weight
+            })
+            .unwrap();
+        assert!(sig(base, i) > 1.5 * sig(base, j), "{:?}", a.condition);
+        pairs += 1;
+    }
+    assert_eq!(pairs, 18 * 2);
+    let l0 = base.level(LoadKind::Bending)[mid];
+    let headings = "headings: { 0: 0.35, 90: 0.15, 135: 0.15, 180: 0.35 }";
+    // (new 90° prob, new 135° prob, level must rise?)
+    for (p90, p135, rises) in [(0.0, 0.30, true), (0.30, 0.0, false)] {
+        let text = small_text("aalc.yaml").replace(
+            headings,
+            &format!("headings: {{ 0: 0.35, 90: {p90}, 135: {p135}, 180: 0.35 }}"),
+        );
+        let m = parse("aalc.yaml", &text).unwrap();
+        assert_eq!(m.regimes.len(), base_m.regimes.len());
+        let r = m.run(&|_, _| {}).unwrap();
+        let l1 = r.level(LoadKind::Bending)[mid];
+        assert!(
+            if rises { l1 > l0 } else { l1 < l0 },
+            "p90 {p90} p135 {p135}: {l0} → {l1}"
+        );
+        let total: f64 = r.conditions.iter().map(|c| c.condition.probability).sum();
+        assert!((total - 1.0).abs() < 1e-9);
+        // Bookkeeping: only the probabilities changed, by the factors written in the file.
+        let terms: Vec<RateTerm> = base
+            .terms(LoadKind::Bending, mid)
+            .into_iter()
+            .zip(conds)
+            .map(|(mut t, c)| {
+                let h = c.condition.heading_deg;
+                if (h - 90.0).abs() < 1e-9 {
+                    t.probability *= p90 / 0.15;
+                } else if (h - 135.0).abs() < 1e-9 {
+                    t.probability *= p135 / 0.15;
+                }
+                t
+            })
+            .collect();
+        let predicted = level_at_rate(&terms, 1.0 / 50.0);
+        assert!(rel(l1, predicted) < 1e-9, "{l1} vs {predicted}");
+    }
+}
+
+/// SplitMix64: a small deterministic generator for the phases.
+struct SplitMix(u64);
+
+impl SplitMix {
+    fn uniform(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// x(t) = Σ a_k cos(ω_k t + φ_k) sampled at n·dt; returns up-crossing counts of each level,
+/// the sample mean and the sample variance. Each component keeps its own phase, so
+/// components sharing an encounter frequency stay incoherent (their variances add).
+fn synthesise(
+    amp: &[f64],
+    omega: &[f64],
+    seed: u64,
+    dt: f64,
+    n: usize,
+    levels: &[f64],
+) -> (Vec<usize>, f64, f64) {
+    let mut rng = SplitMix(seed);
+    let phase: Vec<f64> = amp.iter().map(|_| TAU * rng.uniform()).collect();
+    let (cr, ci): (Vec<f64>, Vec<f64>) = omega
+        .iter()
+        .map(|w| ((w * dt).cos(), (w * dt).sin()))
+        .unzip();
+    let m = amp.len();
+    let (mut zr, mut zi) = (vec![0.0; m], vec![0.0; m]);
+    let mut counts = vec![0usize; levels.len()];
+    let (mut s1, mut s2, mut prev) = (0.0, 0.0, f64::NAN);
+    // Rotate each phasor by e^{iω dt} per sample; restart it exactly every block.
+    const BLOCK: usize = 2048;
+    let mut i0 = 0;
+    while i0 < n {
+        let t0 = i0 as f64 * dt;
+        for k in 0..m {
+            let a = omega[k] * t0 + phase[k];
+            zr[k] = amp[k] * a.cos();
+            zi[k] = amp[k] * a.sin();
+        }
+        for _ in i0..(i0 + BLOCK).min(n) {
+            let mut x = 0.0;
+            for k in 0..m {
+                x += zr[k];
+                let r = zr[k] * cr[k] - zi[k] * ci[k];
+                zi[k] = zr[k] * ci[k] + zi[k] * cr[k];
+                zr[k] = r;
+            }
+            s1 += x;
+            s2 += x * x;
+            for (c, l) in counts.iter_mut().zip(levels) {
+                if prev < *l && x >= *l {
+                    *c += 1;
+                }
+            }
+            prev = x;
+        }
+        i0 += BLOCK;
+    }
+    let mean = s1 / n as f64;
+    (counts, mean, s2 / n as f64 - mean * mean)
+}
+
+#[test]
+fn rice_crossing_rate_matches_a_synthesised_time_history() {
+    let (m, r) = aalc();
+    // One of the two most probable on-cushion head-sea conditions (P ≈ 0.032): Hs 8.2 ft,
+    // 20 kn, heavy. Its bending spectrum is broad (half of m2 above ω_e ≈ 14 rad/s, the
+    // cushion resonance), which is what makes f_e, not the peak frequency, the crossing rate.
+    let (ci, cr) = r
+        .conditions
+        .iter()
+        .enumerate()
+        .find(|(_, c)| {
+            let c = &c.condition;
+            c.regime == Regime::OnCushionWater
+                && (c.heading_deg - 180.0).abs() < 1e-9
+                && rel(c.hs_m, 8.2 * FT) < 1e-12
+                && rel(c.speed_mps, 20.0 * KN) < 1e-12
+                && c.weight == 0
+        })
+        .unwrap();
+    let c = &cr.condition;
+    let mo = cr.moments.load(LoadKind::Bending)[r.mid_index];
+    let (sigma, fe) = (mo.rms(), mo.mean_frequency_hz());
+    assert!(sigma > 0.0 && fe > 0.0, "condition {ci}");
+
+    // Spectral components of mid-section bending: amplitude √(2w)|H| at |ω_e|.
+    let cfg = m.configuration(c);
+    let model = Model::new(&cfg);
+    let st = Stations::new(
+        &cfg,
+        &StationSpec::List {
+            x_from_aft_m: vec![m.craft.length_m / 2.0],
+            y_m: vec![0.0],
+        },
+    )
+    .unwrap();
+    let comps = Environment::Sea(SeaSpectrum::pierson_moskowitz(c.hs_m).unwrap())
+        .components(
+            c.speed_mps,
+            c.heading_deg.to_radians(),
+            &GridSpec::default(),
+        )
+        .unwrap();
+    let (amp, omega): (Vec<f64>, Vec<f64>) = comps
+        .iter()
+        .map(|k| {
+            let e = Encounter {
+                kx_rad_per_m: k.kx_rad_per_m,
+                ky_rad_per_m: k.ky_rad_per_m,
+                omega_e_rad_s: k.omega_e_rad_s,
+            };
+            let h = loads::transfer_functions(&model, &model.solve(e).unwrap(), &st).bending_nm[0];
+            ((2.0 * k.weight_m2).sqrt() * h.norm(), k.omega_e_rad_s.abs())
+        })
+        .unzip();
+    let p: Vec<f64> = amp.iter().map(|a| a * a / 2.0).collect();
+    let m0: f64 = p.iter().sum();
+    assert!(
+        rel(m0.sqrt(), sigma) < 1e-12,
+        "component variance {} vs σ {sigma}",
+        m0.sqrt()
+    );
+
+    // 20,000 mean periods. dt: the sampled record's zero up-crossing rate is
+    // arccos ρ(dt)/(2π dt), ρ the autocorrelation; require it within 0.5 % of f_e so that
+    // sampling bias stays far below the 4√N statistical tolerance.
+    let t = 20_000.0 / fe;
+    let dt = 0.01;
+    let rho = p
+        .iter()
+        .zip(&omega)
+        .map(|(p, w)| p * (w * dt).cos())
+        .sum::<f64>()
+        / m0;
+    let sampled = rho.acos() / (TAU * dt);
+    assert!(rel(sampled, fe) < 5e-3, "dt too coarse: {sampled} vs {fe}");
+    let n = (t / dt) as usize;
+    let levels = [0.0, sigma, 2.0 * sigma, 2.5 * sigma];
+    let (counts, mean, var) = synthesise(&amp, &omega, 0x5EED_0003, dt, n, &levels);
+    for (l, got) in levels.iter().zip(&counts) {
+        let expected = fe * (-l * l / (2.0 * sigma * sigma)).exp() * t;
+        let tol = 4.0 * expected.sqrt();
+        assert!(
+            (*got as f64 - expected).abs() < tol,
+            "level {:.1}σ: {got} up-crossings, Rice predicts {expected:.0} ± {tol:.0}",
+            l / sigma
+        );
+    }
+    // A record of ~20,000 periods estimates the variance to ~1 %; allow 3 %.
+    assert!(mean.abs() < 0.02 * sigma, "mean {mean}");
+    assert!(
+        (var / (sigma * sigma) - 1.0).abs() < 0.03,
+        "sample variance / σ² = {}",
+        var / (sigma * sigma)
+    );
+}
+
+#[test]
+fn result_does_not_depend_on_the_thread_count() {
+    let m = parse("aalc.yaml", &small_text("aalc.yaml")).unwrap();
+    let run = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| m.run(&|_, _| {}).unwrap())
+    };
+    let (a, b) = (run(1), run(2));
+    assert_eq!(a.conditions.len(), b.conditions.len());
+    for (x, y) in a.conditions.iter().zip(&b.conditions) {
+        assert_eq!(
+            x, y,
+            "per-condition results must come back in enumeration order"
+        );
+    }
+    for (k, kind) in LoadKind::ALL.iter().enumerate() {
+        let (la, lb) = (&a.limit_levels[k], &b.limit_levels[k]);
+        assert_eq!(la.len(), lb.len());
+        assert!(la.iter().all(|v| v.is_finite()));
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(
+            bits(la),
+            bits(lb),
+            "{kind:?} levels differ between 1 and 2 threads"
+        );
+    }
+    assert_eq!(a.dominant_condition, b.dominant_condition);
+}
+
+/// `file:line:col` of the first occurrence of `needle` (1-based, ASCII text).
+fn at(file: &str, text: &str, needle: &str) -> String {
+    let i = text
+        .find(needle)
+        .unwrap_or_else(|| panic!("fixture lacks `{needle}`"));
+    let line = text[..i].matches('\n').count() + 1;
+    let col = i - text[..i].rfind('\n').map_or(0, |j| j + 1) + 1;
+    format!("{file}:{line}:{col}")
+}
+
+/// `file:line:` of the line holding `needle`.
+fn line_of(file: &str, text: &str, needle: &str) -> String {
+    let s = at(file, text, needle);
+    s[..s.rfind(':').unwrap() + 1].to_string()
+}
+
+fn error_of(name: &str, text: &str) -> String {
+    let r = std::panic::catch_unwind(|| parse(name, text).map(|_| ()));
+    match r {
+        Err(_) => panic!("from_yaml panicked on\n{text}"),
+        Ok(Ok(())) => panic!("accepted a bad mission:\n{text}"),
+        Ok(Err(e)) => e.to_string(),
+    }
+}
+
+fn edit(from: &str, to: &str) -> String {
+    assert!(ONE.contains(from), "fixture lacks `{from}`");
+    ONE.replacen(from, to, 1)
+}
+
+#[test]
+fn bad_missions_are_clear_errors() {
+    let f = "one.yaml";
+    // (text, where (exact file:line:col, or file:line: prefix), [substrings])
+    let mut cases: Vec<(String, String, Vec<&str>)> = Vec::new();
+
+    let t = edit("aalc-150.yaml", "missing.yaml");
+    cases.push((
+        t.clone(),
+        at(f, &t, "../data/craft/missing.yaml"),
+        vec!["`craft`", "cannot read the craft file", "missing.yaml"],
+    ));
+
+    let t = edit(r#"["20 kn", "30 kn"]"#, r#"["-5 kn", "30 kn"]"#);
+    cases.push((
+        t.clone(),
+        at(f, &t, r#""-5 kn""#),
+        vec![
+            "regimes.on_cushion_water.envelope.speed_edges[0]",
+            "must not be negative",
+            "-5 kn",
+        ],
+    ));
+
+    let t = edit(
+        "wave_height_edges: [2, 4]",
+        r#"wave_height_edges: ["abc", 4]"#,
+    );
+    cases.push((
+        t.clone(),
+        at(f, &t, r#""abc""#),
+        vec![
+            "regimes.on_cushion_water.envelope.wave_height_edges[0]",
+            "`abc`",
+            "not a number",
+        ],
+    ));
+
+    let t = edit("{ 135: 1.0 }", "{ 200: 1.0 }");
+    cases.push((
+        t.clone(),
+        line_of(f, &t, "200: 1.0"),
+        vec!["regimes.on_cushion_water.headings", "200", "outside 0–180"],
+    ));
+
+    let t = edit("{ heavy: 1.0 }", "{ medium: 1.0 }");
+    cases.push((
+        t.clone(),
+        line_of(f, &t, "medium"),
+        vec![
+            "regimes.on_cushion_water.weights",
+            "`medium`",
+            "not defined by the craft",
+            "heavy, light",
+        ],
+    ));
+
+    let t = edit("{ 135: 1.0 }", "{ 135: 0.6, 180: 0.3 }");
+    cases.push((
+        t.clone(),
+        line_of(f, &t, "135: 0.6"),
+        vec![
+            "regimes.on_cushion_water.headings",
+            "sum to 0.9000",
+            "not 1",
+        ],
+    ));
+
+    let t = edit("{ heavy: 1.0 }", "{ heavy: 0.5, light: 0.4 }");
+    cases.push((
+        t.clone(),
+        line_of(f, &t, "heavy: 0.5"),
+        vec!["regimes.on_cushion_water.weights", "sum to 0.9000", "not 1"],
+    ));
+
+    // Non-zero fraction, regime absent: the file does not hold it, so no line is given.
+    let t = edit(
+        "on_cushion: 1.0, off_cushion: 0.0",
+        "on_cushion: 0.8, off_cushion: 0.2",
+    );
+    cases.push((
+        t,
+        format!("{f}: "),
+        vec!["`regimes.off_cushion_water`", "0.2000", "not described"],
+    ));
+    let t = edit("water: 1.0, terrain: 0.0", "water: 0.5, terrain: 0.5");
+    cases.push((
+        t,
+        format!("{f}: "),
+        vec!["`regimes.on_cushion_terrain`", "0.5", "no terrain regime"],
+    ));
+
+    // Envelope cells summing to 0.9 (line checked in the ignored test below).
+    let t = edit("probability: [[1.0]]", "probability: [[0.9]]");
+    cases.push((
+        t,
+        format!("{f}:"),
+        vec![
+            "regimes.on_cushion_water.envelope.probability",
+            "sum to 0.9000",
+            "not 1",
+        ],
+    ));
+
+    // deny_unknown_fields, top level and nested.
+    let t = edit("units: us\n", "units: us\ncolour: red\n");
+    cases.push((
+        t.clone(),
+        at(f, &t, "colour"),
+        vec!["unknown field `colour`", "expected one of", "fractions"],
+    ));
+    let t = edit("      probability:", "      probabilty:");
+    cases.push((
+        t.clone(),
+        line_of(f, &t, "probabilty"),
+        vec![
+            "unknown field `probabilty`",
+            "expected one of",
+            "probability",
+        ],
+    ));
+
+    for (text, place, needles) in &cases {
+        let e = error_of(f, text);
+        assert!(
+            e.starts_with(place.as_str()),
+            "`{e}` should start with `{place}`"
+        );
+        for n in needles {
+            assert!(e.contains(n), "`{e}` should mention `{n}`");
+        }
+    }
+
+    // Terrain at beam heading (ASEV mission).
+    let from = "headings: { 135: 0.5, 180: 0.5 }";
+    let text = shipped_text("asev.yaml");
+    assert!(text.contains(from));
+    let text = text.replace(from, "headings: { 90: 0.5, 180: 0.5 }");
+    let e = error_of("asev.yaml", &text);
+    let place = line_of("asev.yaml", &text, "{ 90: 0.5, 180: 0.5 }");
+    assert!(e.starts_with(&place), "`{e}` should start with `{place}`");
+    for n in [
+        "regimes.on_cushion_terrain.headings",
+        "terrain at heading 90",
+        "90° < heading ≤ 180°",
+    ] {
+        assert!(e.contains(n), "`{e}` should mention `{n}`");
+    }
+}
+
+#[test]
+fn envelope_sum_error_points_into_the_file() {
+    let t = edit("probability: [[1.0]]", "probability: [[0.9]]");
+    let e = error_of("one.yaml", &t);
+    let place = line_of("one.yaml", &t, "[[0.9]]");
+    assert!(e.starts_with(&place), "`{e}` should start with `{place}`");
+}
+
+#[test]
+fn cells_above_the_speed_limit_run_at_the_limit() {
+    // Limit 50 kn at 0 ft, 40 kn at 4.1 ft, 25 kn at 8.2 ft, linear between. Cells
+    // (Hs upper 2 ft | 6.15 ft) × (speed upper 20 kn | 45 kn): the limit at 2 ft is
+    // 50 − 10·2/4.1 = 45.12 kn (45 kn not limited), at 6.15 ft 40 − 15·0.5 = 32.5 kn.
+    let text = ONE
+        .replace("units: us\n", "units: us\nspeed_limit: { wave_height: [0, 4.1, 8.2], max_speed: [\"50 kn\", \"40 kn\", \"25 kn\"] }\n")
+        .replace(r#"["20 kn", "30 kn"]"#, r#"["0 kn", "20 kn", "45 kn"]"#)
+        .replace("[2, 4]", "[0, 2, 6.15]")
+        .replace("[[1.0]]", "[[0.25, 0.25], [0.25, 0.25]]")
+        .replace("{ 135: 1.0 }", "{ 180: 1.0 }");
+    let m = parse("limit.yaml", &text).unwrap();
+    let conds = m.conditions();
+    assert_eq!(conds.len(), 4);
+    for c in &conds {
+        let top_band = rel(c.hs_m, 6.15 * FT) < 1e-12;
+        let fast = c.cell.unwrap() % 2 == 1;
+        assert_eq!(c.speed_limited, top_band && fast, "{c:?}");
+        let want = match (top_band, fast) {
+            (true, true) => 32.5,
+            (_, true) => 45.0,
+            _ => 20.0,
+        };
+        assert!(rel(c.speed_mps, want * KN) < 1e-12, "{c:?}: want {want} kn");
+    }
+    // The limited condition is really evaluated at 32.5 kn.
+    let r = m.run(&|_, _| {}).unwrap();
+    let i = conds.iter().position(|c| c.speed_limited).unwrap();
+    let got = r.conditions[i].moments.load(LoadKind::Bending)[r.mid_index];
+    let craft = aalc_craft();
+    let cfg = craft.configuration(0);
+    let model = Model::new(&cfg);
+    let st = Stations::new(
+        &cfg,
+        &StationSpec::List {
+            x_from_aft_m: vec![craft.length_m / 2.0],
+            y_m: vec![0.0],
+        },
+    )
+    .unwrap();
+    let at_speed = |kn: f64| {
+        let comps = Environment::Sea(SeaSpectrum::pierson_moskowitz(6.15 * FT).unwrap())
+            .components(kn * KN, std::f64::consts::PI, &GridSpec::default())
+            .unwrap();
+        condition_moments(&model, &comps, &[], Some(&st)).load(LoadKind::Bending)[0]
+    };
+    assert!(rel(got.rms(), at_speed(32.5).rms()) < 1e-12);
+    assert!(
+        rel(got.rms(), at_speed(45.0).rms()) > 1e-3,
+        "σ must differ from the corner speed's"
+    );
+
+    // Shipped AALC: only the on-cushion 20–30 kn cell of the 4.10–8.20 ft band exceeds the
+    // 25 kn limit at 8.2 ft (4 headings × 2 weights); its neighbours sit at or below theirs.
+    let (_, ar) = aalc();
+    let limited: Vec<_> = ar
+        .conditions
+        .iter()
+        .map(|c| &c.condition)
+        .filter(|c| c.speed_limited)
+        .collect();
+    assert_eq!(limited.len(), 8);
+    for c in limited {
+        assert_eq!(c.regime, Regime::OnCushionWater);
+        assert!(
+            rel(c.hs_m, 8.2 * FT) < 1e-12 && rel(c.speed_mps, 25.0 * KN) < 1e-12,
+            "{c:?}"
+        );
+    }
+}
+
+#[test]
+fn asev_terrain_regime_runs() {
+    let m = parse("asev.yaml", &small_text("asev.yaml")).unwrap();
+    let r = m.run(&|_, _| {}).unwrap();
+    let terrain: Vec<usize> = (0..r.conditions.len())
+        .filter(|&i| r.conditions[i].condition.regime == Regime::OnCushionTerrain)
+        .collect();
+    assert_eq!(terrain.len(), 4, "2 headings × 2 weights");
+    for &i in &terrain {
+        let c = &r.conditions[i];
+        // 0.8 terrain × 0.5 heading × 0.5 weight; one speed, 25 kn.
+        assert!(rel(c.condition.probability, 0.2) < 1e-12);
+        assert!(rel(c.condition.speed_mps, 25.0 * KN) < 1e-12);
+        assert!(c.condition.heading_deg > 90.0);
+        assert!(c.condition.hs_m > 0.0 && c.condition.hs_m.is_finite());
+        assert!(c.moments.failed_abs_freq.is_empty());
+        for kind in [LoadKind::Shear, LoadKind::Bending] {
+            let mo = c.moments.load(kind)[r.mid_index];
+            assert!(
+                mo.rms() > 0.0 && mo.rms().is_finite(),
+                "{kind:?} {:?}",
+                c.condition
+            );
+            assert!(mo.mean_frequency_hz() > 0.0 && mo.mean_frequency_hz().is_finite());
+        }
+    }
+    for kind in LoadKind::ALL {
+        assert!(
+            r.level(kind).iter().all(|v| v.is_finite() && *v >= 0.0),
+            "{kind:?}"
+        );
+    }
+    // Adding conditions can only add exceedances: the level is at least what the terrain
+    // conditions give alone and what the water conditions give alone. (Here the water
+    // conditions govern: terrain σ ≈ 8e4 lb·ft sits far below the ≈1.4e6 level.)
+    let terms = r.terms(LoadKind::Bending, r.mid_index);
+    let only = |keep: bool| -> Vec<RateTerm> {
+        let p = |i: usize, t: &RateTerm| {
+            if terrain.contains(&i) == keep {
+                t.probability
+            } else {
+                0.0
+            }
+        };
+        terms
+            .iter()
+            .enumerate()
+            .map(|(i, t)| RateTerm {
+                probability: p(i, t),
+                ..*t
+            })
+            .collect()
+    };
+    let level = r.level(LoadKind::Bending)[r.mid_index];
+    let lt = level_at_rate(&only(true), 1.0 / 50.0);
+    let lw = level_at_rate(&only(false), 1.0 / 50.0);
+    assert!(
+        lt > 0.0 && level >= lt.max(lw) * (1.0 - 1e-12),
+        "{level} vs terrain {lt}, water {lw}"
+    );
+    // Terrain is 80 % of the operating time: at zero level its conditions supply most of the
+    // up-crossings (their f_e is of the same order as the water conditions').
+    let f0 = exceedance_rate_per_hour(&terms, 0.0);
+    let ft = exceedance_rate_per_hour(&only(true), 0.0);
+    assert!(
+        ft > 0.5 * f0,
+        "terrain share of zero crossings {ft} of {f0}"
+    );
+}
