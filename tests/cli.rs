@@ -141,3 +141,95 @@ fn bad_inputs_get_clear_errors() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("heavy, light"));
     assert!(Path::new("missions/asev.yaml").exists());
 }
+
+#[test]
+fn unwritable_output_directory_is_an_error_and_leaves_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let blocker = dir.path().join("a-file");
+    std::fs::write(&blocker, b"not a directory").unwrap();
+    let target = blocker.join("out");
+    let o = bin()
+        .args(["mission", "missions/aalc.yaml", "-o"])
+        .arg(&target)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("cannot create output directory"), "{err}");
+    assert!(!err.contains("panicked"));
+    let entries: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+    assert_eq!(entries.len(), 1, "only the blocking file remains");
+}
+
+#[test]
+fn compare_converts_missions_in_different_unit_systems() {
+    let dir = tempfile::tempdir().unwrap();
+    // The AALC mission on the SI craft file, with the mission itself in SI.
+    let m = std::fs::read_to_string("missions/aalc.yaml").unwrap();
+    let si = m
+        .replace(
+            "craft: ../data/craft/aalc-150.yaml",
+            "craft: aalc-150-si.yaml",
+        )
+        .replace("units: us", "units: si")
+        .replace("name: aalc", "name: aalc_si")
+        .replace(
+            "wave_height: [0, 1.64, 4.10, 8.20]      # ft",
+            "wave_height: [0, 0.499872, 1.24968, 2.49936]",
+        )
+        .replace(
+            "wave_height_edges: [0, 1.64, 4.10, 8.20]   # ft",
+            "wave_height_edges: [0, 0.499872, 1.24968, 2.49936]",
+        )
+        .replace(
+            "wave_height_edges: [0, 1.64, 4.10, 8.20]",
+            "wave_height_edges: [0, 0.499872, 1.24968, 2.49936]",
+        );
+    assert!(
+        si.lines()
+            .filter(|l| !l.trim_start().starts_with('#'))
+            .all(|l| !l.contains("8.20")),
+        "every ft height converted"
+    );
+    std::fs::write(dir.path().join("aalc-si.yaml"), si).unwrap();
+    std::fs::copy(
+        "data/craft/aalc-150-si.yaml",
+        dir.path().join("aalc-150-si.yaml"),
+    )
+    .unwrap();
+    let out = dir.path().join("cmp");
+    let o = bin()
+        .args(["compare", "missions/aalc.yaml"])
+        .arg(dir.path().join("aalc-si.yaml"))
+        .arg("-o")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // The same mission in the two unit systems: both envelopes, written in the first
+    // mission's units, agree column by column.
+    let csv = std::fs::read_to_string(out.join("envelopes_compare.csv")).unwrap();
+    let mut lines = csv.lines().filter(|l| !l.starts_with('#'));
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let mut checked = 0;
+    for line in lines {
+        let v: Vec<f64> = line.split(',').map(|c| c.parse().unwrap()).collect();
+        for (i, name) in header.iter().enumerate() {
+            if let Some(rest) = name.strip_prefix("aalc_si_") {
+                let j = header
+                    .iter()
+                    .position(|h| *h == format!("aalc_{rest}"))
+                    .unwrap();
+                let scale = v[j].abs().max(1.0);
+                assert!(
+                    (v[i] - v[j]).abs() <= 1e-6 * scale,
+                    "{name}: {} vs {}",
+                    v[i],
+                    v[j]
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 100, "{checked} values compared");
+}
