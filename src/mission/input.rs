@@ -87,6 +87,10 @@ pub struct WaterRegimeIn {
     /// Hull-borne heave damping ratio (off-cushion only; default 0.2).
     #[serde(default)]
     pub heave_damping_ratio: Option<Q>,
+    /// Off-cushion only: sectional-load transfer functions as a CSV beside the mission,
+    /// used instead of the built-in floating-hull model (see `mission::tftable`).
+    #[serde(default)]
+    pub transfer_functions: Option<Spanned<String>>,
 }
 
 #[derive(Debug, Deserialize)]

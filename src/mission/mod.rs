@@ -13,6 +13,7 @@
 pub mod input;
 pub mod limit;
 pub mod run;
+pub mod tftable;
 
 use crate::craft::Craft;
 use crate::environment::{RidgeField, RidgeParams, SeaSpectrum, TabulatedPsd, TerrainSpectrum};
@@ -110,6 +111,8 @@ pub struct RegimeSpec {
     /// (weight condition index, probability).
     pub weights: Vec<(usize, f64)>,
     pub heave_damping_ratio: f64,
+    /// User transfer functions replacing the model (hull-borne regime only).
+    pub table: Option<tftable::TransferTable>,
 }
 
 /// The validated mission.
@@ -287,13 +290,28 @@ impl Mission {
                         Some(q) => v.positive(q, Dim::Dimensionless, &format!("regimes.{name}.heave_damping_ratio"))?,
                         None => 0.2,
                     };
+                    let headings = headings(&v, &w.headings, name, false)?;
+                    let table = match &w.transfer_functions {
+                        None => None,
+                        Some(p) if regime != Regime::OffCushionWater => {
+                            return Err(src.invalid(p, &format!("regimes.{name}.transfer_functions"), "a transfer-function table replaces the hull-borne model only: give it under off_cushion_water"));
+                        }
+                        Some(p) => {
+                            let (tname, text) = resolve(&p.value).map_err(|e| src.invalid(p, &format!("regimes.{name}.transfer_functions"), format!("cannot read `{}`: {e}", p.value)))?;
+                            let t = tftable::TransferTable::parse(&tname, &text, units)?;
+                            let degs: Vec<f64> = headings.iter().map(|h| h.0.to_degrees()).collect();
+                            t.check_headings(&degs).map_err(|m| src.invalid(p, &format!("regimes.{name}.transfer_functions"), m))?;
+                            Some(t)
+                        }
+                    };
                     regimes.push(RegimeSpec {
                         regime,
                         fraction,
                         surface: Surface::Sea { rule, cells },
-                        headings: headings(&v, &w.headings, name, false)?,
+                        headings,
                         weights: weights(&v, &craft, &w.weights, name)?,
                         heave_damping_ratio,
+                        table,
                     });
                 }
             }
@@ -414,6 +432,7 @@ impl Mission {
                     headings: headings(&v, &t.headings, name, true)?,
                     weights: weights(&v, &craft, &t.weights, name)?,
                     heave_damping_ratio: 0.2,
+                    table: None,
                 });
             }
         }

@@ -331,7 +331,10 @@ impl Mission {
             .components(c.speed_mps, c.heading_deg.to_radians(), &grid)
             .map_err(|e| Error::Request(format!("condition {c:?}: {e}")))?;
         let channels = hard_point_channels(self, &cfg);
-        let moments = condition_moments(&model, &comps, &channels, Some(&st));
+        let moments = match &self.regimes[c.regime_index].table {
+            None => condition_moments(&model, &comps, &channels, Some(&st)),
+            Some(t) => table_moments(t, c, &cfg, &st, &comps, channels.len()),
+        };
         Ok(ConditionResult {
             condition: c.clone(),
             moments,
@@ -371,4 +374,55 @@ pub const FOOTPRINT_SCALES: [f64; 3] = [1.0, 0.5, 2.0];
 pub fn hard_point_channel_index(point: usize, scale: usize) -> (usize, usize) {
     let base = 2 * (FOOTPRINT_SCALES.len() * point + scale);
     (base, base + 1)
+}
+
+/// The same spectral integrator fed by a user transfer-function table (hull-borne regime):
+/// |H| per load and station, no motion channels (they stay zero; hull-borne slamming is not
+/// part of the slam statistics).
+fn table_moments(
+    t: &super::tftable::TransferTable,
+    c: &Condition,
+    cfg: &Configuration,
+    st: &Stations,
+    comps: &[crate::environment::Component],
+    n_motions: usize,
+) -> ConditionMoments {
+    let xs: Vec<f64> = st.x_m.iter().map(|x| x + cfg.cg_from_aft_m).collect();
+    let ys: Vec<f64> = st.y_m.iter().map(|y| y + cfg.cg_y_m).collect();
+    let zeros = vec![num_complex::Complex64::new(0.0, 0.0); n_motions];
+    let mut s = crate::loads::Sectional {
+        shear_n: Vec::new(),
+        bending_nm: Vec::new(),
+        torsion_nm: Vec::new(),
+        transverse_shear_n: Vec::new(),
+        transverse_bending_nm: Vec::new(),
+    };
+    crate::stats::accumulate_moments(comps, n_motions, (xs.len(), ys.len()), |comp, sink| {
+        let w = comp.abs_freq;
+        let (h, u) = (c.heading_deg, c.speed_mps);
+        t.amplitudes(LoadKind::Shear, h, u, w, &xs, &mut s.shear_n);
+        t.amplitudes(LoadKind::Bending, h, u, w, &xs, &mut s.bending_nm);
+        t.amplitudes(LoadKind::Torsion, h, u, w, &xs, &mut s.torsion_nm);
+        t.amplitudes(
+            LoadKind::TransverseShear,
+            h,
+            u,
+            w,
+            &ys,
+            &mut s.transverse_shear_n,
+        );
+        t.amplitudes(
+            LoadKind::TransverseBending,
+            h,
+            u,
+            w,
+            &ys,
+            &mut s.transverse_bending_nm,
+        );
+        sink(crate::stats::Response {
+            motions: &zeros,
+            loads: Some(&s),
+        });
+        true
+    })
 }

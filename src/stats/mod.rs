@@ -114,19 +114,25 @@ impl ConditionMoments {
     }
 }
 
-/// The one spectral integrator: solves the model at every input component once and
-/// accumulates the moments of every motion channel and every sectional load at every station.
-/// With `loads_at` = None only the motions are integrated.
-pub fn condition_moments(
-    model: &Model,
+/// The transfer functions of one input component, as a source gives them: the motion
+/// channels and the five sectional loads at the stations (complex, per unit amplitude).
+pub struct Response<'a> {
+    pub motions: &'a [Complex64],
+    pub loads: Option<&'a loads::Sectional>,
+}
+
+/// The one spectral integrator: for every input component asks `respond` for the transfer
+/// functions (None: the component could not be solved — recorded, left out, not fatal) and
+/// accumulates m0 and m2 of every motion channel and every load at every station.
+pub fn accumulate_moments(
     components: &[Component],
-    motions: &[MotionChannel],
-    loads_at: Option<&Stations>,
+    n_motions: usize,
+    stations: (usize, usize),
+    mut respond: impl FnMut(&Component, &mut dyn FnMut(Response<'_>)) -> bool,
 ) -> ConditionMoments {
-    let nx = loads_at.map(|s| s.x_m.len()).unwrap_or(0);
-    let ny = loads_at.map(|s| s.y_m.len()).unwrap_or(0);
+    let (nx, ny) = stations;
     let mut out = ConditionMoments {
-        motions: vec![Moments::default(); motions.len()],
+        motions: vec![Moments::default(); n_motions],
         loads: [
             vec![Moments::default(); nx],
             vec![Moments::default(); nx],
@@ -138,33 +144,59 @@ pub fn condition_moments(
         variance_covered_m2: 0.0,
     };
     for c in components {
+        let (w, we) = (c.weight_m2, c.omega_e_rad_s);
+        let acc = &mut out;
+        let solved = respond(c, &mut |r: Response<'_>| {
+            for (m, h) in acc.motions.iter_mut().zip(r.motions) {
+                m.add(*h, w, we);
+            }
+            if let Some(s) = r.loads {
+                for (k, kind) in LoadKind::ALL.iter().enumerate() {
+                    for (m, h) in acc.loads[k].iter_mut().zip(s.get(*kind)) {
+                        m.add(*h, w, we);
+                    }
+                }
+            }
+        });
+        if solved {
+            out.variance_covered_m2 += w;
+        } else {
+            out.failed_abs_freq.push(c.abs_freq);
+        }
+    }
+    out
+}
+
+/// [`accumulate_moments`] with the linear model as the source: the model is solved once per
+/// component; with `loads_at` = None only the motions are integrated.
+pub fn condition_moments(
+    model: &Model,
+    components: &[Component],
+    motions: &[MotionChannel],
+    loads_at: Option<&Stations>,
+) -> ConditionMoments {
+    let nx = loads_at.map(|s| s.x_m.len()).unwrap_or(0);
+    let ny = loads_at.map(|s| s.y_m.len()).unwrap_or(0);
+    let mut values = vec![Complex64::new(0.0, 0.0); motions.len()];
+    accumulate_moments(components, motions.len(), (nx, ny), |c, sink| {
         let e = Encounter {
             kx_rad_per_m: c.kx_rad_per_m,
             ky_rad_per_m: c.ky_rad_per_m,
             omega_e_rad_s: c.omega_e_rad_s,
         };
-        // A failed frequency is recorded and left out, not fatal to the sweep.
-        let motion = match model.solve(e) {
-            Ok(m) => m,
-            Err(_) => {
-                out.failed_abs_freq.push(c.abs_freq);
-                continue;
-            }
+        let Ok(motion) = model.solve(e) else {
+            return false;
         };
-        out.variance_covered_m2 += c.weight_m2;
-        for (acc, ch) in out.motions.iter_mut().zip(motions) {
-            acc.add(ch.eval(&motion), c.weight_m2, e.omega_e_rad_s);
+        for (v, ch) in values.iter_mut().zip(motions) {
+            *v = ch.eval(&motion);
         }
-        if let Some(st) = loads_at {
-            let s = loads::transfer_functions(model, &motion, st);
-            for (k, kind) in LoadKind::ALL.iter().enumerate() {
-                for (acc, h) in out.loads[k].iter_mut().zip(s.get(*kind)) {
-                    acc.add(*h, c.weight_m2, e.omega_e_rad_s);
-                }
-            }
-        }
-    }
-    out
+        let s = loads_at.map(|st| loads::transfer_functions(model, &motion, st));
+        sink(Response {
+            motions: &values,
+            loads: s.as_ref(),
+        });
+        true
+    })
 }
 
 /// The outcome of a frequency-grid convergence check.
