@@ -212,7 +212,7 @@ fn raising_the_clearance_lowers_the_rate_and_the_force() {
         saw_zero,
         "a 3 m clearance should never be slammed once per 50 h"
     );
-    assert!(NOT_REACHED.contains("1/50-hr"));
+    assert!(NOT_REACHED.contains("return period"));
 }
 
 #[test]

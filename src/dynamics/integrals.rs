@@ -43,6 +43,39 @@ fn series(z: Complex64, p: u32) -> Complex64 {
     sum
 }
 
+/// (φ1(z), φ2(z)) for z = −it, together: one sin/cos pair, or one series for |t| < 1
+/// (stopped once a term is below 1e-17 of the sum). φ2 = (φ1 − 1)/z loses at most a factor
+/// 2 in relative accuracy at |z| = 1, where the series takes over.
+pub fn phi12_imag(t: f64) -> (Complex64, Complex64) {
+    let z = Complex64::new(0.0, -t);
+    if t.abs() < 1.0 {
+        let mut term = Complex64::new(1.0, 0.0); // zⁿ/n!
+        let (mut p1, mut p2) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
+        for n in 0..30 {
+            let a = term / (n + 1) as f64; // zⁿ/(n+1)!
+            let b = a / (n + 2) as f64; // zⁿ/(n+2)!
+            p1 += a;
+            p2 += b;
+            if b.norm() < 1e-17 * p2.norm() && n > 1 {
+                break;
+            }
+            term = term * z / (n + 1) as f64;
+        }
+        (p1, p2)
+    } else {
+        let (sin, cos) = t.sin_cos();
+        let p1 = (Complex64::new(cos, -sin) - 1.0) / z;
+        (p1, (p1 - 1.0) / z)
+    }
+}
+
+/// (F0, F1) = (∫_{s0}^{s} e^{−ikσ} dσ, ∫_{s0}^{s} (s − σ) e^{−ikσ} dσ), given the phase
+/// factor e^{−iks0} (computed once per segment start).
+pub fn f01_from(phase0: Complex64, k: f64, d: f64) -> (Complex64, Complex64) {
+    let (p1, p2) = phi12_imag(k * d);
+    (phase0 * d * p1, phase0 * d * d * p2)
+}
+
 /// ∫_{s0}^{s} e^{−ikσ} dσ.
 pub fn f0(k: f64, s0: f64, s: f64) -> Complex64 {
     let d = s - s0;
@@ -163,6 +196,22 @@ mod tests {
                 let b = brute(kx, ky, (xa, xf), (ya, ys), px, py);
                 prop_assert!((got - b).norm() < 1e-8 * scale, "{got} vs {b}");
             }
+        }
+    }
+
+    #[test]
+    fn paired_phi_functions_match_the_single_ones() {
+        for t in [0.0, 1e-9, 0.3, 0.999, 1.0, 1.001, 7.5, -2.0, -0.4] {
+            let z = Complex64::new(0.0, -t);
+            let (p1, p2) = phi12_imag(t);
+            assert!(
+                (p1 - phi1(z)).norm() <= 4e-16 * phi1(z).norm().max(1.0),
+                "φ1 at {t}"
+            );
+            assert!(
+                (p2 - phi2(z)).norm() <= 4e-16 * phi2(z).norm().max(1.0),
+                "φ2 at {t}"
+            );
         }
     }
 

@@ -21,7 +21,7 @@
 //! M(y_stbd) are the residuals of the equations of motion: they vanish to round-off.
 
 use crate::craft::{Configuration, Planform};
-use crate::dynamics::integrals::{f0, f1};
+use crate::dynamics::integrals::{f0, f01_from, f1};
 use crate::dynamics::{hull_spring, surface_spring, Model, Motion};
 use crate::error::{Error, Result};
 use num_complex::Complex64;
@@ -263,6 +263,17 @@ pub fn integrate(field: &LoadField, pf: &Planform, st: &Stations) -> Sectional {
         })
         .collect();
 
+    // The phase at each segment start, once per wave term rather than per station.
+    let phase_x: Vec<Complex64> = field
+        .waves
+        .iter()
+        .map(|w| Complex64::from_polar(1.0, -w.kx_rad_per_m * x0))
+        .collect();
+    let phase_y: Vec<Complex64> = field
+        .waves
+        .iter()
+        .map(|w| Complex64::from_polar(1.0, -w.ky_rad_per_m * y0))
+        .collect();
     let n = st.x_m.len();
     let mut shear = Vec::with_capacity(n);
     let mut bending = Vec::with_capacity(n);
@@ -273,9 +284,8 @@ pub fn integrate(field: &LoadField, pf: &Planform, st: &Stations) -> Sectional {
         let mut v = a0 * d + cx * bw * d * (x + x0) / 2.0;
         let mut m = a0 * d * d / 2.0 + cx * bw * d * d * (x + 2.0 * x0) / 6.0;
         let mut t = (c0 * sy1 + cy * sy2) * d + cx * sy1 * d * (x + x0) / 2.0;
-        for (w, (yf0, yf1, _)) in field.waves.iter().zip(&wave_y) {
-            let e0 = f0(w.kx_rad_per_m, x0, x);
-            let e1 = f1(w.kx_rad_per_m, x0, x);
+        for (wi, (w, (yf0, yf1, _))) in field.waves.iter().zip(&wave_y).enumerate() {
+            let (e0, e1) = f01_from(phase_x[wi], w.kx_rad_per_m, d);
             v += w.amplitude_pa * yf0 * e0;
             m += w.amplitude_pa * yf0 * e1;
             t += w.amplitude_pa * yf1 * e0;
@@ -299,9 +309,10 @@ pub fn integrate(field: &LoadField, pf: &Planform, st: &Stations) -> Sectional {
         let a0 = c0 * lw + cx * sx1;
         let mut v = a0 * d + cy * lw * d * (y + y0) / 2.0;
         let mut m = a0 * d * d / 2.0 + cy * lw * d * d * (y + 2.0 * y0) / 6.0;
-        for (w, (_, _, xf0)) in field.waves.iter().zip(&wave_y) {
-            v += w.amplitude_pa * xf0 * f0(w.ky_rad_per_m, y0, y);
-            m += w.amplitude_pa * xf0 * f1(w.ky_rad_per_m, y0, y);
+        for (wi, (w, (_, _, xf0))) in field.waves.iter().zip(&wave_y).enumerate() {
+            let (e0, e1) = f01_from(phase_y[wi], w.ky_rad_per_m, d);
+            v += w.amplitude_pa * xf0 * e0;
+            m += w.amplitude_pa * xf0 * e1;
         }
         for p in &field.points {
             if p.y_m <= y && y > y0 {
