@@ -16,5 +16,6 @@ pub mod report;
 pub mod slam;
 pub mod stats;
 pub mod units;
+mod validate;
 
 pub use error::{Error, Result};

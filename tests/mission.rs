@@ -4,6 +4,7 @@
 //! thread-count invariance, the speed-in-waves limit, the terrain regime, and the error
 //! messages of bad mission files (DESIGN §6–§7, seed 003 Eqs. 14–16).
 
+mod common;
 use acv_loads::craft::Craft;
 use acv_loads::dynamics::{Encounter, Model};
 use acv_loads::environment::{Environment, GridSpec, SeaSpectrum};
@@ -12,6 +13,7 @@ use acv_loads::mission::run::MissionResult;
 use acv_loads::mission::{Mission, Regime};
 use acv_loads::stats::longterm::{exceedance_rate_per_hour, level_at_rate, RateTerm};
 use acv_loads::stats::{condition_moments, Moments};
+use common::SplitMix;
 use std::f64::consts::TAU;
 use std::path::PathBuf;
 use std::sync::OnceLock;
@@ -362,20 +364,6 @@ fn moving_heading_probability_moves_the_level_the_right_way() {
             .collect();
         let predicted = level_at_rate(&terms, 1.0 / 50.0);
         assert!(rel(l1, predicted) < 1e-9, "{l1} vs {predicted}");
-    }
-}
-
-/// SplitMix64: a small deterministic generator for the phases.
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn uniform(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
     }
 }
 

@@ -24,27 +24,13 @@ use acv_loads::slam::rate::{
     force_at_rate, immersion_rate_per_s, joint_probability, off_centre_slam, reaches_rate,
     response_at_rate, slam_rate_per_hour, velocity_at_rate, SlamTerm, NOT_REACHED,
 };
-use common::{shipped, Skirt, Spec};
+use common::{shipped, Skirt, Spec, SplitMix};
 use proptest::prelude::*;
 use std::f64::consts::PI;
 
 // ---------------------------------------------------------------------------------------
 // Eq. 17 / 18 against a simulated Gaussian process
 // ---------------------------------------------------------------------------------------
-
-/// SplitMix64: a tiny deterministic generator, uniform in [0, 1).
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
 
 /// Counts over one long record of s(t) = Σ a_k cos(ω_k t + φ_k).
 struct Record {
@@ -61,7 +47,7 @@ struct Record {
 /// the time averages of one record are those of the random-phase ensemble. Levels and slopes
 /// are given in units of σ and σ'.
 fn simulate(levels: &[(f64, f64)], duration_s: f64, seed: u64) -> Record {
-    let mut rng = Rng(seed);
+    let mut rng = SplitMix(seed);
     let n = 200;
     let (w_lo, w_hi) = (0.5, 3.0);
     let dw = (w_hi - w_lo) / n as f64;

@@ -15,8 +15,8 @@
 pub mod input;
 
 use crate::error::{Error, Result, Source};
-use crate::units::{Dim, RawQuantity, UnitSystem, G_STANDARD_MPS2};
-use input::{CraftFile, DampingForm, FanIn, FanShape, Q};
+use crate::units::{Dim, UnitSystem, G_STANDARD_MPS2};
+use input::{CraftFile, DampingForm, FanIn, FanShape};
 use serde_saphyr::Spanned;
 
 pub use input::DampingForm as SkirtDamping;
@@ -260,46 +260,6 @@ impl Configuration {
     }
 }
 
-/// Validation context: the file name and its unit system.
-struct V<'a> {
-    src: &'a Source,
-    units: UnitSystem,
-}
-
-impl V<'_> {
-    fn q(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
-        q.value
-            .to_si(dim, self.units)
-            .map_err(|m| self.src.invalid(q, field, m))
-    }
-    fn positive(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
-        let v = self.q(q, dim, field)?;
-        if v > 0.0 {
-            Ok(v)
-        } else {
-            Err(self
-                .src
-                .invalid(q, field, format!("must be positive, got {}", q.value)))
-        }
-    }
-    fn non_negative(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
-        let v = self.q(q, dim, field)?;
-        if v >= 0.0 {
-            Ok(v)
-        } else {
-            Err(self
-                .src
-                .invalid(q, field, format!("must not be negative, got {}", q.value)))
-        }
-    }
-    fn opt(&self, q: &Option<Q>, dim: Dim, field: &str, default_si: f64) -> Result<f64> {
-        match q {
-            Some(q) => self.positive(q, dim, field),
-            None => Ok(default_si),
-        }
-    }
-}
-
 impl Craft {
     /// Parses and validates a craft file. `file` names it in error messages.
     pub fn from_yaml(file: &str, text: &str) -> Result<Craft> {
@@ -309,7 +269,7 @@ impl Craft {
     }
 
     fn from_input(src: &Source, raw: CraftFile) -> Result<Craft> {
-        let v = V {
+        let v = crate::validate::Fields {
             src,
             units: raw.units,
         };
@@ -888,17 +848,4 @@ impl Craft {
             .map(|i| self.configuration(i))
             .collect()
     }
-}
-
-/// Used by validation of other files (missions) that refer to numbers with units.
-pub fn quantity_si(
-    src: &Source,
-    q: &Spanned<RawQuantity>,
-    dim: Dim,
-    units: UnitSystem,
-    field: &str,
-) -> Result<f64> {
-    q.value
-        .to_si(dim, units)
-        .map_err(|m| src.invalid(q, field, m))
 }

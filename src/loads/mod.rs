@@ -92,6 +92,16 @@ impl LoadKind {
             LoadKind::TransverseBending => "transverse_bending",
         }
     }
+    /// The name in CSV column headers (`bending_moment_lbft`).
+    pub fn column_name(self) -> &'static str {
+        match self {
+            LoadKind::Shear => "shear",
+            LoadKind::Bending => "bending_moment",
+            LoadKind::Torsion => "torsion",
+            LoadKind::TransverseShear => "transverse_shear",
+            LoadKind::TransverseBending => "transverse_bending_moment",
+        }
+    }
     pub fn is_transverse(self) -> bool {
         matches!(
             self,

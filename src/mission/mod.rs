@@ -132,62 +132,7 @@ pub struct Mission {
     pub landing_deceleration_mps2: f64,
 }
 
-/// Probabilities must sum to one within this.
-pub const PROBABILITY_TOLERANCE: f64 = 1e-6;
-
-struct V<'a> {
-    src: &'a Source,
-    units: UnitSystem,
-}
-
-impl V<'_> {
-    fn q(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
-        q.value
-            .to_si(dim, self.units)
-            .map_err(|m| self.src.invalid(q, field, m))
-    }
-    fn non_negative(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
-        let v = self.q(q, dim, field)?;
-        if v < 0.0 {
-            return Err(self.src.invalid(
-                q,
-                field,
-                format!("must not be negative, got {}", q.value),
-            ));
-        }
-        Ok(v)
-    }
-    fn positive(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
-        let v = self.q(q, dim, field)?;
-        if v <= 0.0 {
-            return Err(self
-                .src
-                .invalid(q, field, format!("must be positive, got {}", q.value)));
-        }
-        Ok(v)
-    }
-    fn probability(&self, q: &Q, field: &str) -> Result<f64> {
-        let v = self.non_negative(q, Dim::Dimensionless, field)?;
-        if v > 1.0 + PROBABILITY_TOLERANCE {
-            return Err(self.src.invalid(
-                q,
-                field,
-                format!("a probability cannot exceed 1, got {}", q.value),
-            ));
-        }
-        Ok(v)
-    }
-    fn sums_to_one(&self, at: &Q, field: &str, sum: f64) -> Result<()> {
-        if (sum - 1.0).abs() > PROBABILITY_TOLERANCE {
-            return Err(self.src.invalid(
-                at,
-                field,
-                format!("probabilities sum to {sum:.9}, not 1 (within {PROBABILITY_TOLERANCE:e})"),
-            ));
-        }
-        Ok(())
-    }
-}
+pub use crate::validate::PROBABILITY_TOLERANCE;
 
 /// Returns the text of a file named relative to the mission file, and the name to show for it.
 pub type Resolver<'a> = dyn FnMut(&str) -> std::result::Result<(String, String), String> + 'a;
@@ -205,7 +150,7 @@ impl Mission {
         })?;
         let craft = Craft::from_yaml(&craft_name, &craft_text)?;
         let units = raw.units.unwrap_or(craft.units);
-        let v = V { src: &src, units };
+        let v = crate::validate::Fields { src: &src, units };
 
         let return_period_h = match &raw.return_period {
             // Operating hours: a plain number is hours, whatever the unit system.
@@ -513,7 +458,7 @@ impl Mission {
 }
 
 fn headings(
-    v: &V,
+    v: &crate::validate::Fields,
     map: &BTreeMap<String, Q>,
     regime: &str,
     terrain: bool,
@@ -561,7 +506,7 @@ fn headings(
 }
 
 fn weights(
-    v: &V,
+    v: &crate::validate::Fields,
     craft: &Craft,
     map: &BTreeMap<String, Q>,
     regime: &str,
@@ -603,7 +548,12 @@ fn weights(
     }
 }
 
-fn envelope(v: &V, e: &EnvelopeIn, regime: &str, resolve: &mut Resolver<'_>) -> Result<Vec<Cell>> {
+fn envelope(
+    v: &crate::validate::Fields,
+    e: &EnvelopeIn,
+    regime: &str,
+    resolve: &mut Resolver<'_>,
+) -> Result<Vec<Cell>> {
     let field = format!("regimes.{regime}.envelope");
     let cells = match &e.csv {
         Some(path) => envelope_csv(v, path, &field, resolve)?,
@@ -694,7 +644,7 @@ fn envelope(v: &V, e: &EnvelopeIn, regime: &str, resolve: &mut Resolver<'_>) -> 
 }
 
 fn envelope_csv(
-    v: &V,
+    v: &crate::validate::Fields,
     path: &Spanned<String>,
     field: &str,
     resolve: &mut Resolver<'_>,

@@ -250,7 +250,7 @@ impl<'a> MissionReport<'a> {
         let mut header_l = vec![col("x", Dim::Length, u)];
         for kind in LON {
             let (a, b) = side_names(kind);
-            let n = kind_label(kind);
+            let n = kind.column_name();
             for part in [
                 "static_upper_side",
                 "static_lower_side",
@@ -317,7 +317,7 @@ impl<'a> MissionReport<'a> {
         let mut header_t = vec![col("y", Dim::Length, u)];
         for kind in TRA {
             let (a, b) = side_names(kind);
-            let n = kind_label(kind);
+            let n = kind.column_name();
             for part in ["static_upper_side", "static_lower_side", "seaway", a, b] {
                 header_t.push(col(&format!("{n}_{part}"), kind.dim(), u));
             }
@@ -522,16 +522,6 @@ impl<'a> MissionReport<'a> {
     }
 }
 
-fn kind_label(k: LoadKind) -> &'static str {
-    match k {
-        LoadKind::Shear => "shear",
-        LoadKind::Bending => "bending_moment",
-        LoadKind::Torsion => "torsion",
-        LoadKind::TransverseShear => "transverse_shear",
-        LoadKind::TransverseBending => "transverse_bending_moment",
-    }
-}
-
 /// `acv-loads compare`: two missions on common stations.
 pub struct Comparison<'a> {
     pub a: &'a MissionReport<'a>,
@@ -569,12 +559,12 @@ impl<'a> Comparison<'a> {
             let (s1, s2) = side_names(kind);
             for n in [na, nb] {
                 header_v.push(col(
-                    &format!("{n}_{}_{s1}", kind_label(kind)),
+                    &format!("{n}_{}_{s1}", kind.column_name()),
                     kind.dim(),
                     u,
                 ));
                 header_v.push(col(
-                    &format!("{n}_{}_{s2}", kind_label(kind)),
+                    &format!("{n}_{}_{s2}", kind.column_name()),
                     kind.dim(),
                     u,
                 ));

@@ -351,10 +351,10 @@ pub fn distribution_csv(
     let mut ht = vec![col("y", Dim::Length, u)];
     for (name, _) in columns {
         for kind in [LoadKind::Shear, LoadKind::Bending, LoadKind::Torsion] {
-            hl.push(col(&format!("{name}{}", kind_name(kind)), kind.dim(), u));
+            hl.push(col(&format!("{name}{}", kind.column_name()), kind.dim(), u));
         }
         for kind in [LoadKind::TransverseShear, LoadKind::TransverseBending] {
-            ht.push(col(&format!("{name}{}", kind_name(kind)), kind.dim(), u));
+            ht.push(col(&format!("{name}{}", kind.column_name()), kind.dim(), u));
         }
     }
     let mut lon = Csv::new(hl);
@@ -384,16 +384,6 @@ pub fn distribution_csv(
         tra.push_numbers(&row);
     }
     (lon, tra)
-}
-
-fn kind_name(k: LoadKind) -> &'static str {
-    match k {
-        LoadKind::Shear => "shear",
-        LoadKind::Bending => "bending_moment",
-        LoadKind::Torsion => "torsion",
-        LoadKind::TransverseShear => "transverse_shear",
-        LoadKind::TransverseBending => "transverse_bending_moment",
-    }
 }
 
 /// Per station, the five values of a sectional result (real part), longitudinal stations
@@ -477,10 +467,10 @@ pub fn tf_station_csv(
     for kind in LoadKind::ALL {
         header.push(format!(
             "{}_amp_{}_{ls}",
-            kind_name(kind),
+            kind.column_name(),
             kind.dim().suffix(u)
         ));
-        header.push(format!("{}_phase_deg", kind_name(kind)));
+        header.push(format!("{}_phase_deg", kind.column_name()));
     }
     let mut csv = Csv::new(header);
     for l in header_lines {

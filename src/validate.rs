@@ -1,0 +1,73 @@
+//! Turning the numbers of an input file into SI values, each checked once, every error
+//! pointing at the number's line and column. Used by the craft and the mission validation.
+
+use crate::error::{Result, Source};
+use crate::units::{Dim, RawQuantity, UnitSystem};
+use serde_saphyr::Spanned;
+
+/// Probabilities must sum to one within this.
+pub const PROBABILITY_TOLERANCE: f64 = 1e-6;
+
+/// The file being validated and the unit system its plain numbers are in.
+pub(crate) struct Fields<'a> {
+    pub src: &'a Source,
+    pub units: UnitSystem,
+}
+
+type Q = Spanned<RawQuantity>;
+
+impl Fields<'_> {
+    pub fn q(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
+        q.value
+            .to_si(dim, self.units)
+            .map_err(|m| self.src.invalid(q, field, m))
+    }
+    pub fn positive(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
+        let v = self.q(q, dim, field)?;
+        if v > 0.0 {
+            Ok(v)
+        } else {
+            Err(self
+                .src
+                .invalid(q, field, format!("must be positive, got {}", q.value)))
+        }
+    }
+    pub fn non_negative(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
+        let v = self.q(q, dim, field)?;
+        if v >= 0.0 {
+            Ok(v)
+        } else {
+            Err(self
+                .src
+                .invalid(q, field, format!("must not be negative, got {}", q.value)))
+        }
+    }
+    /// A positive optional value, or its default (SI).
+    pub fn opt(&self, q: &Option<Q>, dim: Dim, field: &str, default_si: f64) -> Result<f64> {
+        match q {
+            Some(q) => self.positive(q, dim, field),
+            None => Ok(default_si),
+        }
+    }
+    pub fn probability(&self, q: &Q, field: &str) -> Result<f64> {
+        let v = self.non_negative(q, Dim::Dimensionless, field)?;
+        if v > 1.0 + PROBABILITY_TOLERANCE {
+            return Err(self.src.invalid(
+                q,
+                field,
+                format!("a probability cannot exceed 1, got {}", q.value),
+            ));
+        }
+        Ok(v)
+    }
+    pub fn sums_to_one(&self, at: &Q, field: &str, sum: f64) -> Result<()> {
+        if (sum - 1.0).abs() > PROBABILITY_TOLERANCE {
+            return Err(self.src.invalid(
+                at,
+                field,
+                format!("probabilities sum to {sum:.9}, not 1 (within {PROBABILITY_TOLERANCE:e})"),
+            ));
+        }
+        Ok(())
+    }
+}
