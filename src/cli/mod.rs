@@ -116,14 +116,30 @@ pub struct ResponseArgs {
     pub cond: Condition,
     #[command(flatten)]
     pub sea: SeaArgs,
-    /// Stations along and across the hull (evenly spaced, both ends, c.g. and mid-section added).
+    #[command(flatten)]
+    pub stations: StationArgs,
+    /// Write the rms load distributions here (longitudinal; `_transverse` beside it).
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+}
+
+/// Stations along and across the hull: evenly spaced, both ends, the c.g. and the
+/// mid-section always included.
+#[derive(Args)]
+pub struct StationArgs {
     #[arg(long, default_value_t = 41)]
     pub stations: usize,
     #[arg(long, default_value_t = 21)]
     pub transverse_stations: usize,
-    /// Write the rms load distributions here (longitudinal; `_transverse` beside it).
-    #[arg(short, long)]
-    pub output: Option<PathBuf>,
+}
+
+impl StationArgs {
+    fn spec(&self) -> StationSpec {
+        StationSpec::Count {
+            along: self.stations,
+            across: self.transverse_stations,
+        }
+    }
 }
 
 #[derive(Args)]
@@ -134,10 +150,8 @@ pub struct StaticArgs {
     pub weight: Option<String>,
     #[arg(long, value_enum)]
     pub units: Option<Units>,
-    #[arg(long, default_value_t = 41)]
-    pub stations: usize,
-    #[arg(long, default_value_t = 21)]
-    pub transverse_stations: usize,
+    #[command(flatten)]
+    pub stations: StationArgs,
     /// Write the longitudinal CSV here and the transverse one beside it (`_transverse`).
     #[arg(short, long)]
     pub output: Option<PathBuf>,
@@ -346,13 +360,7 @@ pub fn response(a: ResponseArgs) -> Result<()> {
     let s = setup(&a.cond.craft, &a.cond.weight, a.cond.units)?;
     let heading = check_heading(a.cond.heading)?;
     let env = Environment::Sea(a.sea.spectrum()?);
-    let st = Stations::new(
-        &s.cfg,
-        &StationSpec::Count {
-            along: a.stations,
-            across: a.transverse_stations,
-        },
-    )?;
+    let st = Stations::new(&s.cfg, &a.stations.spec())?;
     let channels = motion_channels(&s.craft, &s.cfg);
     let (res, conv) = stats::converged_condition_moments(
         &s.model,
@@ -466,13 +474,7 @@ pub fn response(a: ResponseArgs) -> Result<()> {
 
 pub fn static_loads(a: StaticArgs) -> Result<()> {
     let s = setup(&a.craft, &a.weight, a.units)?;
-    let st = Stations::new(
-        &s.cfg,
-        &StationSpec::Count {
-            along: a.stations,
-            across: a.transverse_stations,
-        },
-    )?;
+    let st = Stations::new(&s.cfg, &a.stations.spec())?;
     let sec = loads::static_loads(&s.model, &st)?;
     let (lon, tra) = tables::distribution_csv(
         &s.cfg,
