@@ -1,0 +1,94 @@
+//! Craft files: the fan design-point forms against their closed forms, and bad craft input.
+
+use acv_loads::craft::Craft;
+
+fn aalc() -> String {
+    std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/data/craft/aalc-150.yaml"
+    ))
+    .unwrap()
+}
+
+fn with_fan(fan: &str) -> Craft {
+    let text = aalc().replace("coefficients: { f1: 5219.6, f2: -11.0, f3: 0.0 }", fan);
+    Craft::from_yaml("fan.yaml", &text).unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn fan_design_point_gives_the_slope_of_its_shape() {
+    let (q, r) = (4200.0 * 0.3048f64.powi(3), 3.0);
+    let lin =
+        with_fan("design_point: { design_flow: 4200, cutoff_pressure_ratio: 3, shape: linear }");
+    let c = lin.configuration(0);
+    let p = c.pressure_pa;
+    // Linear: Q = Q_max (1 − p/p_c) through (p̄, Q̄): F_c = −Q̄ / (p_c − p̄).
+    assert!((c.flow_m3_s - q).abs() < 1e-12 * q);
+    assert!((c.fan_slope_m5_per_ns + q / ((r - 1.0) * p)).abs() < 1e-12 * q / p);
+    let par =
+        with_fan("design_point: { design_flow: 4200, cutoff_pressure_ratio: 3, shape: parabolic }");
+    let c = par.configuration(0);
+    // Parabolic: Q = Q_max (1 − (p/p_c)²): F_c = −2 Q_max p̄ / p_c², Q_max = Q̄/(1 − 1/r²).
+    let q_max = q / (1.0 - 1.0 / (r * r));
+    let pc = r * p;
+    assert!((c.flow_m3_s - q).abs() < 1e-12 * q);
+    assert!((c.fan_slope_m5_per_ns + 2.0 * q_max * p / (pc * pc)).abs() < 1e-12 * q / p);
+    // R1 = F_c − Q̄/(2 p̄) (seed 000 Eq. A19).
+    assert!((c.r1_m5_per_ns - (c.fan_slope_m5_per_ns - q / (2.0 * p))).abs() < 1e-12 * q / p);
+    // The light condition sits on the same curve at its own pressure.
+    let l = par.configuration(1);
+    assert!((l.flow_m3_s - q_max * (1.0 - (l.pressure_pa / pc).powi(2))).abs() < 1e-12 * q);
+}
+
+fn error_of(text: &str) -> String {
+    Craft::from_yaml("bad.yaml", text).unwrap_err().to_string()
+}
+
+#[test]
+fn bad_craft_files_name_file_field_place_and_expectation() {
+    let base = aalc();
+    let cases: Vec<(String, &str)> = vec![
+        (base.replace("  depth: 5 ", "  dpth: 5 "), "depth"),
+        (base.replace("beam: 42 ", "beam: .nan "), "finite"),
+        (
+            base.replace(
+                "coefficients: { f1: 5219.6, f2: -11.0, f3: 0.0 }",
+                "coefficients: { f1: 500, f2: -11.0, f3: 0.0 }",
+            ),
+            "above the fan's cut-off",
+        ),
+        (
+            base.replace("{ name: payload 1, x: 30,", "{ name: payload 1, x: 95,"),
+            "outside the",
+        ),
+        (
+            base.replace(
+                "weight: { heavy: 25000, light: 0 } }\n    - { name: payload 2",
+                "weight: { heavy: 25000, lite: 0 } }\n    - { name: payload 2",
+            ),
+            "`lite` is not a weight condition",
+        ),
+        (
+            base.replace("pitch_damping_ratio: 0.25", "pitch_damping_ratio: -0.25"),
+            "must be positive",
+        ),
+        (
+            base.replace("units: us ", "units: metric "),
+            "expected one of us, si",
+        ),
+    ];
+    for (i, (text, needle)) in cases.iter().enumerate() {
+        assert_ne!(text, &base, "case {i} edited nothing");
+        let e = error_of(text);
+        assert!(e.contains(needle), "case {i}: `{e}` should say `{needle}`");
+        assert!(e.starts_with("bad.yaml"), "case {i}: `{e}` names the file");
+    }
+    // YAML-level errors carry line and column.
+    let e = error_of(&base.replace("  depth: 5 ", "  dpth: 5 "));
+    let line = base
+        .lines()
+        .position(|l| l.starts_with("  depth: 5"))
+        .unwrap()
+        + 1;
+    assert!(e.starts_with(&format!("bad.yaml:{line}:")), "{e}");
+}
