@@ -307,6 +307,16 @@ mod tests {
     }
 
     #[test]
+    fn jonswap_with_unit_gamma_is_the_pierson_moskowitz_shape() {
+        let pm = SeaSpectrum::pierson_moskowitz(2.5).unwrap();
+        let tp = pm.peak_period_s();
+        let j = SeaSpectrum::jonswap(2.5, tp, 1.0).unwrap();
+        for w in [0.3, 0.5, 0.7, 1.0, 1.5, 3.0] {
+            assert_relative_eq!(j.density(w), pm.density(w), max_relative = 1e-12);
+        }
+    }
+
+    #[test]
     fn period_ratios_from_moments() {
         // Goda/Ochi values for the Bretschneider shape.
         assert_relative_eq!(bretschneider_t1_over_tp(), 0.7718, epsilon = 1e-4);
