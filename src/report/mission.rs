@@ -256,6 +256,8 @@ impl<'a> MissionReport<'a> {
                 "static_lower_side",
                 "quasi_static_slam",
                 "dynamic_slam",
+                "dynamic_slam_total",
+                "dynamic_slam_increment",
                 "seaway",
             ] {
                 header_l.push(col(&format!("{n}_{part}"), kind.dim(), u));
@@ -270,7 +272,7 @@ impl<'a> MissionReport<'a> {
         header(m, &mut lon);
         lon.comment(format!("combination rule: {}", rule.describe()));
         lon.comment("seaway = 1/return-period peak level; root-sum-square of two peak values is the paper's engineering rule, not a variance identity");
-        lon.comment("dynamic_slam: structural-dynamic slam (the rule's part: total modal peak for `paper`, dynamic increment sum (A_n - 1) static_n for `consistent`)");
+        lon.comment("dynamic_slam: the structural-dynamic slam part the rule combines (dynamic_slam_total, the modal shock-spectrum peaks, for `paper`; dynamic_slam_increment = sum (A_n - 1) static_n, which leaves out the quasi-static part the modes already contain, for `consistent`)");
         lon.comment("static_upper_side / static_lower_side: static load of the weight condition that is worst for that side; landing: deterministic cases (bow+stern, mid-section, diagonal corners), reported beside the envelopes, not in them");
         for l in sign_convention_lines() {
             lon.comment(l);
@@ -282,11 +284,24 @@ impl<'a> MissionReport<'a> {
                 let d = kind.dim();
                 let e = &lim.envelopes[k];
                 let land: Vec<f64> = lim.landing.iter().map(|(_, v)| v[k][i]).collect();
+                let (sd_total, sd_increment) = match &lim.sd {
+                    Some(sd) => {
+                        let loads = match kind {
+                            LoadKind::Shear => &sd.shear_n,
+                            LoadKind::Bending => &sd.bending_nm,
+                            _ => &sd.torsion_nm,
+                        };
+                        (loads.total[i], loads.increment[i])
+                    }
+                    None => (0.0, 0.0),
+                };
                 for v in [
                     lim.static_upper[k][i],
                     lim.static_lower[k][i],
                     lim.quasi_static[k][i],
                     lim.dynamic[k][i],
+                    sd_total,
+                    sd_increment,
                     r.level(kind)[i],
                     e.upper[i],
                     e.lower[i],
@@ -383,6 +398,7 @@ impl<'a> MissionReport<'a> {
     pub fn summary_json(&self) -> serde_json::Value {
         let (m, r, u, lim) = (self.mission, self.result, self.units, &self.limits);
         let mut v = seaway_summary(m, r, u);
+        let design = m.craft.configuration(0);
         let points: Vec<serde_json::Value> = lim
             .points
             .iter()
@@ -392,6 +408,8 @@ impl<'a> MissionReport<'a> {
                     "design_slam_force": out(p.design_force_n, Dim::Force, u),
                     "unit": Dim::Force.label(u),
                     "reached": p.design_force_n > 0.0,
+                    "torsion_from_design_slam": out(p.design_force_n * (p.y_m - design.cg_y_m).abs(), Dim::Moment, u),
+                    "roll_acceleration_from_design_slam_rad_s2": p.design_force_n * (p.y_m - design.cg_y_m).abs() / design.roll_inertia_kgm2(),
                     "footprint_sensitivity": {
                         "design_slam_force_half_footprint": out(p.design_force_half_footprint_n, Dim::Force, u),
                         "design_slam_force_double_footprint": out(p.design_force_double_footprint_n, Dim::Force, u),
