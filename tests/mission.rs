@@ -877,3 +877,103 @@ fn asev_terrain_regime_runs() {
         "terrain share of zero crossings {ft} of {f0}"
     );
 }
+
+/// The on-cushion envelope written as a CSV beside the mission (speeds in knots, heights in
+/// feet by column suffix) gives exactly the conditions of the inline matrix.
+#[test]
+fn envelope_csv_equals_the_inline_matrix() {
+    let inline = shipped_text("aalc.yaml");
+    let from = "    envelope:\n      speed_edges: [\"0 kn\", \"10 kn\", \"20 kn\", \"30 kn\", \"40 kn\", \"50 kn\"]\n      wave_height_edges: [0, 1.64, 4.10, 8.20]   # ft\n";
+    let start = inline.find(from).expect("inline on-cushion envelope");
+    let end = start + inline[start..].find("    headings:").unwrap();
+    let with_csv = format!(
+        "{}    envelope: {{ csv: envelope.csv }}\n{}",
+        &inline[..start],
+        &inline[end..]
+    );
+    let rows = [
+        [0.01271, 0.01271, 0.01271, 0.02542, 0.06355],
+        [0.04017, 0.08034, 0.12051, 0.16068, 0.0],
+        [0.09424, 0.18848, 0.18848, 0.0, 0.0],
+    ];
+    let (speeds, heights) = ([0.0, 10.0, 20.0, 30.0, 40.0, 50.0], [0.0, 1.64, 4.10, 8.20]);
+    let mut csv = String::from(
+        "# AALC on-cushion envelope\nspeed_lo_kn,speed_hi_kn,hs_lo_ft,hs_hi_ft,probability\n",
+    );
+    for (i, row) in rows.iter().enumerate() {
+        for (j, p) in row.iter().enumerate() {
+            csv.push_str(&format!(
+                "{},{},{},{},{p}\n",
+                speeds[j],
+                speeds[j + 1],
+                heights[i],
+                heights[i + 1]
+            ));
+        }
+    }
+    let mut base = resolver();
+    let mut resolve = |rel: &str| {
+        if rel == "envelope.csv" {
+            Ok(("envelope.csv".into(), csv.clone()))
+        } else {
+            base(rel)
+        }
+    };
+    let a = parse("aalc.yaml", &inline).unwrap();
+    let b = Mission::from_yaml("aalc.yaml", &with_csv, &mut resolve).unwrap();
+    let (ca, cb) = (a.conditions(), b.conditions());
+    assert_eq!(ca.len(), cb.len());
+    for (x, y) in ca.iter().zip(&cb) {
+        assert_eq!(x.regime, y.regime);
+        assert!(rel(x.speed_mps, y.speed_mps) < 1e-12 && rel(x.hs_m, y.hs_m) < 1e-12);
+        assert!(rel(x.probability, y.probability) < 1e-12);
+    }
+    // A CSV error names the CSV file and its line.
+    let broken = csv.replacen("0.04017", "abc", 1);
+    let mut resolve = |rel: &str| {
+        if rel == "envelope.csv" {
+            Ok(("envelope.csv".into(), broken.clone()))
+        } else {
+            resolver()(rel)
+        }
+    };
+    let e = Mission::from_yaml("aalc.yaml", &with_csv, &mut resolve)
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("envelope.csv:8:"), "{e}");
+}
+
+/// A grid that must converge tighter than the model's own round-off cannot: the error says
+/// so instead of handing back an unconverged figure.
+#[test]
+fn an_unreachable_grid_tolerance_is_an_error() {
+    let craft = aalc_craft();
+    let cfg = craft.configuration(0);
+    let model = Model::new(&cfg);
+    let env = Environment::Sea(SeaSpectrum::pierson_moskowitz(1.2).unwrap());
+    let ch = [acv_loads::stats::MotionChannel::Heave];
+    let ok = acv_loads::stats::converged_condition_moments(
+        &model,
+        &env,
+        18.0,
+        3.0,
+        &GridSpec::default(),
+        &ch,
+        None,
+        1e-3,
+    );
+    assert!(ok.is_ok());
+    let e = acv_loads::stats::converged_condition_moments(
+        &model,
+        &env,
+        18.0,
+        3.0,
+        &GridSpec::default(),
+        &ch,
+        None,
+        1e-17,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("do not converge"), "{e}");
+}
