@@ -6,9 +6,13 @@ use crate::mission::run::kind_index;
 use crate::units::Dim;
 use std::fmt::Write;
 
-const W: f64 = 720.0;
-const H: f64 = 420.0;
-const PAD: f64 = 60.0;
+const W: f64 = 860.0;
+const H: f64 = 440.0;
+/// Margins: left (tick labels and axis title), right (legend), top (title), bottom.
+const LEFT: f64 = 100.0;
+const RIGHT: f64 = 190.0;
+const TOP: f64 = 40.0;
+const BOTTOM: f64 = 55.0;
 const COLOURS: [&str; 6] = [
     "steelblue",
     "firebrick",
@@ -22,6 +26,13 @@ struct Series<'a> {
     name: String,
     x: &'a [f64],
     y: Vec<f64>,
+}
+
+/// XML-escapes a label.
+fn esc(t: &str) -> String {
+    t.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 fn svg(title: &str, x_label: &str, y_label: &str, series: &[Series]) -> String {
@@ -40,8 +51,9 @@ fn svg(title: &str, x_label: &str, y_label: &str, series: &[Series]) -> String {
     if y1.partial_cmp(&y0) != Some(std::cmp::Ordering::Greater) {
         y1 = y0 + 1.0;
     }
-    let px = |x: f64| PAD + (x - x0) / (x1 - x0) * (W - 2.0 * PAD);
-    let py = |y: f64| H - PAD - (y - y0) / (y1 - y0) * (H - 2.0 * PAD);
+    let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
+    let px = |x: f64| LEFT + (x - x0) / (x1 - x0) * pw;
+    let py = |y: f64| TOP + ph - (y - y0) / (y1 - y0) * ph;
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -50,21 +62,20 @@ fn svg(title: &str, x_label: &str, y_label: &str, series: &[Series]) -> String {
     let _ = writeln!(s, r#"<rect width="{W}" height="{H}" fill="white"/>"#);
     let _ = writeln!(
         s,
-        r#"<text x="{}" y="20" text-anchor="middle" font-size="14">{title}</text>"#,
-        W / 2.0
+        r#"<text x="{:.1}" y="24" text-anchor="middle" font-size="14">{}</text>"#,
+        LEFT + pw / 2.0,
+        esc(title)
     );
     let _ = writeln!(
         s,
-        r#"<line x1="{PAD}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="black"/>"#,
+        r#"<rect x="{LEFT}" y="{TOP}" width="{pw}" height="{ph}" fill="none" stroke="grey"/>"#
+    );
+    let _ = writeln!(
+        s,
+        r#"<line x1="{LEFT}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="black"/>"#,
         py(0.0),
-        W - PAD,
+        LEFT + pw,
         py(0.0)
-    );
-    let _ = writeln!(
-        s,
-        r#"<rect x="{PAD}" y="{PAD}" width="{}" height="{}" fill="none" stroke="grey"/>"#,
-        W - 2.0 * PAD,
-        H - 2.0 * PAD
     );
     for i in 0..=4 {
         let f = i as f64 / 4.0;
@@ -73,28 +84,37 @@ fn svg(title: &str, x_label: &str, y_label: &str, series: &[Series]) -> String {
             s,
             r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text>"#,
             px(xv),
-            H - PAD + 16.0,
+            TOP + ph + 18.0,
             super::tables::fmt_sig(xv)
         );
         let _ = writeln!(
             s,
             r#"<text x="{:.1}" y="{:.1}" text-anchor="end">{}</text>"#,
-            PAD - 4.0,
+            LEFT - 6.0,
             py(yv) + 4.0,
             super::tables::fmt_sig(yv)
+        );
+        let _ = writeln!(
+            s,
+            r#"<line x1="{LEFT}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="gainsboro"/>"#,
+            py(yv),
+            LEFT + pw,
+            py(yv)
         );
     }
     let _ = writeln!(
         s,
-        r#"<text x="{}" y="{}" text-anchor="middle">{x_label}</text>"#,
-        W / 2.0,
-        H - 16.0
+        r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text>"#,
+        LEFT + pw / 2.0,
+        H - 12.0,
+        esc(x_label)
     );
     let _ = writeln!(
         s,
-        r#"<text x="14" y="{}" transform="rotate(-90 14 {})" text-anchor="middle">{y_label}</text>"#,
-        H / 2.0,
-        H / 2.0
+        r#"<text x="18" y="{:.1}" transform="rotate(-90 18 {:.1})" text-anchor="middle">{}</text>"#,
+        TOP + ph / 2.0,
+        TOP + ph / 2.0,
+        esc(y_label)
     );
     for (k, ser) in series.iter().enumerate() {
         let c = COLOURS[k % COLOURS.len()];
@@ -109,12 +129,20 @@ fn svg(title: &str, x_label: &str, y_label: &str, series: &[Series]) -> String {
             r#"<polyline fill="none" stroke="{c}" stroke-width="1.8" points="{}"/>"#,
             pts.join(" ")
         );
+        let ly = TOP + 14.0 + 18.0 * k as f64;
+        let lx = LEFT + pw + 14.0;
         let _ = writeln!(
             s,
-            r#"<text x="{:.1}" y="{:.1}" fill="{c}">{}</text>"#,
-            W - PAD + 4.0 - 150.0,
-            PAD + 14.0 + 14.0 * k as f64,
-            ser.name
+            r#"<line x1="{lx}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="{c}" stroke-width="2.5"/>"#,
+            ly - 4.0,
+            lx + 22.0,
+            ly - 4.0
+        );
+        let _ = writeln!(
+            s,
+            r#"<text x="{:.1}" y="{ly:.1}" fill="black">{}</text>"#,
+            lx + 28.0,
+            esc(&ser.name)
         );
     }
     s.push_str("</svg>\n");
