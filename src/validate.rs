@@ -71,3 +71,30 @@ impl Fields<'_> {
         Ok(())
     }
 }
+
+/// A reader for the CSV inputs (envelopes, transfer-function tables): `#` comment lines,
+/// cells trimmed, a header row.
+pub(crate) fn csv_reader(text: &str) -> csv::Reader<&[u8]> {
+    csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes())
+}
+
+/// An error at a line of a CSV input.
+pub(crate) fn csv_error(
+    file: &str,
+    field: &str,
+    line: u64,
+    message: String,
+) -> crate::error::Error {
+    crate::error::Error::Invalid {
+        place: crate::error::Place {
+            file: file.to_string(),
+            line: line as u32,
+            column: 1,
+        },
+        field: field.to_string(),
+        message,
+    }
+}

@@ -653,19 +653,10 @@ fn envelope_csv(
         v.src
             .invalid(path, field, format!("cannot read `{}`: {e}", path.value))
     })?;
-    let bad = |line: usize, msg: String| Error::Invalid {
-        place: crate::error::Place {
-            file: name.clone(),
-            line: line as u32,
-            column: 1,
-        },
-        field: "envelope csv".into(),
-        message: msg,
+    let bad = |line: usize, msg: String| {
+        crate::validate::csv_error(&name, "envelope csv", line as u64, msg)
     };
-    let mut rdr = csv::ReaderBuilder::new()
-        .comment(Some(b'#'))
-        .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
+    let mut rdr = crate::validate::csv_reader(&text);
     let headers = rdr.headers().map_err(|e| bad(1, e.to_string()))?.clone();
     let col = |prefix: &str| -> Result<(usize, Dim, Option<&'static str>)> {
         let (i, h) = headers

@@ -19,7 +19,7 @@
 //! tabulated stations it is held at the nearest. Each mission heading must be tabulated; the
 //! nearest tabulated speed is used.
 
-use crate::error::{Error, Place, Result};
+use crate::error::Result;
 use crate::loads::LoadKind;
 use crate::units::{Dim, UnitSystem};
 
@@ -64,19 +64,10 @@ fn interp(points: &[(f64, f64)], x: f64) -> f64 {
 impl TransferTable {
     /// Parses the CSV text; `units` reads unit-less station and speed columns.
     pub fn parse(source: &str, text: &str, units: UnitSystem) -> Result<TransferTable> {
-        let bad = |line: u64, msg: String| Error::Invalid {
-            place: Place {
-                file: source.to_string(),
-                line: line as u32,
-                column: 1,
-            },
-            field: "transfer function table".into(),
-            message: msg,
+        let bad = |line: u64, msg: String| {
+            crate::validate::csv_error(source, "transfer function table", line, msg)
         };
-        let mut rdr = csv::ReaderBuilder::new()
-            .comment(Some(b'#'))
-            .trim(csv::Trim::All)
-            .from_reader(text.as_bytes());
+        let mut rdr = crate::validate::csv_reader(text);
         let headers = rdr.headers().map_err(|e| bad(1, e.to_string()))?.clone();
         let find = |prefix: &str| {
             headers.iter().position(|h| h.starts_with(prefix)).ok_or_else(|| {
