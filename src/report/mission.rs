@@ -623,12 +623,12 @@ impl<'a> Comparison<'a> {
         let u = self.a.units;
         let mut s = String::new();
         let (na, nb) = (&self.a.mission.name, &self.b.mission.name);
-        let _ = writeln!(s, "{:<34} {:>14} {:>14} {:>8}", "", na, nb, "ratio");
+        let _ = writeln!(s, "{:<44} {:>14} {:>14} {:>8}", "", na, nb, "ratio");
         let row = |s: &mut String, label: &str, va: f64, vb: f64, dim: Dim| {
             let ratio = if vb.abs() > 0.0 { va / vb } else { f64::NAN };
             let _ = writeln!(
                 s,
-                "{:<34} {:>14} {:>14} {:>8.2}",
+                "{:<44} {:>14} {:>14} {:>8.2}",
                 format!("{label} ({})", dim.label(u)),
                 super::tables::fmt_sig(out(va, dim, u)),
                 super::tables::fmt_sig(out(vb, dim, u)),
