@@ -609,3 +609,60 @@ proptest! {
         prop_assert!(cclose(p.pressure, q.pressure, 1e-9, m.cfg.cb_pa_per_m3 * m.cfg.planform.area_m2() * scale));
     }
 }
+
+/// Regression (CI, proptest `pitch_mode_matches_the_given_frequency_and_damping`): this
+/// port/starboard-symmetric craft (m = 0.43, skirt damping on relative velocity) was
+/// rejected with "could not find a skirt stiffness …". Its roll root lies at ≈ 1.19 × the
+/// pitch frequency; inverse iteration from the heave start at the roll eigenvalue grew
+/// within the factor 1e3 per step of the roll start, because the cushion-flow row of
+/// s²A + sB + C is some 1e5 smaller than the force rows, so `mode_of(1)` called the roll
+/// root "pitch" (share 0.93) once the Newton iteration lifted it near the target, and the
+/// match never converged. The iteration now runs on the equilibrated matrix.
+#[test]
+fn pitch_match_ignores_a_decoupled_roll_root() {
+    let text = "\
+name: CI failure
+units: si
+cushion: { length: 59.54682013948773, beam: 36.626652195354204, depth: 2.8081955811427015 }
+mass:
+  conditions: [only]
+  uniform_weight_per_length: 20676.53536978349
+  items:
+    - { name: w0, x: 42.38163969957487, y: 4.1099773026681925, weight: 582311.6076132284 }
+    - { name: w1, x: 42.38163969957487, y: -4.1099773026681925, weight: 582311.6076132284 }
+    - { name: w2, x: 31.96174663891456, y: 0, weight: 2094407.5918783695 }
+    - { name: w3, x: 33.88245260394404, y: 0, weight: 1492829.8533064448 }
+lift:
+  fan:
+    design_point: { design_flow: 420.7407142234492, cutoff_pressure_ratio: 2.3194549460992917, shape: parabolic }
+  leakage: { discharge_coefficient: 0.6, perimeter: 44.626884815379796 }
+skirt:
+  pitch_natural_frequency: 0.8362382684358124
+  pitch_damping_ratio: 0.3471175972609876
+  damping_acts_on: relative_velocity
+";
+    let (omega, zeta) = (0.8362382684358124, 0.3471175972609876);
+    let craft = acv_loads::craft::Craft::from_yaml("ci.yaml", text)
+        .unwrap_or_else(|e| panic!("rejected: {e}"));
+    let m = Model::new(&craft.configuration(0));
+    let pitch = m.mode_of(1).expect("a pitch mode");
+    assert!(close(pitch.natural_frequency_rad_s, omega, 1e-9, 0.0));
+    assert!(close(pitch.damping_ratio, zeta, 1e-9, 0.0));
+    assert!(pitch.energy_share[1] > 0.5, "{:?}", pitch.energy_share);
+    assert!(root_defect(&m, pitch.eigenvalue) <= 1e-9);
+    // The roll root is pure roll and is not the pitch mode.
+    let roll = m.mode_of(2).expect("a roll mode");
+    assert!(
+        roll.energy_share[2] > 1.0 - 1e-12,
+        "{:?}",
+        roll.energy_share
+    );
+    assert!((roll.eigenvalue - pitch.eigenvalue).norm() > 0.1 * omega);
+    // Every listed mode that carries pitch is not the roll root: inverse iteration from
+    // a heave or pitch start at the roll eigenvalue must not be taken for its shape.
+    for mode in m.modes() {
+        if (mode.eigenvalue - roll.eigenvalue).norm() < 1e-9 {
+            assert!(mode.energy_share[2] > 1.0 - 1e-12, "{mode:?}");
+        }
+    }
+}

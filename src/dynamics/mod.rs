@@ -287,19 +287,36 @@ impl Model {
         let z = Matrix4::from_fn(|i, j| {
             shift * shift * self.a[(i, j)] + shift * self.b[(i, j)] + self.c[(i, j)]
         });
-        let lu = z.lu();
-        let mut v = Vector4::from_row_slice(&start);
+        // Equilibrate rows then columns: the cushion row (a flow balance) and the rigid-body
+        // rows (forces, moments) differ by orders of magnitude, and unscaled the growth of a
+        // start that does not excite the mode can come within a factor 1e3 of one that does
+        // (regression `pitch_match_ignores_a_decoupled_roll_root`). The scales come from the
+        // size of each term, |s|²|A| + |s||B| + |C|, not from Z itself: near the eigenvalue a
+        // decoupled row of Z is small, and scaling it back up would hide the singularity.
+        let r = s.norm();
+        let size = |i: usize, j: usize| {
+            r * r * self.a[(i, j)].abs() + r * self.b[(i, j)].abs() + self.c[(i, j)].abs()
+        };
+        let inverse = |m: f64| if m > 0.0 { 1.0 / m } else { 1.0 };
+        let row: [f64; 4] =
+            std::array::from_fn(|i| inverse((0..4).map(|j| size(i, j)).fold(0.0, f64::max)));
+        let col: [f64; 4] = std::array::from_fn(|j| {
+            inverse((0..4).map(|i| row[i] * size(i, j)).fold(0.0, f64::max))
+        });
+        let lu = Matrix4::from_fn(|i, j| z[(i, j)] * (row[i] * col[j])).lu();
+        // Iterate on u = C⁻¹ v (C = diag(col)); a unit start stays a unit start.
+        let mut u = Vector4::from_row_slice(&start);
         let mut ln_growth = 0.0;
         for _ in 0..3 {
-            v = lu.solve(&v)?;
-            let n = v.norm();
+            u = lu.solve(&u)?;
+            let n = u.norm();
             if !(n.is_finite() && n > 0.0) {
                 return None;
             }
             ln_growth += n.ln();
-            v /= Complex64::from(n);
+            u /= Complex64::from(n);
         }
-        Some(([v[0], v[1], v[2], v[3]], ln_growth))
+        Some((std::array::from_fn(|i| u[i] * col[i]), ln_growth))
     }
 
     /// The energy share of the mode of eigenvalue `s`. Inverse iteration is started from each
