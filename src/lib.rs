@@ -12,6 +12,8 @@ pub mod environment;
 pub mod error;
 pub mod loads;
 pub mod mission;
+#[cfg(test)]
+mod proptest_config;
 pub mod report;
 pub mod slam;
 pub mod stats;

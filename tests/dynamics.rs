@@ -42,7 +42,7 @@ fn root_defect(m: &Model, s: Complex64) -> f64 {
 // ---------------------------------------------------------------------------------------
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(32))]
+    #![proptest_config(proptest_config(32))]
 
     #[test]
     fn roll_decouples_for_a_symmetric_craft(spec in symmetric_craft(false), k in 1e-3f64..1.5, u in 0.0f64..30.0) {
@@ -106,7 +106,7 @@ fn a22_coefficients(cfg: &Configuration) -> (f64, f64, f64, f64, f64) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(32))]
+    #![proptest_config(proptest_config(32))]
 
     #[test]
     fn half_length_cg_decouples_heave_and_pitch(spec in symmetric_craft(true)) {
@@ -194,7 +194,7 @@ fn contouring_error(cfg: &Configuration, mo: &Motion) -> [f64; 6] {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(48))]
+    #![proptest_config(proptest_config(48))]
 
     #[test]
     fn zero_wavenumber_is_exact_contouring(spec in any_craft()) {
@@ -260,7 +260,7 @@ proptest! {
 // ---------------------------------------------------------------------------------------
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(24))]
+    #![proptest_config(proptest_config(24))]
 
     #[test]
     fn pitch_mode_matches_the_given_frequency_and_damping(
@@ -590,7 +590,7 @@ fn us_and_si_craft_files_agree() {
 // ---------------------------------------------------------------------------------------
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(32))]
+    #![proptest_config(proptest_config(32))]
 
     #[test]
     fn mirrored_headings_give_mirrored_motion(spec in symmetric_craft(false), e in any_encounter()) {

@@ -73,7 +73,7 @@ fn arm(cfg: &Configuration, kind: LoadKind) -> f64 {
 // ---------------------------------------------------------------------------------------
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(proptest_config(64))]
 
     #[test]
     fn seaway_and_static_fields_close_at_the_free_ends(spec in any_craft(), e in any_encounter()) {
@@ -142,7 +142,7 @@ fn closure_residual_is_round_off_for_zero_by_symmetry_and_long_wave_loads() {
 // ---------------------------------------------------------------------------------------
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(32))]
+    #![proptest_config(proptest_config(32))]
 
     #[test]
     fn long_waves_carry_no_sectional_load(spec in any_craft(), u in 0.0f64..30.0) {
@@ -487,7 +487,7 @@ fn closed_form_loads_match_quadrature_of_seed_000_eqs_18_to_28() {
 // ---------------------------------------------------------------------------------------
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(32))]
+    #![proptest_config(proptest_config(32))]
 
     #[test]
     fn mirrored_headings_give_mirrored_loads(spec in symmetric_craft(false), e in any_encounter()) {

@@ -24,7 +24,7 @@ use acv_loads::slam::rate::{
     force_at_rate, immersion_rate_per_s, joint_probability, off_centre_slam, reaches_rate,
     response_at_rate, slam_rate_per_hour, velocity_at_rate, SlamTerm, NOT_REACHED,
 };
-use common::{shipped, Skirt, Spec, SplitMix};
+use common::{proptest_config, shipped, Skirt, Spec, SplitMix};
 use proptest::prelude::*;
 use std::f64::consts::PI;
 
@@ -343,7 +343,7 @@ fn quasi_static_slam_of_a_uniform_craft_is_the_free_beam_closed_form() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(48))]
+    #![proptest_config(proptest_config(48))]
 
     #[test]
     fn every_case_closes_on_random_craft(

@@ -187,7 +187,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(12))]
+        #![proptest_config(crate::proptest_config::config(12))]
         #[test]
         fn match_brute_force_quadrature(kx in -1.5f64..1.5, ky in -1.5f64..1.5, xa in -15.0f64..-5.0, xf in 5.0f64..15.0, ya in -7.0f64..-3.0, ys in 3.0f64..7.0) {
             let w = WaveIntegrals::new(kx, ky, (xa, xf), (ya, ys));

@@ -388,7 +388,7 @@ mod tests {
     }
 
     proptest::proptest! {
-        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+        #![proptest_config(crate::proptest_config::config(64))]
         #[test]
         fn any_sea_grid_holds_m0(hs in 0.1f64..15.0, tp in 2.0f64..25.0, gamma in 1.0f64..10.0) {
             let s = SeaSpectrum::jonswap(hs, tp, gamma).unwrap();

@@ -3,6 +3,11 @@
 //! the crate's own machinery (a polynomial root finder, relative comparisons).
 #![allow(dead_code)]
 
+#[path = "../../src/proptest_config.rs"]
+mod proptest_config;
+#[allow(unused_imports)] // not every test file has property tests
+pub use proptest_config::config as proptest_config;
+
 use acv_loads::craft::{Configuration, Craft};
 use acv_loads::dynamics::Encounter;
 use num_complex::Complex64;
