@@ -635,7 +635,15 @@ fn bad_station_requests_are_refused_with_a_reason() {
             across: 5,
         },
     ));
-    assert!(m.contains("at least 2"), "{m}");
+    assert!(m.contains("from 2 (both ends) to 1001"), "{m}");
+    let m = msg(Stations::new(
+        &cfg,
+        &StationSpec::Count {
+            along: 41,
+            across: 1002,
+        },
+    ));
+    assert!(m.contains("got 41 along and 1002 across"), "{m}");
     // The ends themselves are fine.
     let s = list(vec![0.0, 20.0], vec![-4.0, 4.0]).unwrap();
     assert!(close(s.x_m[0], cfg.planform.x_aft_m, 1e-12, 20.0));

@@ -700,6 +700,15 @@ fn bad_missions_are_clear_errors() {
             "probability",
         ],
     ));
+    // Regression (was: `stations.along: 0` quietly became 2, and 100000 ran for ever).
+    for bad in ["0", "1", "1002"] {
+        let t = edit("along: 11", &format!("along: {bad}"));
+        cases.push((
+            t.clone(),
+            at(f, &t, &format!("{bad}, across")),
+            vec!["`stations.along`", "from 2 (the two free ends) to 1001", bad],
+        ));
+    }
 
     for (text, place, needles) in &cases {
         let e = error_of(f, text);

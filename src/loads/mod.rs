@@ -158,6 +158,10 @@ impl Default for StationSpec {
     }
 }
 
+/// The station counts accepted along and across: both free ends at least; at most 1001,
+/// finer than any structural drawing needs (run time is linear in the count).
+pub const STATION_COUNTS: std::ops::RangeInclusive<usize> = 2..=1001;
+
 impl Stations {
     /// Builds stations for a configuration. Evenly spaced counts always include both ends,
     /// the c.g. and the mid-section (mid-length, centreline).
@@ -166,9 +170,10 @@ impl Stations {
         let (l, b) = (pf.length_m(), pf.beam_m());
         let (mut xs, mut ys): (Vec<f64>, Vec<f64>) = match spec {
             StationSpec::Count { along, across } => {
-                if *along < 2 || *across < 2 {
+                if !STATION_COUNTS.contains(along) || !STATION_COUNTS.contains(across) {
                     return Err(Error::Request(format!(
-                        "station counts must be at least 2 (both ends); got {along} along and {across} across"
+                        "station counts must be from 2 (both ends) to {}; got {along} along and {across} across",
+                        STATION_COUNTS.end()
                     )));
                 }
                 let mut xs: Vec<f64> = (0..*along)

@@ -382,10 +382,24 @@ impl Mission {
             }
         }
 
+        // Mid-length and each c.g. are added to the list anyway.
+        let count = |given: &Option<Spanned<usize>>, default: usize, field: &str| match given {
+            None => Ok(default),
+            Some(n) if crate::loads::STATION_COUNTS.contains(&n.value) => Ok(n.value),
+            Some(n) => Err(src.invalid(
+                n,
+                field,
+                format!(
+                    "expected a whole number of stations from 2 (the two free ends) to {}; got {}",
+                    crate::loads::STATION_COUNTS.end(),
+                    n.value
+                ),
+            )),
+        };
         let (stations_along, stations_across) = match &raw.stations {
             Some(s) => (
-                s.along.as_ref().map(|a| a.value).unwrap_or(41),
-                s.across.as_ref().map(|a| a.value).unwrap_or(21),
+                count(&s.along, 41, "stations.along")?,
+                count(&s.across, 21, "stations.across")?,
             ),
             None => (41, 21),
         };
