@@ -706,7 +706,11 @@ fn bad_missions_are_clear_errors() {
         cases.push((
             t.clone(),
             at(f, &t, &format!("{bad}, across")),
-            vec!["`stations.along`", "from 2 (the two free ends) to 1001", bad],
+            vec![
+                "`stations.along`",
+                "from 2 (the two free ends) to 1001",
+                bad,
+            ],
         ));
     }
 
@@ -733,6 +737,52 @@ fn bad_missions_are_clear_errors() {
         "regimes.on_cushion_terrain.headings",
         "terrain at heading 90",
         "90° < heading ≤ 180°",
+    ] {
+        assert!(e.contains(n), "`{e}` should mention `{n}`");
+    }
+}
+
+/// Regression (robustness fuzz: `mean_spacing: 1e-300` ran and wrote NaN shear): ridges
+/// closer than their own base width are refused at the field, and a condition whose
+/// responses are not finite stops the run with an error naming it.
+#[test]
+fn overlapping_ridges_are_refused_not_nan() {
+    let text = shipped_text("asev.yaml");
+    let from = r#"mean_spacing: "200 m""#;
+    assert!(text.contains(from));
+    // Base width of a mean ridge: 2 × 1.3 m / tan 25° = 5.576 m = 18.29 ft.
+    let text = text.replace(from, r#"mean_spacing: "3 m""#);
+    let e = error_of("asev.yaml", &text);
+    let place = at("asev.yaml", &text, r#""3 m""#);
+    assert!(e.starts_with(&place), "`{e}` should start with `{place}`");
+    for n in ["mean_spacing", "9.843 ft", "18.29 ft", "overlap"] {
+        assert!(e.contains(n), "`{e}` should mention `{n}`");
+    }
+}
+
+/// A surface that passes every field check but overflows the response integrals (a
+/// terrain PSD of 1e300) stops the run with the condition named, instead of writing inf.
+#[test]
+fn non_finite_responses_stop_the_run() {
+    let text = small_text("asev.yaml");
+    let (i, j) = (
+        text.find("      ridges:").unwrap(),
+        text.find("    headings: { 135").unwrap(),
+    );
+    let text = format!(
+        "{}      table: {{ cycles_per_length: [0.001, 0.1], density: [1e300, 1e300] }}\n{}",
+        &text[..i],
+        &text[j..]
+    );
+    let e = parse("asev.yaml", &text)
+        .unwrap()
+        .run(&|_, _| {})
+        .unwrap_err()
+        .to_string();
+    for n in [
+        "on_cushion_terrain at 25.0 kn",
+        "heading 135°",
+        "not finite",
     ] {
         assert!(e.contains(n), "`{e}` should mention `{n}`");
     }

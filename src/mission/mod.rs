@@ -317,6 +317,22 @@ impl Mission {
                             Dim::Length,
                             "regimes.on_cushion_terrain.terrain.ridges.mean_spacing",
                         )?;
+                        // The shot-noise field superposes ridges; it describes isolated
+                        // ridges on level ice only while a mean ridge fits in a mean gap.
+                        let base_m = 2.0 * mean / slope.tan();
+                        if slope > 0.0 && slope < std::f64::consts::FRAC_PI_2 && spacing < base_m {
+                            let u = v.units;
+                            return Err(src.invalid(
+                                mean_spacing,
+                                "regimes.on_cushion_terrain.terrain.ridges.mean_spacing",
+                                format!(
+                                    "a mean spacing of {} {l} is less than the base width of a mean-height ridge, 2 h̄ / tan(side_slope) = {} {l}: the ridges would overlap, which the isolated-ridge model does not describe",
+                                    crate::report::tables::fmt_sig(Dim::Length.from_si(spacing, u)),
+                                    crate::report::tables::fmt_sig(Dim::Length.from_si(base_m, u)),
+                                    l = Dim::Length.label(u),
+                                ),
+                            ));
+                        }
                         let per_m = 1.0 / spacing;
                         let params = RidgeParams {
                             h0_m: h0,

@@ -14,7 +14,8 @@ use crate::environment::{Environment, GridSpec};
 use crate::error::{Error, Result};
 use crate::loads::{LoadKind, StationSpec, Stations};
 use crate::stats::longterm::{dominant_term, exceedance_rate_per_hour, level_at_rate, RateTerm};
-use crate::stats::{condition_moments, ConditionMoments, MotionChannel};
+use crate::stats::{condition_moments, ConditionMoments, Moments, MotionChannel};
+use crate::units::{Dim, KNOT_MPS};
 use rayon::prelude::*;
 
 /// One operating condition of the mission.
@@ -335,6 +336,22 @@ impl Mission {
             None => condition_moments(&model, &comps, &channels, Some(&st)),
             Some(t) => table_moments(t, c, &cfg, &st, &comps, channels.len()),
         };
+        // Capytaine records a failed frequency and goes on; a non-finite sum is no such
+        // frequency but an input outside the model's range (a ridge spacing of 1e-300 ft, a
+        // spectrum overflowing), and a NaN must not reach an envelope.
+        let finite = |v: &[Moments]| v.iter().all(|m| m.m0.is_finite() && m.m2.is_finite());
+        if !(finite(&moments.motions) && moments.loads.iter().all(|l| finite(l))) {
+            let u = self.craft.units;
+            return Err(Error::Model(format!(
+                "{} at {:.1} kn, Hs {} {}, heading {}°, weight `{}`: the responses are not finite; check the surface inputs of this regime (spectrum, terrain heights and spacing) for values outside their physical range",
+                c.regime.name(),
+                c.speed_mps / KNOT_MPS,
+                crate::report::tables::fmt_sig(Dim::Length.from_si(c.hs_m, u)),
+                Dim::Length.label(u),
+                c.heading_deg,
+                self.craft.conditions[c.weight],
+            )));
+        }
         Ok(ConditionResult {
             condition: c.clone(),
             moments,

@@ -1,0 +1,238 @@
+//! Bad input never panics: any one number (or quoted quantity) of a shipped craft or
+//! mission file replaced by a hostile value — zero, negative, tiny, huge, NaN, infinite, a
+//! wrong unit, a list, null — is either accepted, and then everything downstream returns
+//! finite numbers or an error, or refused with an error that names the file.
+
+mod common;
+
+use acv_loads::craft::Craft;
+use acv_loads::dynamics::Model;
+use acv_loads::mission::Mission;
+use acv_loads::units::UnitSystem;
+use common::{proptest_config, wave, with_timeout};
+use proptest::prelude::*;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::PathBuf;
+
+const HOSTILE: &[&str] = &[
+    "0",
+    "-1",
+    "-0.0",
+    "1e-300",
+    "1e300",
+    ".nan",
+    ".inf",
+    "-.inf",
+    "1e-9",
+    "0.5",
+    "3",
+    "999999",
+    "\"3 parsec\"",
+    "\"-2 kn\"",
+    "\"\"",
+    "[]",
+    "{}",
+    "~",
+];
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn read(rel: &str) -> String {
+    std::fs::read_to_string(root().join(rel)).unwrap_or_else(|e| panic!("{rel}: {e}"))
+}
+
+/// Byte ranges of the scalar values worth replacing: plain numbers and double-quoted
+/// strings outside comments (keys such as `0:` in a heading table included).
+fn value_tokens(text: &str) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    let mut offset = 0;
+    for line in text.split_inclusive('\n') {
+        let b = line.as_bytes();
+        let mut i = 0;
+        while i < b.len() {
+            let c = b[i];
+            if c == b'#' {
+                break;
+            }
+            let boundary = i == 0 || b" [{,:-".contains(&b[i - 1]);
+            if c == b'"' {
+                let end = line[i + 1..].find('"').map_or(b.len(), |j| i + 1 + j + 1);
+                out.push((offset + i, offset + end));
+                i = end;
+                continue;
+            }
+            let starts_number = c.is_ascii_digit()
+                || (c == b'-' && b.get(i + 1).is_some_and(|d| d.is_ascii_digit()));
+            if boundary && starts_number && (i == 0 || b[i - 1] != b'-' || c == b'-') {
+                let mut j = i + 1;
+                while j < b.len() && (b[j].is_ascii_alphanumeric() || b".+-".contains(&b[j])) {
+                    j += 1;
+                }
+                out.push((offset + i, offset + j));
+                i = j;
+                continue;
+            }
+            i += 1;
+        }
+        offset += line.len();
+    }
+    out
+}
+
+fn mutate(text: &str, token: usize, value: usize) -> (String, String) {
+    let tokens = value_tokens(text);
+    let (a, b) = tokens[token % tokens.len()];
+    let was = text[a..b].to_string();
+    let new = format!(
+        "{}{}{}",
+        &text[..a],
+        HOSTILE[value % HOSTILE.len()],
+        &text[b..]
+    );
+    (new, was)
+}
+
+/// Everything the `craft`, `rao` and `static` commands do with an accepted craft.
+fn exercise_craft(craft: &Craft) {
+    let _ = acv_loads::report::tables::craft_particulars(craft, UnitSystem::Us);
+    for cfg in craft.configurations() {
+        let m = Model::new(&cfg);
+        let _ = m.modes();
+        if let Ok(x) = m.static_state() {
+            assert!(x.iter().all(|v| v.is_finite()), "static state {x:?}");
+        }
+        for (k, chi, u) in [(1e-4, 3.0, 0.0), (0.05, 2.4, 15.0), (0.4, 0.3, 20.0)] {
+            if let Ok(mo) = m.solve(wave(k, chi, u)) {
+                for h in [mo.heave, mo.pitch, mo.roll] {
+                    assert!(h.re.is_finite() && h.im.is_finite(), "{mo:?}");
+                }
+            }
+        }
+    }
+}
+
+/// Errors from reading `file` name it (and, for YAML, the line).
+fn assert_names_file(e: &acv_loads::Error, files: &[&str]) {
+    let s = e.to_string();
+    assert!(!s.trim().is_empty());
+    assert!(
+        files.iter().any(|f| s.contains(f)),
+        "error does not name {files:?}: {s}"
+    );
+}
+
+fn check_craft(file: &str, text: String) -> Result<(), TestCaseError> {
+    let name = file.to_string();
+    let outcome = with_timeout(60, move || {
+        catch_unwind(AssertUnwindSafe(|| match Craft::from_yaml(&name, &text) {
+            Ok(craft) => {
+                exercise_craft(&craft);
+                None
+            }
+            Err(e) => Some(e.to_string()),
+        }))
+        .map_err(|p| {
+            p.downcast_ref::<String>()
+                .cloned()
+                .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_default()
+        })
+    });
+    match outcome {
+        None => Err(TestCaseError::fail("did not return within 60 s")),
+        Some(Err(panic)) => Err(TestCaseError::fail(format!("panicked: {panic}"))),
+        Some(Ok(Some(e))) => {
+            prop_assert!(e.contains(file), "error does not name {file}: {e}");
+            Ok(())
+        }
+        Some(Ok(None)) => Ok(()),
+    }
+}
+
+proptest! {
+    #![proptest_config(proptest_config(96))]
+
+    #[test]
+    fn any_craft_number_is_accepted_or_refused_never_a_panic(
+        which in 0usize..2,
+        token in 0usize..10_000,
+        value in 0usize..HOSTILE.len(),
+    ) {
+        let file = ["aalc-150.yaml", "asev-150.yaml"][which];
+        let (text, was) = mutate(&read(&format!("data/craft/{file}")), token, value);
+        check_craft(file, text).map_err(|e| {
+            TestCaseError::fail(format!("`{was}` → `{}`: {e}", HOSTILE[value]))
+        })?;
+    }
+}
+
+/// The shipped mission with 11 × 5 stations (same conditions, cheaper to run).
+fn small_mission(file: &str) -> String {
+    let t = read(&format!("missions/{file}"));
+    let from = "stations: { along: 41, across: 21 }";
+    assert!(t.contains(from), "{file} no longer holds `{from}`");
+    t.replace(from, "stations: { along: 11, across: 5 }")
+}
+
+proptest! {
+    #![proptest_config(proptest_config(48))]
+
+    #[test]
+    fn any_mission_number_is_accepted_or_refused_never_a_panic(
+        which in 0usize..2,
+        token in 0usize..10_000,
+        value in 0usize..HOSTILE.len(),
+    ) {
+        let file = ["aalc.yaml", "asev.yaml"][which];
+        let (text, was) = mutate(&small_mission(file), token, value);
+        let name = file.to_string();
+        let outcome = with_timeout(120, move || {
+            catch_unwind(AssertUnwindSafe(|| {
+                let base = root().join("missions");
+                let mut resolve = |rel: &str| {
+                    let p = base.join(rel);
+                    std::fs::read_to_string(&p)
+                        .map(|t| (p.display().to_string(), t))
+                        .map_err(|e| e.to_string())
+                };
+                let mission = match Mission::from_yaml(&name, &text, &mut resolve) {
+                    Ok(m) => m,
+                    Err(e) => {
+                        assert_names_file(&e, &[&name]);
+                        return;
+                    }
+                };
+                // Accepted: the run gives finite design levels or an error.
+                if let Ok(r) = mission.run(&|_, _| {}) {
+                    for kind in acv_loads::loads::LoadKind::ALL {
+                        assert!(r.level(kind).iter().all(|v| v.is_finite()), "{kind:?}");
+                    }
+                }
+            }))
+            .map_err(|p| {
+                p.downcast_ref::<String>()
+                    .cloned()
+                    .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
+                    .unwrap_or_default()
+            })
+        });
+        let ctx = format!("{file}: `{was}` → `{}`", HOSTILE[value]);
+        match outcome {
+            None => prop_assert!(false, "{ctx}: did not return within 120 s"),
+            Some(Err(panic)) => prop_assert!(false, "{ctx}: panicked: {panic}"),
+            Some(Ok(())) => {}
+        }
+    }
+}
+
+#[test]
+fn the_scanner_finds_the_numbers_of_a_line() {
+    let text = "a: 12 # 99\nb: [1.5, -2e3]\nc: { 0: 0.35, 180: \"55 kn\" }\nname: x-1\n";
+    let got: Vec<&str> = value_tokens(text)
+        .into_iter()
+        .map(|(a, b)| &text[a..b])
+        .collect();
+    assert_eq!(got, ["12", "1.5", "-2e3", "0", "0.35", "180", "\"55 kn\""]);
+}
