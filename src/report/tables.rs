@@ -44,7 +44,11 @@ impl Rows {
 
 /// Four significant digits, for printed tables.
 pub fn fmt_sig(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() {
+    if v == 0.0 {
+        // Not "-0": a zero by symmetry (I_xy of a symmetric craft) may come out as −0.0.
+        return "0".into();
+    }
+    if !v.is_finite() {
         return format!("{v}");
     }
     let a = v.abs();
@@ -493,4 +497,19 @@ pub fn tf_station_csv(
         csv.push(r);
     }
     csv
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fmt_sig;
+
+    /// Regression (was: the `craft` table printed "product of inertia I_xy  -0").
+    #[test]
+    fn negative_zero_prints_as_zero() {
+        assert_eq!(fmt_sig(-0.0), "0");
+        assert_eq!(fmt_sig(0.0), "0");
+        assert_eq!(fmt_sig(-1.5e-7), "-1.500e-7");
+        assert_eq!(fmt_sig(1234.5678), "1235");
+        assert_eq!(fmt_sig(0.012345), "0.01235");
+    }
 }
