@@ -190,8 +190,10 @@ pub fn combine(rule: Rule, kind: LoadKind, parts: &Parts) -> Result<Envelope> {
             (qs.map_or(0.0, |v| v[i]), d.map_or(0.0, |v| v[i]))
         };
         let r = d_i.hypot(w[i]);
+        // R d²/R², written so that it neither under- nor overflows: d/R ≤ 1 (regression
+        // `tiny_dynamic_slam_at_a_free_end_is_not_nan`).
         let (c_d, c_w) = if r > 0.0 {
-            (r * d_i * d_i / (r * r), r * w[i] * w[i] / (r * r))
+            (d_i * (d_i / r), w[i] * (w[i] / r))
         } else {
             (0.0, 0.0)
         };
@@ -252,6 +254,24 @@ mod tests {
         }
         assert_eq!(Rule::default(), Rule::Consistent);
         assert!(Rule::from_name("rss").is_err());
+    }
+
+    /// Regression (robustness fuzz, C_s = 1e-300): a dynamic slam load of 3.6e-312 at a
+    /// free end with no seaway load made R² underflow to 0 and the envelope NaN.
+    #[test]
+    fn tiny_dynamic_slam_at_a_free_end_is_not_nan() {
+        for d in [3.557e-312, 1e-160, 1e160] {
+            let parts = Parts {
+                static_load: &[0.0],
+                quasi_static: &[0.0],
+                dynamic: &[d],
+                seaway: &[0.0],
+            };
+            for rule in Rule::ALL {
+                let e = combine(rule, LoadKind::Bending, &parts).unwrap();
+                assert_eq!((e.upper[0], e.lower[0]), (d, -d), "{rule:?}");
+            }
+        }
     }
 
     #[test]

@@ -1,13 +1,17 @@
 //! Bad input never panics: any one number (or quoted quantity) of a shipped craft or
 //! mission file replaced by a hostile value — zero, negative, tiny, huge, NaN, infinite, a
 //! wrong unit, a list, null — is either accepted, and then everything downstream returns
-//! finite numbers or an error, or refused with an error that names the file.
+//! finite numbers or an error, or refused with an error that names the file. An accepted
+//! craft is also flown through a one-cell mission, so its hull beam, hard points and slam
+//! law are exercised too.
 
 mod common;
 
 use acv_loads::craft::Craft;
 use acv_loads::dynamics::Model;
+use acv_loads::loads::LoadKind;
 use acv_loads::mission::Mission;
+use acv_loads::report::mission::MissionReport;
 use acv_loads::units::UnitSystem;
 use common::{proptest_config, wave, with_timeout};
 use proptest::prelude::*;
@@ -114,26 +118,62 @@ fn exercise_craft(craft: &Craft) {
 }
 
 /// Errors from reading `file` name it (and, for YAML, the line).
-fn assert_names_file(e: &acv_loads::Error, files: &[&str]) {
+fn assert_names_file(e: &acv_loads::Error, file: &str) {
     let s = e.to_string();
-    assert!(!s.trim().is_empty());
-    assert!(
-        files.iter().any(|f| s.contains(f)),
-        "error does not name {files:?}: {s}"
-    );
+    assert!(s.contains(file), "error does not name {file}: {s}");
 }
 
-fn check_craft(file: &str, text: String) -> Result<(), TestCaseError> {
-    let name = file.to_string();
-    let outcome = with_timeout(60, move || {
-        catch_unwind(AssertUnwindSafe(|| match Craft::from_yaml(&name, &text) {
-            Ok(craft) => {
-                exercise_craft(&craft);
-                None
-            }
-            Err(e) => Some(e.to_string()),
-        }))
-        .map_err(|p| {
+/// Runs a parsed mission and writes its report in memory, as `acv-loads mission` does:
+/// every design level and envelope value finite, or an error.
+fn exercise_mission(mission: &Mission) {
+    let Ok(r) = mission.run(&|_, _| {}) else {
+        return;
+    };
+    for kind in LoadKind::ALL {
+        assert!(r.level(kind).iter().all(|v| v.is_finite()), "{kind:?}");
+    }
+    let Ok(report) = MissionReport::new(mission, &r, UnitSystem::Us) else {
+        return;
+    };
+    for kind in LoadKind::ALL {
+        let (hog, sag) = report.envelope(kind);
+        assert!(
+            hog.iter().chain(sag).all(|v| v.is_finite()),
+            "{kind:?} envelope"
+        );
+    }
+    let _ = (report.files(), report.summary_text());
+}
+
+/// One cell, head seas, of the craft file given as text (named `craft.yaml`).
+fn one_cell_mission(craft_text: String) -> acv_loads::Result<Mission> {
+    const ONE: &str = r#"name: one
+craft: craft.yaml
+units: us
+fractions: { water: 1.0, terrain: 0.0, on_cushion: 1.0, off_cushion: 0.0 }
+regimes:
+  on_cushion_water:
+    spectrum: { pierson_moskowitz: {} }
+    envelope:
+      speed_edges: ["20 kn", "30 kn"]
+      wave_height_edges: [2, 4]
+      probability: [[1.0]]
+    headings: { 180: 1.0 }
+    weights: { heavy: 1.0 }
+stations: { along: 11, across: 5 }
+"#;
+    let mut resolve = |_: &str| Ok(("craft.yaml".to_string(), craft_text.clone()));
+    Mission::from_yaml("one.yaml", ONE, &mut resolve)
+}
+
+/// Runs `f` on its own thread: `Err` with the panic message if it panics, or a note if it
+/// does not return within `secs` seconds.
+fn guarded<T: Send + 'static>(
+    secs: u64,
+    f: impl FnOnce() -> T + Send + 'static,
+) -> Result<T, String> {
+    let outcome = with_timeout(secs, move || {
+        catch_unwind(AssertUnwindSafe(f)).map_err(|p| {
             p.downcast_ref::<String>()
                 .cloned()
                 .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
@@ -141,13 +181,9 @@ fn check_craft(file: &str, text: String) -> Result<(), TestCaseError> {
         })
     });
     match outcome {
-        None => Err(TestCaseError::fail("did not return within 60 s")),
-        Some(Err(panic)) => Err(TestCaseError::fail(format!("panicked: {panic}"))),
-        Some(Ok(Some(e))) => {
-            prop_assert!(e.contains(file), "error does not name {file}: {e}");
-            Ok(())
-        }
-        Some(Ok(None)) => Ok(()),
+        None => Err(format!("did not return within {secs} s")),
+        Some(Err(panic)) => Err(format!("panicked: {panic}")),
+        Some(Ok(v)) => Ok(v),
     }
 }
 
@@ -162,9 +198,19 @@ proptest! {
     ) {
         let file = ["aalc-150.yaml", "asev-150.yaml"][which];
         let (text, was) = mutate(&read(&format!("data/craft/{file}")), token, value);
-        check_craft(file, text).map_err(|e| {
-            TestCaseError::fail(format!("`{was}` → `{}`: {e}", HOSTILE[value]))
-        })?;
+        let ctx = format!("{file}: `{was}` → `{}`", HOSTILE[value]);
+        guarded(60, move || match Craft::from_yaml(file, &text) {
+            Ok(craft) => {
+                exercise_craft(&craft);
+                // The hull beam, hard points and slam law only act in a mission.
+                match one_cell_mission(text) {
+                    Ok(m) => exercise_mission(&m),
+                    Err(e) => assert_names_file(&e, "craft.yaml"),
+                }
+            }
+            Err(e) => assert_names_file(&e, file),
+        })
+        .map_err(|e| TestCaseError::fail(format!("{ctx}: {e}")))?;
     }
 }
 
@@ -187,43 +233,21 @@ proptest! {
     ) {
         let file = ["aalc.yaml", "asev.yaml"][which];
         let (text, was) = mutate(&small_mission(file), token, value);
-        let name = file.to_string();
-        let outcome = with_timeout(120, move || {
-            catch_unwind(AssertUnwindSafe(|| {
-                let base = root().join("missions");
-                let mut resolve = |rel: &str| {
-                    let p = base.join(rel);
-                    std::fs::read_to_string(&p)
-                        .map(|t| (p.display().to_string(), t))
-                        .map_err(|e| e.to_string())
-                };
-                let mission = match Mission::from_yaml(&name, &text, &mut resolve) {
-                    Ok(m) => m,
-                    Err(e) => {
-                        assert_names_file(&e, &[&name]);
-                        return;
-                    }
-                };
-                // Accepted: the run gives finite design levels or an error.
-                if let Ok(r) = mission.run(&|_, _| {}) {
-                    for kind in acv_loads::loads::LoadKind::ALL {
-                        assert!(r.level(kind).iter().all(|v| v.is_finite()), "{kind:?}");
-                    }
-                }
-            }))
-            .map_err(|p| {
-                p.downcast_ref::<String>()
-                    .cloned()
-                    .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
-                    .unwrap_or_default()
-            })
-        });
         let ctx = format!("{file}: `{was}` → `{}`", HOSTILE[value]);
-        match outcome {
-            None => prop_assert!(false, "{ctx}: did not return within 120 s"),
-            Some(Err(panic)) => prop_assert!(false, "{ctx}: panicked: {panic}"),
-            Some(Ok(())) => {}
-        }
+        guarded(120, move || {
+            let base = root().join("missions");
+            let mut resolve = |rel: &str| {
+                let p = base.join(rel);
+                std::fs::read_to_string(&p)
+                    .map(|t| (p.display().to_string(), t))
+                    .map_err(|e| e.to_string())
+            };
+            match Mission::from_yaml(file, &text, &mut resolve) {
+                Ok(m) => exercise_mission(&m),
+                Err(e) => assert_names_file(&e, file),
+            }
+        })
+        .map_err(|e| TestCaseError::fail(format!("{ctx}: {e}")))?;
     }
 }
 
