@@ -366,6 +366,14 @@ pub enum RawQuantity {
 }
 
 impl RawQuantity {
+    /// The number when none carries a unit: a plain number, or a quoted one ("50").
+    pub fn unitless(&self) -> Option<f64> {
+        match self {
+            RawQuantity::Plain(v) => Some(*v),
+            RawQuantity::WithUnit(s) => s.trim().parse::<f64>().ok(),
+        }
+    }
+
     /// The SI value of this quantity of dimension `dim`, a plain number being in `system`.
     pub fn to_si(&self, dim: Dim, system: UnitSystem) -> Result<f64, String> {
         let v = match self {

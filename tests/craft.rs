@@ -77,6 +77,27 @@ fn bad_craft_files_name_file_field_place_and_expectation() {
             "expected one of us, si",
         ),
     ];
+    let mut cases = cases;
+    // Regression (was: a panic, "mass matrix of a validated craft is positive definite"):
+    // no uniform weight and every item on the centreline leaves no roll inertia.
+    let mut on_centreline = base.replace(
+        "uniform_weight_per_length: 1581.5",
+        "uniform_weight_per_length: 0",
+    );
+    for y in ["y: -13,", "y: 13, ", "y: -16,", "y: 16,", "y: -8,", "y: 8,"] {
+        assert!(on_centreline.contains(y), "fixture lacks `{y}`");
+        on_centreline = on_centreline.replacen(y, "y: 0,", 1);
+    }
+    cases.push((on_centreline, "has (almost) no rotational inertia: I_θ = "));
+    // Regression (was: accepted, and `response` printed rms values of a growing motion):
+    // a fan whose flow rises steeply with pressure makes R1 > 0 and heave unstable.
+    cases.push((
+        base.replace(
+            "coefficients: { f1: 5219.6, f2: -11.0, f3: 0.0 }",
+            "coefficients: { f1: 5219.6, f2: 200, f3: 0.0 }",
+        ),
+        "`lift.fan`: weight condition `heavy` is unstable on its cushion",
+    ));
     for (i, (text, needle)) in cases.iter().enumerate() {
         assert_ne!(text, &base, "case {i} edited nothing");
         let e = error_of(text);

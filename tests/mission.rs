@@ -1036,3 +1036,28 @@ fn an_unreachable_grid_tolerance_is_an_error() {
     .to_string();
     assert!(e.contains("do not converge"), "{e}");
 }
+
+/// Regression (was: `return_period: "50"` read as 50 seconds, a design level once per
+/// 0.0139 h): a quoted number is a plain number, and a plain return period is hours.
+#[test]
+fn quoted_return_period_is_hours() {
+    for (given, hours) in [
+        ("50", 50.0),
+        ("\"50\"", 50.0),
+        ("\"50 h\"", 50.0),
+        ("\"180000 s\"", 50.0),
+        ("\"2 h\"", 2.0),
+    ] {
+        let t = ONE.replacen(
+            "units: us\n",
+            &format!("units: us\nreturn_period: {given}\n"),
+            1,
+        );
+        let m = parse("one.yaml", &t).unwrap_or_else(|e| panic!("{given}: {e}"));
+        assert!(
+            rel(m.return_period_h, hours) < 1e-12,
+            "{given}: {} h",
+            m.return_period_h
+        );
+    }
+}

@@ -634,6 +634,37 @@ impl Craft {
             }
         }
 
+        // All weight on one line leaves no inertia about it: the motions are then undefined
+        // (a singular mass matrix), not merely large. Measured against a uniform slab of the
+        // same mass, below 1e-6 of it the matrix is singular to working accuracy.
+        for (i, c) in craft.conditions.iter().enumerate() {
+            let cfg = craft.configuration_with(i, craft.bedspring);
+            let (it, ip, ixy) = (
+                cfg.pitch_inertia_kgm2(),
+                cfg.roll_inertia_kgm2(),
+                cfg.product_of_inertia_kgm2(),
+            );
+            let pitch_ref = cfg.mass_kg * length_m * length_m / 12.0;
+            let roll_ref = cfg.mass_kg * beam_m * beam_m / 12.0;
+            let singular = !(it > 1e-6 * pitch_ref
+                && ip > 1e-6 * roll_ref
+                && it * ip - ixy * ixy > 1e-6 * pitch_ref * roll_ref);
+            if singular {
+                let u = craft.units;
+                return Err(src.invalid(
+                    &raw.mass.uniform_weight_per_length,
+                    "mass",
+                    format!(
+                        "weight condition `{c}` has (almost) no rotational inertia: I_θ = {} {l}, I_φ = {} {l}, I_xy = {} {l} (every weight on one line?); give the hull's uniform weight or spread the items",
+                        crate::report::tables::fmt_sig(Dim::MassMomentOfInertia.from_si(it, u)),
+                        crate::report::tables::fmt_sig(Dim::MassMomentOfInertia.from_si(ip, u)),
+                        crate::report::tables::fmt_sig(Dim::MassMomentOfInertia.from_si(ixy, u)),
+                        l = Dim::MassMomentOfInertia.label(u),
+                    ),
+                ));
+            }
+        }
+
         // The skirt bedspring, from the measured pitch data.
         let measured_idx = craft.condition_index_spanned(
             src,
@@ -673,6 +704,38 @@ impl Craft {
                 ))
             }
         };
+        // A linear response exists only about a stable equilibrium: a free motion that grows
+        // (most often a fan whose flow rises with pressure, R1 > 0) would make every rms a
+        // steady-state answer to a question that has none.
+        for (i, c) in craft.conditions.iter().enumerate() {
+            let cfg = craft.configuration(i);
+            let ev = crate::dynamics::Model::new(&cfg).eigenvalues();
+            let worst = ev.iter().copied().max_by(|a, b| a.re.total_cmp(&b.re));
+            let u = craft.units;
+            let r1 = format!(
+                "R1 = {} {}",
+                crate::report::tables::fmt_sig(Dim::FlowPerPressure.from_si(cfg.r1_m5_per_ns, u)),
+                Dim::FlowPerPressure.label(u)
+            );
+            match worst {
+                Some(s) if s.re < 0.0 => {}
+                Some(s) => {
+                    return Err(src.invalid_file(
+                        "lift.fan",
+                        format!(
+                            "weight condition `{c}` is unstable on its cushion: the free motion with s = {:.4} ± {:.4}i 1/s grows ({r1}); a fan curve whose flow rises with pressure feeds the heave motion — check the fan coefficients",
+                            s.re, s.im.abs()
+                        ),
+                    ))
+                }
+                None => {
+                    return Err(src.invalid_file(
+                        "mass",
+                        format!("weight condition `{c}`: the free motions of the craft could not be found ({r1})"),
+                    ))
+                }
+            }
+        }
         Ok(craft)
     }
 

@@ -235,12 +235,12 @@ impl Model {
         x[3] * (cb / self.cfg.air_density_kg_m3) + vol * cb + i1 * cb
     }
 
-    /// First-order state matrix of the free system, state [z, θ, φ, ż, θ̇, φ̇, m_B].
-    pub fn state_matrix(&self) -> SMatrix<f64, 7, 7> {
+    /// First-order state matrix of the free system, state [z, θ, φ, ż, θ̇, φ̇, m_B]; `None`
+    /// when the rigid-body mass matrix is singular (a craft file refuses that, see
+    /// `Craft::from_yaml`, but a `Configuration` built by hand may have it).
+    pub fn state_matrix(&self) -> Option<SMatrix<f64, 7, 7>> {
         let m3 = self.a.fixed_view::<3, 3>(0, 0).into_owned();
-        let minv = m3
-            .try_inverse()
-            .expect("mass matrix of a validated craft is positive definite");
+        let minv = m3.try_inverse()?;
         let mut s = SMatrix::<f64, 7, 7>::zeros();
         for i in 0..3 {
             s[(i, i + 3)] = 1.0;
@@ -260,14 +260,16 @@ impl Model {
             s[(6, i)] = -self.c[(3, i)];
         }
         s[(6, 6)] = -self.c[(3, 3)];
-        s
+        Some(s)
     }
 
     /// All eigenvalues of the free system (7: three rigid-body pairs and the cushion root,
     /// which may pair with heave), ordered by natural frequency.
     pub fn eigenvalues(&self) -> Vec<Complex64> {
         // A bounded Schur iteration: a pathological matrix gives no eigenvalues, not a hang.
-        let Some(schur) = nalgebra::linalg::Schur::try_new(self.state_matrix(), 1e-15, 10_000)
+        let Some(schur) = self
+            .state_matrix()
+            .and_then(|m| nalgebra::linalg::Schur::try_new(m, 1e-15, 10_000))
         else {
             return Vec::new();
         };

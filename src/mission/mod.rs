@@ -154,8 +154,9 @@ impl Mission {
 
         let return_period_h = match &raw.return_period {
             // Operating hours: a plain number is hours, whatever the unit system.
-            Some(q) => match &q.value {
-                crate::units::RawQuantity::Plain(h) if *h > 0.0 && h.is_finite() => *h,
+            // A quoted "50" too (regression `quoted_return_period_is_hours`: was 50 s).
+            Some(q) => match q.value.unitless() {
+                Some(h) if h > 0.0 && h.is_finite() => h,
                 _ => v.positive(q, Dim::Time, "return_period")? / 3600.0,
             },
             None => 50.0,
@@ -302,12 +303,7 @@ impl Mission {
                             .to_si(Dim::Angle, UnitSystem::Si)
                             .map_err(|m| src.invalid(side_slope, "side_slope", m))?;
                         // A plain number is degrees: engineers quote sail angles in degrees.
-                        let slope = if match &side_slope.value {
-                            crate::units::RawQuantity::Plain(_) => true,
-                            crate::units::RawQuantity::WithUnit(t) => {
-                                t.trim().parse::<f64>().is_ok()
-                            }
-                        } {
+                        let slope = if side_slope.value.unitless().is_some() {
                             slope.to_radians()
                         } else {
                             slope
