@@ -150,6 +150,7 @@ proptest! {
     fn heave_transfer_function_is_seed_000_a22(mut spec in symmetric_craft(true), k in 1e-4f64..2.0, chi in 0.0f64..=180.0, u in 0.0f64..30.0) {
         // A22 is the papers' hull-velocity damping form.
         spec.relative_damping = false;
+        prop_assume!(spec.is_stable());
         let m = model(&spec);
         let (a2, a1, a0, b1, b0) = a22_coefficients(&m.cfg);
         for e in [wave(k, deg(chi), u), terrain(k, deg(chi), u)] {
@@ -280,6 +281,7 @@ proptest! {
         spec.skirt = Skirt::Frequency(omega);
         spec.zeta = zeta;
         prop_assume!((spec.m_ratio() - 0.5).abs() > 1e-3);
+        prop_assume!(spec.is_stable());
         let m = model(&spec);
         prop_assert!(close(m.cfg.m_ratio(), spec.m_ratio(), 1e-12, 0.0));
         let mode = m.mode_of(1).expect("a pitch mode");
@@ -308,6 +310,7 @@ proptest! {
         }
         spec.skirt = Skirt::Frequency(omega);
         spec.zeta = zeta;
+        prop_assume!(spec.is_stable());
         let cfg = spec.configuration();
         // I_θ and ∫∫x² dA by hand about mid-length (the c.g. for m = ½), seed 000 Eq. 33.
         let (l, b) = (spec.length, spec.beam);
@@ -665,4 +668,45 @@ skirt:
             assert!(mode.energy_share[2] > 1.0 - 1e-12, "{mode:?}");
         }
     }
+}
+
+/// Regression (proptest, seed 8): two centreline weights straddling mid-length within
+/// 3 cm leave pitch and roll of an otherwise uniform craft 1e-6 apart. Inverse iteration
+/// from the pitch start at the roll root grew within the old per-step factor 1e3 of the
+/// roll start, so the roll root was taken for pitch and the skirt matched to it: K_θ off
+/// I_θ ω² by 1.6e-6 at m = ½, where it is exact.
+#[test]
+fn nearly_equal_pitch_and_roll_roots_are_told_apart() {
+    let (x1, x2, w) = (22.63471786497876, 22.69563586060859, 27848.057586874);
+    let items = [x1, x1, x2, x2].map(|x| Item {
+        x,
+        y: 0.0,
+        weight_n: w,
+    });
+    let spec = Spec {
+        length: 45.33035372558735,
+        beam: 13.599106117676206,
+        depth: 0.5,
+        uniform_weight_per_length: 8421.941829451418,
+        items: items.to_vec(),
+        skirt: Skirt::Frequency(0.8),
+        zeta: 0.05,
+        relative_damping: false,
+        design_flow: 61.64522906660613,
+        cutoff_ratio: 1.3,
+        parabolic_fan: false,
+        perimeter: 17.678837952979066,
+    };
+    let cfg = spec.configuration();
+    let k_theta = cfg.pitch_stiffness_nm_per_rad();
+    let expect = cfg.pitch_inertia_kgm2() * 0.8 * 0.8;
+    assert!(
+        close(k_theta, expect, 1e-9, 0.0),
+        "K_θ = {k_theta} vs I_θ ω² = {expect}"
+    );
+    let m = Model::new(&cfg);
+    let (pitch, roll) = (m.mode_of(1).unwrap(), m.mode_of(2).unwrap());
+    assert!(pitch.energy_share[1] > 1.0 - 1e-9, "{pitch:?}");
+    assert!(roll.energy_share[2] > 1.0 - 1e-9, "{roll:?}");
+    assert!(pitch.eigenvalue != roll.eigenvalue);
 }

@@ -192,18 +192,22 @@ fn uniform_weight_at_half_length_has_no_static_load() {
 
 #[test]
 fn point_weight_at_mid_length_is_a_sagging_saw_tooth() {
-    // Weight W at mid-length on a hull whose own weight is 1e-9 W per metre: the cushion
-    // pressure is a uniform support W/L per metre. Shear −W x/L aft of mid (x from the aft
+    // Weight W at mid-length on a uniform hull (0.1 W in all; a lighter one has too little
+    // inertia for a craft file): the hull's own weight and its share of the cushion
+    // pressure cancel station by station, so the loads are those of W on a uniform support
+    // W/L per metre. Shear −W x/L aft of mid (x from the aft
     // edge), +W/2 at and just forward of mid (a point force at a station counts as aft of
     // it), bending −W x²/(2L) → −WL/8 at mid (sagging), −WL/32 at the quarter points;
     // across the beam the same with B: V = ∓W/2 each side of the centreline, M = −WB/8.
     let (l, b, w) = (20.0, 8.0, 1.0e6);
-    let mut spec = Spec::plain(l, b, 1e-9 * w * l);
+    let mut spec = Spec::plain(l, b, 0.1 * w);
     spec.items.push(Item {
         x: l / 2.0,
         y: 0.0,
         weight_n: w,
     });
+    // 6.9 kPa cushion: at the plain craft's 0.3 m/s flow per area heave would be unstable.
+    spec.design_flow = 1.0 * l * b;
     let cfg = spec.configuration();
     let model = Model::new(&cfg);
     let d = 1e-6 * l;
@@ -673,6 +677,8 @@ fn point_weight_on_the_aft_port_corner_closes() {
         weight_n: 6.0e5,
     });
     spec.skirt = Skirt::Stiffness(5.0e8);
+    // 29 kPa cushion: at the plain craft's 0.3 m/s flow per area heave would be unstable.
+    spec.design_flow = 1.0 * 20.0 * 8.0;
     let cfg = spec.configuration();
     let model = Model::new(&cfg);
     let state = model.static_state().unwrap();

@@ -347,7 +347,7 @@ proptest! {
 
     #[test]
     fn every_case_closes_on_random_craft(
-        spec in common::any_craft().prop_map(stiff),
+        spec in common::any_craft().prop_map(stiff).prop_filter("stable", Spec::is_stable),
         fx in 0.0f64..=1.0,
         fy in -1.0f64..=1.0,
         a_g in 0.0f64..4.0,
@@ -367,7 +367,9 @@ proptest! {
     }
 
     #[test]
-    fn bow_end_slam_sags_any_symmetric_craft(spec in common::symmetric_craft(false).prop_map(stiff)) {
+    fn bow_end_slam_sags_any_symmetric_craft(
+        spec in common::symmetric_craft(false).prop_map(stiff).prop_filter("stable", Spec::is_stable),
+    ) {
         let cfg = spec.configuration();
         let st = stations(&cfg);
         let (x, y) = cfg.to_cg_axes(cfg.length_m(), 0.0);

@@ -338,9 +338,13 @@ impl Model {
             })
             .collect();
         let top = runs.iter().map(|r| r.2).fold(f64::NEG_INFINITY, f64::max);
-        // Within a factor 1e3 of the largest growth per step: the start excites the mode.
+        // Within a factor 1e3 of the largest growth over the three steps: the start excites
+        // the mode. Every exciting start grows by 1/shift per step and differs only by its
+        // initial component; a start in a decoupled subspace grows by 1/gap per step, so a
+        // root 1e-6 away (pitch and roll of a nearly uniform craft) already falls short by
+        // 1e9 (regression `nearly_equal_pitch_and_roll_roots_are_told_apart`).
         runs.into_iter()
-            .filter(|r| r.2 >= top - 3.0 * 1e3f64.ln() && !exclude.contains(&r.0))
+            .filter(|r| r.2 >= top - 1e3f64.ln() && !exclude.contains(&r.0))
             .max_by(|a, b| {
                 let key = |r: &(usize, [f64; 3], f64)| r.1[prefer.unwrap_or(r.0)];
                 key(a).total_cmp(&key(b))

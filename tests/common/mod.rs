@@ -136,6 +136,14 @@ impl Spec {
         s
     }
 
+    /// False when the crate refuses the craft because its free motion grows (a low-flow,
+    /// deep, leaky cushion can make heave unstable: ~5 % of the random craft below). Property
+    /// tests draw stable craft only; every other refusal still fails the test.
+    pub fn is_stable(&self) -> bool {
+        !matches!(Craft::from_yaml("test.yaml", &self.yaml()),
+            Err(e) if e.to_string().contains("is unstable on its cushion"))
+    }
+
     pub fn craft(&self) -> Craft {
         let text = self.yaml();
         Craft::from_yaml("test.yaml", &text)
@@ -355,6 +363,7 @@ pub fn any_craft() -> impl Strategy<Value = Spec> {
                 .collect();
             assemble(l, b, p, share, items, depth, fs, stiff)
         })
+        .prop_filter("stable on its cushion", Spec::is_stable)
 }
 
 /// Random port/starboard-symmetric craft: weights in mirrored pairs (or on the centreline).
@@ -391,6 +400,7 @@ pub fn symmetric_craft(mid: bool) -> impl Strategy<Value = Spec> {
             }
             assemble(l, b, p, share, items, depth, fs, stiff)
         })
+        .prop_filter("stable on its cushion", Spec::is_stable)
 }
 
 /// Random encounter: heading 0–180°, speed 0–30 m/s, k log-uniform 1e-6–2 rad/m, either a
