@@ -73,6 +73,14 @@ pub enum Dim {
     FlowPerPressureSquared,
     /// Spectral density of wave elevation per rad/s: length² × time.
     SeaSpectralDensity,
+    /// Adiabatic cushion stiffness C_B: pressure per unit volume change.
+    PressurePerVolume,
+    /// Linear (heave) damping: force per unit velocity.
+    LinearDamping,
+    /// Pitch/roll damping: moment per unit angular velocity.
+    RotationalDamping,
+    /// Area per time (the heave leakage parameter G).
+    AreaRate,
 }
 
 impl Dim {
@@ -109,6 +117,10 @@ impl Dim {
             Dim::FlowPerPressure => l * l * l / (f / (l * l)),
             Dim::FlowPerPressureSquared => l * l * l / (f / (l * l)).powi(2),
             Dim::SeaSpectralDensity => l * l,
+            Dim::PressurePerVolume => f / (l * l * l * l * l),
+            Dim::LinearDamping => f / l,
+            Dim::RotationalDamping => f * l,
+            Dim::AreaRate => l * l,
         }
     }
 
@@ -164,6 +176,14 @@ impl Dim {
             (FlowPerPressureSquared, UnitSystem::Si) => "m7_n2s",
             (SeaSpectralDensity, UnitSystem::Us) => "ft2s",
             (SeaSpectralDensity, UnitSystem::Si) => "m2s",
+            (PressurePerVolume, UnitSystem::Us) => "lb_ft5",
+            (PressurePerVolume, UnitSystem::Si) => "n_m5",
+            (LinearDamping, UnitSystem::Us) => "lbs_ft",
+            (LinearDamping, UnitSystem::Si) => "ns_m",
+            (RotationalDamping, UnitSystem::Us) => "lbfts_rad",
+            (RotationalDamping, UnitSystem::Si) => "nms_rad",
+            (AreaRate, UnitSystem::Us) => "ft2_s",
+            (AreaRate, UnitSystem::Si) => "m2_s",
         }
     }
 
@@ -219,6 +239,14 @@ impl Dim {
             (FlowPerPressureSquared, UnitSystem::Si) => "m⁷/(N²·s)",
             (SeaSpectralDensity, UnitSystem::Us) => "ft²·s",
             (SeaSpectralDensity, UnitSystem::Si) => "m²·s",
+            (PressurePerVolume, UnitSystem::Us) => "lb/ft⁵",
+            (PressurePerVolume, UnitSystem::Si) => "N/m⁵",
+            (LinearDamping, UnitSystem::Us) => "lb·s/ft",
+            (LinearDamping, UnitSystem::Si) => "N·s/m",
+            (RotationalDamping, UnitSystem::Us) => "lb·ft·s/rad",
+            (RotationalDamping, UnitSystem::Si) => "N·m·s/rad",
+            (AreaRate, UnitSystem::Us) => "ft²/s",
+            (AreaRate, UnitSystem::Si) => "m²/s",
         }
     }
 
@@ -282,7 +310,17 @@ impl Dim {
             MassMomentOfInertia => &[("slug ft2", SLUG_KG * FT_M * FT_M), ("kg m2", 1.0)],
             Moment => &[("lb ft", LBF_N * FT_M), ("N m", 1.0), ("kN m", 1e3)],
             RotationalStiffness => &[("lb ft/rad", LBF_N * FT_M), ("N m/rad", 1.0)],
-            FlexuralRigidity => &[("lb ft2", LBF_N * FT_M * FT_M), ("N m2", 1.0)],
+            // Also torsional rigidity GJ, per radian.
+            FlexuralRigidity => &[
+                ("lb ft2", LBF_N * FT_M * FT_M),
+                ("lb ft^2", LBF_N * FT_M * FT_M),
+                ("lb ft2/rad", LBF_N * FT_M * FT_M),
+                ("lb ft^2/rad", LBF_N * FT_M * FT_M),
+                ("N m2", 1.0),
+                ("N m^2", 1.0),
+                ("N m2/rad", 1.0),
+                ("N m^2/rad", 1.0),
+            ],
             MassPerLength => &[("slug/ft", SLUG_KG / FT_M), ("kg/m", 1.0)],
             _ => &[],
         }
@@ -353,6 +391,10 @@ impl Dim {
             FlowPerPressure => "fan slope",
             FlowPerPressureSquared => "fan curvature",
             SeaSpectralDensity => "spectral density",
+            PressurePerVolume => "pressure per volume",
+            LinearDamping => "damping",
+            RotationalDamping => "rotational damping",
+            AreaRate => "area per time",
         }
     }
 }

@@ -113,3 +113,86 @@ fn bad_craft_files_name_file_field_place_and_expectation() {
         + 1;
     assert!(e.starts_with(&format!("bad.yaml:{line}:")), "{e}");
 }
+
+/// Every row of the `craft` table of the US craft, converted to SI with factors written
+/// here (not the crate's), equals the SI craft file's row to the table's 4 significant
+/// digits. Regression: C_B was labelled lb/ft³ (it is lb/ft⁵) and d_z converted as a force.
+#[test]
+fn us_and_si_craft_tables_agree_row_by_row() {
+    use acv_loads::report::tables::craft_particulars;
+    use acv_loads::units::UnitSystem;
+    let read = |f: &str| {
+        let p = format!("{}/data/craft/{f}", env!("CARGO_MANIFEST_DIR"));
+        Craft::from_yaml(f, &std::fs::read_to_string(p).unwrap()).unwrap()
+    };
+    let (ft, lb, slug) = (0.3048, 4.448_221_615_260_5, 14.593_902_937_206_4);
+    // unit label → SI value of one such unit (NIST SP 811 factors).
+    let us: &[(&str, f64)] = &[
+        ("lb", lb),
+        ("slug", slug),
+        ("ft", ft),
+        ("slug·ft²", slug * ft * ft),
+        ("lb/ft²", lb / (ft * ft)),
+        ("ft³/s", ft.powi(3)),
+        ("ft⁵/(lb·s)", ft.powi(5) / lb),
+        ("lb/ft⁵", lb / ft.powi(5)),
+        ("ft²/s", ft * ft),
+        ("lb·ft/rad", lb * ft),
+        ("lb·s/ft", lb / ft),
+        ("lb·ft·s/rad", lb * ft),
+        ("lb/ft", lb / ft),
+        ("rad/s", 1.0),
+        ("deg", 1.0),
+        ("-", 1.0),
+    ];
+    let si: &[&str] = &[
+        "N",
+        "kg",
+        "m",
+        "kg·m²",
+        "Pa",
+        "m³/s",
+        "m⁵/(N·s)",
+        "N/m⁵",
+        "m²/s",
+        "N·m/rad",
+        "N·s/m",
+        "N·m·s/rad",
+        "N/m",
+        "rad/s",
+        "deg",
+        "-",
+    ];
+    let rows = |text: &str| -> Vec<(String, f64, String)> {
+        text.lines()
+            .filter(|l| l.starts_with("  ") && !l.contains("note:"))
+            .map(|l| {
+                let mut parts: Vec<&str> = l.split_whitespace().collect();
+                let unit = parts.pop().unwrap().to_string();
+                let value: f64 = parts.pop().unwrap().parse().unwrap();
+                (parts.join(" "), value, unit)
+            })
+            .collect()
+    };
+    let a = rows(&craft_particulars(&read("aalc-150.yaml"), UnitSystem::Us));
+    let b = rows(&craft_particulars(
+        &read("aalc-150-si.yaml"),
+        UnitSystem::Si,
+    ));
+    assert_eq!(a.len(), b.len());
+    assert!(a.len() > 60, "both weight conditions");
+    for ((la, va, ua), (lb_, vb, ub)) in a.iter().zip(&b) {
+        assert_eq!(la, lb_);
+        let i = us
+            .iter()
+            .position(|(n, _)| n == ua)
+            .unwrap_or_else(|| panic!("US unit `{ua}` of `{la}`"));
+        assert_eq!(si[i], ub, "`{la}`: {ua} vs {ub}");
+        let (x, y) = (va * us[i].1, *vb);
+        // 4 significant digits each side: rounding is up to 5e-4 relative in each.
+        assert!(
+            (x - y).abs() <= 1e-3 * x.abs().max(y.abs()) + 1e-12,
+            "`{la}`: {va} {ua} = {x} SI vs {vb} {ub}"
+        );
+    }
+}

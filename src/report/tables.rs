@@ -159,11 +159,10 @@ fn configuration_rows(cfg: &Configuration, u: UnitSystem) -> Rows {
     r.add(
         "adiabatic stiffness C_B",
         cfg.cb_pa_per_m3,
-        Dim::StiffnessPerArea,
+        Dim::PressurePerVolume,
         u,
     );
-    r.add("heave leakage G", cfg.g_m2_s, Dim::Area, u);
-    r.0.last_mut().expect("row").2 = format!("{}/s", Dim::Area.label(u));
+    r.add("heave leakage G", cfg.g_m2_s, Dim::AreaRate, u);
     let ka = cfg.bedspring.stiffness_n_per_m3;
     let ca = cfg.bedspring.damping_ns_per_m3;
     r.add(
@@ -178,14 +177,26 @@ fn configuration_rows(cfg: &Configuration, u: UnitSystem) -> Rows {
         Dim::RotationalStiffness,
         u,
     );
-    r.add("heave damping d_z", ca * pf.area_m2(), Dim::Force, u);
-    r.0.last_mut().expect("row").2 = format!("{}/({})", Dim::Force.label(u), Dim::Speed.label(u));
-    r.add("pitch damping d_θ", ca * pf.moment(2, 0), Dim::Moment, u);
-    r.0.last_mut().expect("row").2 = format!("{}·s/rad", Dim::Moment.label(u));
-    r.add("roll damping d_φ", ca * pf.moment(0, 2), Dim::Moment, u);
-    r.0.last_mut().expect("row").2 = format!("{}·s/rad", Dim::Moment.label(u));
     r.add(
-        "heave bedspring K_θD·L",
+        "heave damping d_z",
+        ca * pf.area_m2(),
+        Dim::LinearDamping,
+        u,
+    );
+    r.add(
+        "pitch damping d_θ",
+        ca * pf.moment(2, 0),
+        Dim::RotationalDamping,
+        u,
+    );
+    r.add(
+        "roll damping d_φ",
+        ca * pf.moment(0, 2),
+        Dim::RotationalDamping,
+        u,
+    );
+    r.add(
+        "heave bedspring k_a·A_B",
         ka * pf.area_m2(),
         Dim::ForcePerLength,
         u,
@@ -197,7 +208,14 @@ fn configuration_rows(cfg: &Configuration, u: UnitSystem) -> Rows {
         u,
     );
     let model = Model::new(cfg);
-    for m in model.modes() {
+    // Same row order for every condition: oscillatory modes by degree of freedom (heave,
+    // pitch, roll), then the real roots, each group by frequency.
+    let mut modes = model.modes();
+    modes.sort_by(|a, b| {
+        let key = |m: &crate::dynamics::Mode| (m.eigenvalue.im <= 0.0, m.dominant_index());
+        key(a).cmp(&key(b))
+    });
+    for m in modes {
         let label = if m.eigenvalue.im > 0.0 {
             format!("{} mode ω_n", m.dominant())
         } else {
