@@ -77,8 +77,25 @@ fn progress_observer() -> impl Fn(usize, usize) + Sync {
     }
 }
 
+/// Marks a directory as acv-loads output, which a later run may replace as a whole.
+const MARKER: &str = ".acv-loads-output";
+
 /// Writes all files into `dir` atomically: a temporary sibling directory, then a rename.
+/// An existing `dir` is replaced only if it is empty or an earlier acv-loads output (it
+/// holds the marker file): `-o docs` must not throw a user's directory away.
 pub fn write_dir_atomic(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<()> {
+    if dir.exists() {
+        let ours = dir.join(MARKER).is_file();
+        let empty = std::fs::read_dir(dir)
+            .map(|mut d| d.next().is_none())
+            .unwrap_or(false);
+        if !(dir.is_dir() && (ours || empty)) {
+            anyhow::bail!(
+                "output directory {} exists and was not written by acv-loads (no {MARKER} in it); give another with -o, or remove it",
+                dir.display()
+            );
+        }
+    }
     let parent = dir
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
@@ -94,6 +111,11 @@ pub fn write_dir_atomic(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<()> {
     let _ = std::fs::remove_dir_all(&tmp);
     let write_all = || -> Result<()> {
         std::fs::create_dir(&tmp).with_context(|| format!("cannot create {}", tmp.display()))?;
+        std::fs::write(
+            tmp.join(MARKER),
+            "written by acv-loads; the next run into this directory replaces it as a whole\n",
+        )
+        .with_context(|| format!("cannot write {}", tmp.join(MARKER).display()))?;
         for (f, bytes) in files {
             std::fs::write(tmp.join(f), bytes)
                 .with_context(|| format!("cannot write {}", tmp.join(f).display()))?;
@@ -118,18 +140,30 @@ pub fn write_dir_atomic(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<()> {
     Ok(())
 }
 
+/// The mission name as the default output directory `out/<name>`: one plain path
+/// component (regression: `name: ""` or `"."` made the output directory `out/` itself).
+fn plain_name(name: &str) -> Result<&str> {
+    let mut parts = Path::new(name).components();
+    match (parts.next(), parts.next()) {
+        (Some(std::path::Component::Normal(_)), None) if !name.starts_with('.') => Ok(name),
+        _ => anyhow::bail!(
+            "the mission name `{name}` cannot name the output directory out/<name>; give a plain name (no `/`, not starting with `.`) or choose the directory with -o"
+        ),
+    }
+}
+
 pub fn mission(a: MissionArgs) -> Result<()> {
     let m = load_mission(&a.mission)?;
     let u = a.units.map(UnitSystem::from).unwrap_or(m.craft.units);
-    let out = a
-        .output
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("out").join(&m.name));
+    let out = match &a.output {
+        Some(o) => o.clone(),
+        None => PathBuf::from("out").join(plain_name(&m.name)?),
+    };
     let result = m.run(&progress_observer())?;
     let report = mreport::MissionReport::new(&m, &result, u)?;
     write_dir_atomic(&out, &report.files())?;
-    print!("{}", report.summary_text());
-    println!("wrote {}/", out.display());
+    say!("{}", report.summary_text());
+    sayln!("wrote {}/", out.display());
     Ok(())
 }
 
@@ -148,7 +182,7 @@ pub fn compare(a: CompareArgs) -> Result<()> {
     let rep2 = mreport::MissionReport::new(&m2, &r2, u)?;
     let cmp = mreport::Comparison::new(&rep1, &rep2);
     write_dir_atomic(&out, &cmp.files())?;
-    print!("{}", cmp.table());
-    println!("wrote {}/", out.display());
+    say!("{}", cmp.table());
+    sayln!("wrote {}/", out.display());
     Ok(())
 }

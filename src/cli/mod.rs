@@ -11,6 +11,21 @@ use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use std::path::{Path, PathBuf};
 
+/// `print!`/`println!` that return an error instead of panicking when standard output is
+/// closed early (`acv-loads static … | head`); `main` ends such a run quietly.
+macro_rules! say {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        write!(std::io::stdout().lock(), $($t)*)?
+    }};
+}
+macro_rules! sayln {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout().lock(), $($t)*)?
+    }};
+}
+
 mod mission;
 pub use mission::{compare, mission, CompareArgs, MissionArgs};
 
@@ -178,7 +193,12 @@ pub struct TfArgs {
 }
 
 fn parse_speed(s: &str) -> std::result::Result<f64, String> {
-    units::parse_speed_mps(s)
+    let v = units::parse_speed_mps(s)?;
+    if v < 0.0 {
+        // The heading carries the direction: 0 deg is following seas.
+        return Err(format!("`{s}`: a speed is not negative; give the direction with --heading (0 following, 180 head seas)"));
+    }
+    Ok(v)
 }
 
 fn parse_length(s: &str) -> std::result::Result<f64, String> {
@@ -192,25 +212,45 @@ pub fn load_craft(path: &Path) -> Result<Craft> {
     Ok(Craft::from_yaml(&path.display().to_string(), &text)?)
 }
 
-/// Writes a file atomically: a temporary name beside it, then a rename.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path.file_name().context("output path has no file name")?;
-    let tmp = dir.join(format!(".{}.tmp", name.to_string_lossy()));
-    std::fs::write(&tmp, bytes).with_context(|| format!("cannot write {}", tmp.display()))?;
-    std::fs::rename(&tmp, path)
-        .with_context(|| format!("cannot move {} into place", path.display()))?;
-    Ok(())
+/// Writes files atomically: every one to a temporary name beside it first, then the
+/// renames, so a failure leaves none of them half-written (or the old set unchanged).
+pub fn write_files_atomic(files: &[(PathBuf, Vec<u8>)]) -> Result<()> {
+    let mut temps: Vec<PathBuf> = Vec::new();
+    let result = (|| -> Result<()> {
+        for (path, bytes) in files {
+            let dir = path
+                .parent()
+                .filter(|p| !p.as_os_str().is_empty())
+                .unwrap_or(Path::new("."));
+            let name = path.file_name().context("output path has no file name")?;
+            let tmp = dir.join(format!(
+                ".{}.tmp-{}",
+                name.to_string_lossy(),
+                std::process::id()
+            ));
+            std::fs::write(&tmp, bytes)
+                .with_context(|| format!("cannot write {}", path.display()))?;
+            temps.push(tmp);
+        }
+        for ((path, _), tmp) in files.iter().zip(&temps) {
+            std::fs::rename(tmp, path)
+                .with_context(|| format!("cannot move {} into place", path.display()))?;
+        }
+        Ok(())
+    })();
+    if result.is_err() {
+        for t in &temps {
+            let _ = std::fs::remove_file(t);
+        }
+    }
+    result
 }
 
 /// Standard output, or a file.
 fn emit(output: &Option<PathBuf>, csv: &Csv) -> Result<()> {
     match output {
         Some(p) => {
-            write_atomic(p, &csv.to_bytes())?;
+            write_files_atomic(&[(p.clone(), csv.to_bytes())])?;
             eprintln!("wrote {}", p.display());
             Ok(())
         }
@@ -274,15 +314,6 @@ fn omega_grid(min: f64, max: f64, count: usize) -> Result<Vec<f64>> {
         .collect())
 }
 
-fn encounter(omega: f64, speed: f64, heading: f64) -> Encounter {
-    let k = omega * omega / units::G_STANDARD_MPS2;
-    Encounter {
-        kx_rad_per_m: k * heading.cos(),
-        ky_rad_per_m: k * heading.sin(),
-        omega_e_rad_s: omega - k * speed * heading.cos(),
-    }
-}
-
 /// The bow point (first hard-structure point, else the bow edge on the centreline) in c.g.
 /// axes, with its footprint.
 fn bow_point(craft: &Craft, cfg: &Configuration) -> ((f64, f64), (f64, f64)) {
@@ -332,7 +363,7 @@ fn condition_lines(s: &Setup, speed: f64, heading_deg: f64) -> Vec<String> {
 pub fn craft(a: CraftArgs) -> Result<()> {
     let craft = load_craft(&a.craft)?;
     let u = a.units.map(UnitSystem::from).unwrap_or(craft.units);
-    print!("{}", tables::craft_particulars(&craft, u));
+    say!("{}", tables::craft_particulars(&craft, u));
     Ok(())
 }
 
@@ -342,7 +373,7 @@ pub fn rao(a: RaoArgs) -> Result<()> {
     let channels = motion_channels(&s.craft, &s.cfg);
     let mut rows = Vec::new();
     for omega in omega_grid(a.omega_min, a.omega_max, a.count)? {
-        let e = encounter(omega, a.cond.speed, heading);
+        let e = Encounter::deep_water(omega, a.cond.speed, heading);
         let m = s.model.solve(e)?;
         let hs: Vec<_> = channels.iter().map(|c| c.eval(&m)).collect();
         let lambda = 2.0 * std::f64::consts::PI * units::G_STANDARD_MPS2 / (omega * omega);
@@ -374,20 +405,20 @@ pub fn response(a: ResponseArgs) -> Result<()> {
     )?;
     let u = s.units;
     for l in condition_lines(&s, a.cond.speed, a.cond.heading) {
-        println!("{l}");
+        sayln!("{l}");
     }
-    println!(
+    sayln!(
         "sea: {:?}, Hs = {} {}",
         a.sea.spectrum,
         report::num(Dim::Length.from_si(a.sea.hs, u)),
         Dim::Length.label(u)
     );
-    println!(
+    sayln!(
         "frequency grid: converged, halving the step changed every rms by at most {:.4} %",
         100.0 * conv.relative_change
     );
     if !res.failed_abs_freq.is_empty() {
-        println!(
+        sayln!(
             "warning: the model could not be solved at {} wave frequencies; they are left out",
             res.failed_abs_freq.len()
         );
@@ -411,7 +442,7 @@ pub fn response(a: ResponseArgs) -> Result<()> {
             1.0 / Dim::Length.factor(u),
         ),
     ];
-    print!("{}", tables::response_summary(&names, &res.motions));
+    say!("{}", tables::response_summary(&names, &res.motions));
     let mid = st.mid_index(&s.cfg);
     let cl = st.centreline_index(&s.cfg);
     for kind in LoadKind::ALL {
@@ -427,7 +458,7 @@ pub fn response(a: ResponseArgs) -> Result<()> {
         } else {
             (v[mid], st.x_m[imax] + s.cfg.cg_from_aft_m)
         };
-        println!(
+        sayln!(
             "  rms {:<19} {} {} at {}, max {} {} at {} {} ({:.3} Hz)",
             kind.name(),
             tables::fmt_sig(Dim::from_si(kind.dim(), at.rms(), u)),
@@ -464,9 +495,8 @@ pub fn response(a: ResponseArgs) -> Result<()> {
             u,
             "rms seaway loads (standard deviation, not a peak)",
         );
-        write_atomic(p, &lon.to_bytes())?;
         let pt = beside(p, "_transverse");
-        write_atomic(&pt, &tra.to_bytes())?;
+        write_files_atomic(&[(p.clone(), lon.to_bytes()), (pt.clone(), tra.to_bytes())])?;
         eprintln!("wrote {} and {}", p.display(), pt.display());
     }
     Ok(())
@@ -485,9 +515,8 @@ pub fn static_loads(a: StaticArgs) -> Result<()> {
     );
     match &a.output {
         Some(p) => {
-            write_atomic(p, &lon.to_bytes())?;
             let pt = beside(p, "_transverse");
-            write_atomic(&pt, &tra.to_bytes())?;
+            write_files_atomic(&[(p.clone(), lon.to_bytes()), (pt.clone(), tra.to_bytes())])?;
             eprintln!("wrote {} and {}", p.display(), pt.display());
         }
         None => {
@@ -510,7 +539,7 @@ pub fn tf(a: TfArgs) -> Result<()> {
         let st = Stations::new(&s.cfg, &StationSpec::default())?;
         let mut rows = Vec::new();
         for omega in omegas {
-            let e = encounter(omega, a.cond.speed, heading);
+            let e = Encounter::deep_water(omega, a.cond.speed, heading);
             let m = s.model.solve(e)?;
             rows.push((
                 omega,
@@ -529,6 +558,19 @@ pub fn tf(a: TfArgs) -> Result<()> {
         other => units::parse_length_m(other)
             .map_err(|e| anyhow::anyhow!("--station: {e} (or `mid`, `cg`)"))?,
     };
+    // Checked here so the message is in the craft's units (the library's is in metres).
+    let l = s.craft.length_m;
+    if !(x_from_aft.is_finite() && (0.0..=l).contains(&x_from_aft)) {
+        let u = s.units;
+        bail!(
+            "--station {}: x = {} {} lies outside the hull (0 to {} {} from the aft edge)",
+            a.station,
+            report::num(Dim::Length.from_si(x_from_aft, u)),
+            Dim::Length.label(u),
+            report::num(Dim::Length.from_si(l, u)),
+            Dim::Length.label(u)
+        );
+    }
     let st = Stations::new(
         &s.cfg,
         &StationSpec::List {
@@ -538,7 +580,7 @@ pub fn tf(a: TfArgs) -> Result<()> {
     )?;
     let mut rows = Vec::new();
     for omega in omegas {
-        let e = encounter(omega, a.cond.speed, heading);
+        let e = Encounter::deep_water(omega, a.cond.speed, heading);
         let m = s.model.solve(e)?;
         let t = loads::transfer_functions(&s.model, &m, &st);
         rows.push((

@@ -29,6 +29,20 @@ pub struct Encounter {
     pub omega_e_rad_s: f64,
 }
 
+impl Encounter {
+    /// A deep-water wave of absolute frequency ω met at speed U and heading χ (180° head
+    /// seas): k = ω²/g, (k_x, k_y) = k (cos χ, sin χ), ω_e = ω − k U cos χ (signed; negative
+    /// when a following sea overtakes the craft from ahead of its crest).
+    pub fn deep_water(omega_rad_s: f64, speed_mps: f64, heading_rad: f64) -> Encounter {
+        let k = omega_rad_s * omega_rad_s / crate::units::G_STANDARD_MPS2;
+        Encounter {
+            kx_rad_per_m: k * heading_rad.cos(),
+            ky_rad_per_m: k * heading_rad.sin(),
+            omega_e_rad_s: omega_rad_s - k * speed_mps * heading_rad.cos(),
+        }
+    }
+}
+
 /// The solved motion per unit surface amplitude.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Motion {

@@ -113,13 +113,17 @@ impl Environment {
                 .nodes()
                 .iter()
                 .map(|n| {
-                    let k = n.omega_rad_s * n.omega_rad_s / G_MPS2;
+                    let e = crate::dynamics::Encounter::deep_water(
+                        n.omega_rad_s,
+                        speed_mps,
+                        heading_rad,
+                    );
                     Component {
                         abs_freq: n.omega_rad_s,
-                        k_rad_per_m: k,
-                        kx_rad_per_m: k * cos_chi,
-                        ky_rad_per_m: k * sin_chi,
-                        omega_e_rad_s: n.omega_rad_s - k * speed_mps * cos_chi,
+                        k_rad_per_m: n.omega_rad_s * n.omega_rad_s / G_MPS2,
+                        kx_rad_per_m: e.kx_rad_per_m,
+                        ky_rad_per_m: e.ky_rad_per_m,
+                        omega_e_rad_s: e.omega_e_rad_s,
                         weight_m2: n.weight_m2,
                     }
                 })

@@ -17,7 +17,7 @@ use super::grid::gauss_legendre_16;
 use super::SpectrumError;
 
 /// Standard gravity, m/s².
-pub const G_MPS2: f64 = 9.806_65;
+pub const G_MPS2: f64 = crate::units::G_STANDARD_MPS2;
 
 /// Phillips constant of the Pierson–Moskowitz spectrum, A = 8.1e-3 g².
 const PHILLIPS_ALPHA: f64 = 8.1e-3;
