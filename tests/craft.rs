@@ -98,6 +98,16 @@ fn bad_craft_files_name_file_field_place_and_expectation() {
         ),
         "`lift.fan`: weight condition `heavy` is unstable on its cushion",
     ));
+    // Regression (was accepted: 500× sea water scaled every hydrostatic term).
+    cases.push((
+        base.replace("  density: 1.9905 ", "  density: 1025 "),
+        "`water.density`: 1025 slug/ft³ is not the density of fresh or sea water",
+    ));
+    // Regression (was reported at `.x`, without the value or the bounds).
+    cases.push((
+        base.replace("{ name: bow stbd,   x: 82.2, y: 17,", "{ name: bow stbd,   x: 82.2, y: 27,"),
+        "`hard_structure[1] (bow stbd).y`: y = 27.00 ft lies off the hull planform (within ±21.00 ft",
+    ));
     for (i, (text, needle)) in cases.iter().enumerate() {
         assert_ne!(text, &base, "case {i} edited nothing");
         let e = error_of(text);

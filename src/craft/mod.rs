@@ -397,8 +397,54 @@ impl Craft {
                 1.4,
             )?,
         };
+        // Plausible ranges, so that a density in the other unit system (1025 in a US file,
+        // 500× sea water) is caught rather than scaling every hydrostatic term.
+        let in_range = |value: f64,
+                        q: &Spanned<crate::units::RawQuantity>,
+                        field: &str,
+                        lo: f64,
+                        hi: f64,
+                        what: &str| {
+            if (lo..=hi).contains(&value) {
+                Ok(value)
+            } else {
+                let u = raw.units;
+                let show = |x: f64| crate::report::tables::fmt_sig(Dim::Density.from_si(x, u));
+                Err(src.invalid(
+                    q,
+                    field,
+                    format!(
+                        "{} {l} is not the density of {what} ({} to {} {l}); is the value in the other unit system?",
+                        show(value),
+                        show(lo),
+                        show(hi),
+                        l = Dim::Density.label(u)
+                    ),
+                ))
+            }
+        };
+        if let Some(q) = atm.and_then(|a| a.density.as_ref()) {
+            in_range(
+                atmosphere.density_kg_m3,
+                q,
+                "lift.atmosphere.density",
+                0.3,
+                2.0,
+                "air",
+            )?;
+        }
         let water_density_kg_m3 = match &raw.water {
-            Some(w) => v.positive(&w.density, Dim::Density, "water.density")?,
+            Some(w) => {
+                let rho = v.positive(&w.density, Dim::Density, "water.density")?;
+                in_range(
+                    rho,
+                    &w.density,
+                    "water.density",
+                    900.0,
+                    1100.0,
+                    "fresh or sea water",
+                )?
+            }
             None => 1025.0,
         };
         let leakage_discharge_coefficient = v.positive(
@@ -423,16 +469,52 @@ impl Craft {
                     Some(q) => v.q(q, Dim::Length, &f("y"))?,
                     None => 0.0,
                 };
-                if !(0.0..=length_m).contains(&x) || y.abs() > beam_m / 2.0 {
-                    return Err(src.invalid(&h.x, &f("x"), "the hard-structure point lies off the hull planform (x from the aft edge within the length, |y| within half the beam)"));
+                let u = raw.units;
+                let show = |x: f64| {
+                    format!(
+                        "{} {}",
+                        crate::report::tables::fmt_sig(Dim::Length.from_si(x, u)),
+                        Dim::Length.label(u)
+                    )
+                };
+                if !(0.0..=length_m).contains(&x) {
+                    return Err(src.invalid(
+                        &h.x,
+                        &f("x"),
+                        format!(
+                            "x = {} lies off the hull planform (0 to {} from the aft edge)",
+                            show(x),
+                            show(length_m)
+                        ),
+                    ));
+                }
+                if y.abs() > beam_m / 2.0 {
+                    let q = h.y.as_ref().unwrap_or(&h.x);
+                    return Err(src.invalid(
+                        q,
+                        &f("y"),
+                        format!(
+                            "y = {} lies off the hull planform (within ±{} of the centreline)",
+                            show(y),
+                            show(beam_m / 2.0)
+                        ),
+                    ));
                 }
                 Ok(HardPoint {
                     name: h.name.clone(),
                     x_from_aft_m: x,
                     y_m: y,
                     height_m: v.positive(&h.height, Dim::Length, &f("height"))?,
-                    footprint_length_m: v.positive(&h.footprint_length, Dim::Length, &f("footprint_length"))?,
-                    footprint_width_m: v.positive(&h.footprint_width, Dim::Length, &f("footprint_width"))?,
+                    footprint_length_m: v.positive(
+                        &h.footprint_length,
+                        Dim::Length,
+                        &f("footprint_length"),
+                    )?,
+                    footprint_width_m: v.positive(
+                        &h.footprint_width,
+                        Dim::Length,
+                        &f("footprint_width"),
+                    )?,
                 })
             })
             .collect::<Result<Vec<_>>>()?;
