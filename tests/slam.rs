@@ -15,15 +15,19 @@ mod common;
 use acv_loads::combine::{combine, Component, Parts, Rule, Side};
 use acv_loads::craft::{Configuration, Craft, SlamLaw};
 use acv_loads::loads::{closure_residual, integrate, LoadKind, Sectional, StationSpec, Stations};
+use acv_loads::mission::limit::LimitLoads;
+use acv_loads::mission::run::MissionResult;
+use acv_loads::mission::Mission;
 use acv_loads::slam::cases::{
     landing, landing_reactions, quasi_static_slam, rigid_acceleration, structural_dynamic_slam,
-    Contact, BENDING_MODES, TORSION_MODES,
+    Contact, SdPulse, BENDING_MODES, TORSION_MODES,
 };
-use acv_loads::slam::modes::{FreeFreeBeam, ModalCombination};
+use acv_loads::slam::modes::{FreeFreeBeam, FreeFreeShaft, ModalCombination};
 use acv_loads::slam::rate::{
     force_at_rate, immersion_rate_per_s, joint_probability, off_centre_slam, reaches_rate,
     response_at_rate, slam_rate_per_hour, velocity_at_rate, SlamTerm, NOT_REACHED,
 };
+use acv_loads::slam::shock::{half_sine_amplification, half_sine_amplification_damped};
 use common::{proptest_config, shipped, Skirt, Spec, SplitMix};
 use proptest::prelude::*;
 use std::f64::consts::PI;
@@ -458,6 +462,18 @@ fn landing_cases_close_and_have_the_papers_signs() {
     assert!(landing(&craft.configuration(0), f64::NAN, Contact::MidSection).is_err());
 }
 
+/// Force and torque pulses at the same station, the paper's undamped spectrum.
+fn undamped(force_n: f64, x_from_aft_m: f64, torque_nm: f64, duration_s: f64) -> SdPulse {
+    SdPulse {
+        force_n,
+        force_x_from_aft_m: x_from_aft_m,
+        torque_nm,
+        torque_x_from_aft_m: x_from_aft_m,
+        duration_s,
+        modal_damping_ratio: 0.0,
+    }
+}
+
 #[test]
 fn structural_dynamic_slam_signs_increment_and_summary() {
     let craft = shipped("aalc-150.yaml");
@@ -478,11 +494,8 @@ fn structural_dynamic_slam_signs_increment_and_summary() {
     let sd = structural_dynamic_slam(
         &craft,
         &cfg,
-        f,
-        bow.x_from_aft_m,
-        torque,
+        &undamped(f, bow.x_from_aft_m, torque, pulse),
         &s_m,
-        pulse,
         ModalCombination::Signed,
     )
     .unwrap();
@@ -518,9 +531,14 @@ fn structural_dynamic_slam_signs_increment_and_summary() {
         }
     }
     // SRSS increment is a magnitude; a very long pulse is quasi-static (A → 1, ΔSD → 0).
-    let slow =
-        structural_dynamic_slam(&craft, &cfg, f, l, 0.0, &s_m, 1.0e4, ModalCombination::Srss)
-            .unwrap();
+    let slow = structural_dynamic_slam(
+        &craft,
+        &cfg,
+        &undamped(f, l, 0.0, 1.0e4),
+        &s_m,
+        ModalCombination::Srss,
+    )
+    .unwrap();
     let inc = slow
         .bending_nm
         .increment
@@ -531,32 +549,20 @@ fn structural_dynamic_slam_signs_increment_and_summary() {
     // Errors: no hull beam, bad pulse, station off the hull.
     let mut bare = craft.clone();
     bare.hull_beam = None;
-    assert!(structural_dynamic_slam(
-        &bare,
-        &cfg,
-        f,
-        l,
-        0.0,
-        &s_m,
-        pulse,
-        ModalCombination::Signed
-    )
-    .is_err());
-    assert!(
-        structural_dynamic_slam(&craft, &cfg, f, l, 0.0, &s_m, 0.0, ModalCombination::Signed)
-            .is_err()
-    );
-    assert!(structural_dynamic_slam(
-        &craft,
-        &cfg,
-        f,
-        l,
-        0.0,
-        &[l + 1.0],
-        pulse,
-        ModalCombination::Signed
-    )
-    .is_err());
+    let signed = ModalCombination::Signed;
+    let good = undamped(f, l, 0.0, pulse);
+    assert!(structural_dynamic_slam(&bare, &cfg, &good, &s_m, signed).is_err());
+    let zero_pulse = undamped(f, l, 0.0, 0.0);
+    assert!(structural_dynamic_slam(&craft, &cfg, &zero_pulse, &s_m, signed).is_err());
+    assert!(structural_dynamic_slam(&craft, &cfg, &good, &[l + 1.0], signed).is_err());
+    for zeta in [-0.01, 1.0, f64::NAN] {
+        let bad = SdPulse {
+            modal_damping_ratio: zeta,
+            ..good
+        };
+        let e = structural_dynamic_slam(&craft, &cfg, &bad, &s_m, signed).unwrap_err();
+        assert!(e.to_string().contains("damping ratio"), "{e}");
+    }
 }
 
 #[test]
@@ -574,11 +580,8 @@ fn modal_static_sum_approaches_the_quasi_static_slam_on_a_uniform_craft() {
     let sd = structural_dynamic_slam(
         &craft,
         &cfg,
-        4.0e5,
-        l,
-        0.0,
+        &undamped(4.0e5, l, 0.0, 0.09),
         &s_m,
-        0.09,
         ModalCombination::Signed,
     )
     .unwrap();
@@ -681,4 +684,340 @@ fn full_combination_torsion_and_transverse() {
     assert_eq!(b.governing[3].side, Side::Upper);
     assert_eq!(b.governing[3].component, Component::Static);
     assert_eq!(tr.governing[1].component, Component::Seaway);
+}
+
+// ---------------------------------------------------------------------------------------
+// Structural-dynamic slam in a mission: modal damping, torque station, off-centre levels
+// ---------------------------------------------------------------------------------------
+
+fn shipped_text(file: &str) -> String {
+    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/data/craft/").to_string() + file)
+        .unwrap()
+}
+
+/// One on-cushion cell (20–30 kn, Hs 2–4 ft, head seas) of the craft given as text, with the
+/// given `weights:` line of the regime.
+fn one_cell_mission(craft_text: &str, weights: &str) -> Mission {
+    let text = format!(
+        r#"name: one
+craft: craft.yaml
+units: us
+fractions: {{ water: 1.0, terrain: 0.0, on_cushion: 1.0, off_cushion: 0.0 }}
+regimes:
+  on_cushion_water:
+    spectrum: {{ pierson_moskowitz: {{}} }}
+    envelope:
+      speed_edges: ["20 kn", "30 kn"]
+      wave_height_edges: [2, 4]
+      probability: [[1.0]]
+    headings: {{ 180: 1.0 }}
+    weights: {weights}
+stations: {{ along: 11, across: 5 }}
+"#
+    );
+    let craft = craft_text.to_string();
+    let mut resolve = |_: &str| Ok(("craft.yaml".to_string(), craft.clone()));
+    Mission::from_yaml("one.yaml", &text, &mut resolve).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn limit_loads(m: &Mission) -> (MissionResult, LimitLoads) {
+    let r = m.run(&|_, _| {}).unwrap();
+    let lim = LimitLoads::compute(m, &r).unwrap();
+    (r, lim)
+}
+
+/// The shipped AALC with `line` added to its `slam:` section.
+fn aalc_with_slam_line(line: &str) -> String {
+    let base = shipped_text("aalc-150.yaml");
+    let at = "  pulse_duration: 0.09";
+    assert!(base.contains(at), "aalc-150.yaml no longer holds `{at}`");
+    base.replacen(at, &format!("  {line}\n{at}"), 1)
+}
+
+/// The pulses of the shipped AALC's structural-dynamic case, with damping `zeta`.
+fn aalc_pulse(craft: &Craft, zeta: f64) -> SdPulse {
+    let bow = craft
+        .hard_points
+        .iter()
+        .find(|p| p.name == "bow stbd")
+        .unwrap();
+    SdPulse {
+        modal_damping_ratio: zeta,
+        ..undamped(
+            1.0e6,
+            bow.x_from_aft_m,
+            -1.0e6 * bow.y_m,
+            craft.slam.as_ref().unwrap().pulse_duration_s,
+        )
+    }
+}
+
+#[test]
+fn zero_modal_damping_reproduces_the_undamped_spectrum_exactly() {
+    // Absent, or given as 0: the same craft, the same limit loads bit for bit, and every A_n
+    // is the paper's undamped closed form itself (not the damped solver at ζ = 0).
+    let base = shipped_text("aalc-150.yaml");
+    let zero = aalc_with_slam_line("modal_damping_ratio: 0");
+    let a = Craft::from_yaml("a.yaml", &base).unwrap();
+    let b = Craft::from_yaml("b.yaml", &zero).unwrap();
+    assert_eq!(a, b);
+    assert_eq!(a.slam.as_ref().unwrap().modal_damping_ratio, 0.0);
+    let (_, la) = limit_loads(&one_cell_mission(&base, "{ heavy: 1.0 }"));
+    let (_, lb) = limit_loads(&one_cell_mission(&zero, "{ heavy: 1.0 }"));
+    assert_eq!(la.dynamic, lb.dynamic);
+    assert_eq!(la.sd, lb.sd);
+    let sd = la.sd.unwrap();
+    assert_eq!(sd.modal_damping_ratio, 0.0);
+    for m in sd.bending_modes.iter().chain(&sd.torsion_modes) {
+        assert_eq!(
+            m.amplification,
+            half_sine_amplification(m.tau_over_period).unwrap()
+        );
+    }
+}
+
+#[test]
+fn modal_damping_lowers_every_amplification_monotonically() {
+    // Over the structural range (ζ ≤ 0.15, steps of 0.005) every A_n of the shipped craft
+    // falls strictly as ζ rises; every ζ up to 0.95 stays below the undamped A_n. Beyond the
+    // structural range monotonicity is not a property of the spectrum: for the long-pulse
+    // bending mode 4 (τ/T ≈ 4.8) A rises again between ζ = 0.2 and 0.3 (the time-domain
+    // integration of `damped_amplification_matches_a_time_domain_integration` agrees).
+    let craft = shipped("aalc-150.yaml");
+    let cfg = craft.configuration(0);
+    let s_m = [0.0, 0.5 * craft.length_m, craft.length_m];
+    let amplifications = |zeta: f64| -> Vec<f64> {
+        let sd = structural_dynamic_slam(
+            &craft,
+            &cfg,
+            &aalc_pulse(&craft, zeta),
+            &s_m,
+            ModalCombination::Signed,
+        )
+        .unwrap();
+        assert_eq!(sd.modal_damping_ratio, zeta);
+        let amps: Vec<f64> = sd
+            .bending_modes
+            .iter()
+            .chain(&sd.torsion_modes)
+            .map(|m| m.amplification)
+            .collect();
+        assert_eq!(amps.len(), BENDING_MODES + TORSION_MODES);
+        amps
+    };
+    let undamped = amplifications(0.0);
+    let mut previous = undamped.clone();
+    for k in 1..=30 {
+        let zeta = 0.005 * k as f64;
+        let amps = amplifications(zeta);
+        for (i, (a, p)) in amps.iter().zip(&previous).enumerate() {
+            assert!(
+                a < p,
+                "ζ = {zeta}: A of mode entry {i} rose from {p} to {a}"
+            );
+        }
+        previous = amps;
+    }
+    for zeta in [0.2, 0.3, 0.5, 0.7, 0.95] {
+        let amps = amplifications(zeta);
+        assert!(amps.iter().zip(&undamped).all(|(a, u)| a < u), "ζ = {zeta}");
+    }
+    let (a2, a3) = (amplifications(0.2)[3], amplifications(0.3)[3]);
+    assert!(a3 > a2, "bending mode 4: {a2} at ζ = 0.2, {a3} at 0.3");
+    // The damping reaches the mission: a craft file with ζ = 0.05 gives the damped A_n for
+    // both the bending and the torsion modes.
+    let text = aalc_with_slam_line("modal_damping_ratio: 0.05");
+    let (_, lim) = limit_loads(&one_cell_mission(&text, "{ heavy: 1.0 }"));
+    let sd = lim.sd.unwrap();
+    assert_eq!(sd.modal_damping_ratio, 0.05);
+    for m in sd.bending_modes.iter().chain(&sd.torsion_modes) {
+        let undamped = half_sine_amplification(m.tau_over_period).unwrap();
+        assert!(m.amplification < undamped, "mode {}", m.index);
+        assert_eq!(
+            m.amplification,
+            half_sine_amplification_damped(m.tau_over_period, 0.05).unwrap()
+        );
+    }
+}
+
+/// Cubic Hermite interpolant on a step, s ∈ [0, 1], from (x, h·v) at both ends: value and
+/// derivative with respect to s.
+fn hermite(s: f64, x0: f64, d0: f64, x1: f64, d1: f64) -> (f64, f64) {
+    let (s2, s3) = (s * s, s * s * s);
+    let p = (2.0 * s3 - 3.0 * s2 + 1.0) * x0
+        + (s3 - 2.0 * s2 + s) * d0
+        + (-2.0 * s3 + 3.0 * s2) * x1
+        + (s3 - s2) * d1;
+    let dp = (6.0 * s2 - 6.0 * s) * x0
+        + (3.0 * s2 - 4.0 * s + 1.0) * d0
+        + (-6.0 * s2 + 6.0 * s) * x1
+        + (3.0 * s2 - 2.0 * s) * d1;
+    (p, dp)
+}
+
+/// Maximax |x|/x_static of x'' + 2ζω x' + ω² x = ω² sin(π t/τ) (0 ≤ t ≤ τ, free after), from
+/// rest, in physical time: classical RK4 with `steps_per_period` steps per natural period (τ
+/// on a step boundary, so no step straddles the kink of the forcing), run to τ + 2T; in each
+/// step where the velocity changes sign the peak is taken from the cubic Hermite
+/// interpolant through (x, v) at its two ends.
+fn time_domain_maximax(period_s: f64, tau_s: f64, zeta: f64, steps_per_period: usize) -> f64 {
+    let w = 2.0 * PI / period_s;
+    let h0 = period_s.min(tau_s) / steps_per_period as f64;
+    let n_pulse = (tau_s / h0).ceil() as usize;
+    let h = tau_s / n_pulse as f64;
+    let n = n_pulse + (2.0 * period_s / h).ceil() as usize;
+    let (mut x, mut v) = (0.0_f64, 0.0_f64);
+    let mut peak = 0.0_f64;
+    for i in 0..n {
+        let t = i as f64 * h;
+        // Steps inside the pulse see the forcing, steps after it none.
+        let pulse_on = i < n_pulse;
+        let acc = |t: f64, x: f64, v: f64| {
+            let f = if pulse_on {
+                (PI * t / tau_s).sin()
+            } else {
+                0.0
+            };
+            w * w * (f - x) - 2.0 * zeta * w * v
+        };
+        let (k1x, k1v) = (v, acc(t, x, v));
+        let (k2x, k2v) = (
+            v + 0.5 * h * k1v,
+            acc(t + 0.5 * h, x + 0.5 * h * k1x, v + 0.5 * h * k1v),
+        );
+        let (k3x, k3v) = (
+            v + 0.5 * h * k2v,
+            acc(t + 0.5 * h, x + 0.5 * h * k2x, v + 0.5 * h * k2v),
+        );
+        let (k4x, k4v) = (v + h * k3v, acc(t + h, x + h * k3x, v + h * k3v));
+        let x1 = x + h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+        let v1 = v + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+        if v != 0.0 && v.signum() != v1.signum() {
+            let (d0, d1) = (h * v, h * v1);
+            let (mut lo, mut hi) = (0.0, 1.0);
+            let sign_lo = hermite(0.0, x, d0, x1, d1).1.signum();
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                if hermite(mid, x, d0, x1, d1).1.signum() == sign_lo {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            peak = peak.max(hermite(0.5 * (lo + hi), x, d0, x1, d1).0.abs());
+        }
+        x = x1;
+        v = v1;
+        peak = peak.max(x.abs());
+    }
+    peak
+}
+
+#[test]
+fn damped_amplification_matches_a_time_domain_integration() {
+    // Independent of slam::shock: each mode's oscillator integrated in time. Tolerance:
+    // RK4's global error falls as h⁴, and so does the Hermite peak's, so the change on
+    // halving the step (2000 → 4000 per period) bounds the error of the finer run to about
+    // 1/15 of it; that change is ~1e-13 relative (asserted below 1e-11), so 1e-10 covers
+    // integration and round-off over the ~10⁴ steps with a wide margin, while damping at
+    // ζ = 0.05 moves these A_n by 5 % or more — eight orders of magnitude outside it.
+    let craft = shipped("aalc-150.yaml");
+    let cfg = craft.configuration(0);
+    let zeta = 0.05;
+    let pulse = aalc_pulse(&craft, zeta);
+    let sd =
+        structural_dynamic_slam(&craft, &cfg, &pulse, &[0.0], ModalCombination::Signed).unwrap();
+    for m in [
+        &sd.bending_modes[0],
+        &sd.bending_modes[3],
+        &sd.torsion_modes[0],
+        &sd.torsion_modes[4],
+    ] {
+        let fine = time_domain_maximax(m.period_s, pulse.duration_s, zeta, 4000);
+        let coarse = time_domain_maximax(m.period_s, pulse.duration_s, zeta, 2000);
+        assert!(
+            ((fine - coarse) / fine).abs() < 1e-11,
+            "mode {}: integration not converged, {coarse} → {fine}",
+            m.index
+        );
+        assert!(
+            ((m.amplification - fine) / fine).abs() < 1e-10,
+            "mode {} τ/T = {}: A = {} vs time domain {fine}",
+            m.index,
+            m.tau_over_period,
+            m.amplification
+        );
+        let undamped = half_sine_amplification(m.tau_over_period).unwrap();
+        assert!(undamped - fine > 0.04 * undamped, "mode {}", m.index);
+        // The same integrator reproduces the undamped closed form.
+        let free = time_domain_maximax(m.period_s, pulse.duration_s, 0.0, 4000);
+        assert!(
+            ((free - undamped) / undamped).abs() < 1e-10,
+            "mode {}",
+            m.index
+        );
+    }
+    // The non-monotone stretch of bending mode 4 (τ/T ≈ 4.8) is in the oscillator, not the
+    // solver: the integration also rises from ζ = 0.2 to 0.3.
+    let m4 = &sd.bending_modes[3];
+    let td = |z: f64| time_domain_maximax(m4.period_s, pulse.duration_s, z, 4000);
+    let (t2, t3) = (td(0.2), td(0.3));
+    assert!(t3 > t2, "{t2} {t3}");
+    for (z, t) in [(0.2, t2), (0.3, t3)] {
+        let a = half_sine_amplification_damped(m4.tau_over_period, z).unwrap();
+        assert!(((a - t) / t).abs() < 1e-10, "ζ = {z}: {a} vs {t}");
+    }
+}
+
+#[test]
+fn torsion_pulse_acts_at_the_corner_x_not_the_bending_point_x() {
+    // Regression: limit.rs applied the torque pulse at the bending (bow centre) point's x.
+    // The shipped craft put the corners at the same x; here they sit 12.2 ft aft of it.
+    let base = shipped_text("aalc-150.yaml");
+    let moved = base
+        .replace("{ name: bow stbd,   x: 82.2", "{ name: bow stbd,   x: 70")
+        .replace("{ name: bow port,   x: 82.2", "{ name: bow port,   x: 70");
+    assert_ne!(moved, base);
+    let m = one_cell_mission(&moved, "{ heavy: 1.0 }");
+    let (_, lim) = limit_loads(&m);
+    let craft = &m.craft;
+    let centre = &lim.points[lim.bending_point.unwrap()];
+    let corner = &lim.points[lim.torsion_point.unwrap()];
+    assert!(corner.design_force_n > 0.0 && centre.design_force_n > 0.0);
+    assert!((corner.x_from_aft_m - 70.0 * 0.3048).abs() < 1e-12);
+    assert!((centre.x_from_aft_m - corner.x_from_aft_m).abs() > 3.0);
+    let sd = lim.sd.as_ref().unwrap();
+    let cfg = craft.configuration(0);
+    let torque = -corner.design_force_n * (corner.y_m - cfg.cg_y_m);
+    let beam = craft.hull_beam.unwrap();
+    let shaft = FreeFreeShaft::new(
+        craft.length_m,
+        beam.gj_nm2_per_rad,
+        sd.polar_inertia_per_length_kgm,
+    )
+    .unwrap();
+    let stations = &sd.stations_x_from_aft_m;
+    let static_sum = |x: f64| -> Vec<f64> {
+        let modes = shaft
+            .static_modal_response(torque, x, TORSION_MODES, stations)
+            .unwrap();
+        (0..stations.len())
+            .map(|i| modes.iter().map(|m| m.torque_nm[i]).sum())
+            .collect()
+    };
+    let at_corner = static_sum(corner.x_from_aft_m);
+    let at_centre = static_sum(centre.x_from_aft_m);
+    let scale = at_corner.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let mut differs = 0.0f64;
+    for i in 0..stations.len() {
+        assert!(
+            (sd.torsion_nm.modal_static_sum[i] - at_corner[i]).abs() <= 1e-12 * scale,
+            "station {i}: {} vs {}",
+            sd.torsion_nm.modal_static_sum[i],
+            at_corner[i]
+        );
+        differs = differs.max((at_centre[i] - at_corner[i]).abs());
+    }
+    // The old station gives a visibly different distribution, so the check has teeth.
+    assert!(differs > 0.05 * scale, "{differs} vs {scale}");
 }

@@ -93,3 +93,51 @@ fn slam_inputs_that_make_no_sense_are_refused() {
     let e = Craft::from_yaml("o.yaml", &off).unwrap_err().to_string();
     assert!(e.contains("off the hull"), "{e}");
 }
+
+#[test]
+fn modal_damping_ratio_outside_zero_to_one_is_refused_at_its_line() {
+    let base = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/data/craft/aalc-150.yaml"
+    ))
+    .unwrap();
+    let with = |zeta: &str| {
+        base.replace(
+            "  pulse_duration: 0.09",
+            &format!("  pulse_duration: 0.09\n  modal_damping_ratio: {zeta}"),
+        )
+    };
+    let line = base
+        .lines()
+        .position(|l| l.starts_with("  pulse_duration: 0.09"))
+        .unwrap()
+        + 2;
+    for (zeta, message) in [
+        ("-0.01", "must not be negative"),
+        ("1", "must be below 1"),
+        ("1.5", "must be below 1"),
+        ("\"2 kn\"", ""),
+    ] {
+        let e = Craft::from_yaml("z.yaml", &with(zeta))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with(&format!("z.yaml:{line}:"))
+                && e.contains("slam.modal_damping_ratio")
+                && e.contains(message),
+            "ζ = {zeta}: {e}"
+        );
+    }
+    // Non-finite numbers are refused by the YAML reader itself, still at the line.
+    for zeta in [".nan", ".inf"] {
+        let e = Craft::from_yaml("z.yaml", &with(zeta))
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with(&format!("z.yaml:{line}:")), "ζ = {zeta}: {e}");
+    }
+    for zeta in ["0", "0.02", "0.999"] {
+        let c = Craft::from_yaml("z.yaml", &with(zeta)).unwrap();
+        let expected: f64 = zeta.parse().unwrap();
+        assert_eq!(c.slam.unwrap().modal_damping_ratio, expected);
+    }
+}

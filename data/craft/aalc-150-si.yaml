@@ -48,5 +48,6 @@ hull_beam:
   gj: 9091572834.33104      # N m^2/rad (2.2e10 lb ft^2/rad)
 slam:
   pulse_duration: 0.09         # s
+  # modal_damping_ratio: 0.02   # optional, default 0: the paper's undamped shock spectrum
   force_law:
     pressure_coefficient: { coefficient: 4.0, area: 11.8915891200000 }   # m^2 (128 ft^2)

@@ -53,6 +53,7 @@ hull_beam:
   gj: 2.2e10                   # lb ft^2/rad. ASSUMPTION: first torsion mode ~8 Hz
 slam:
   pulse_duration: 0.09         # s, seed 003 Fig. 10
+  # modal_damping_ratio: 0.02   # optional, default 0: the paper's undamped shock spectrum
   force_law:
     # F = 1/2 rho_w C_s A v^2 over the bow footprint. ASSUMPTION: C_s = 4 (flat-bottom impact).
     pressure_coefficient: { coefficient: 4.0, area: 128 }

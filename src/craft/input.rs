@@ -197,6 +197,10 @@ pub struct HullBeamIn {
 pub struct SlamIn {
     #[serde(default)]
     pub pulse_duration: Option<Q>,
+    /// Viscous damping ratio ζ of every hull mode in the structural-dynamic slam; default 0
+    /// (the paper's undamped shock spectrum).
+    #[serde(default)]
+    pub modal_damping_ratio: Option<Q>,
     pub force_law: SlamLawIn,
 }
 

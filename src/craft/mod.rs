@@ -147,6 +147,9 @@ pub enum SlamLaw {
 #[derive(Debug, Clone, PartialEq)]
 pub struct SlamSpec {
     pub pulse_duration_s: f64,
+    /// Viscous damping ratio ζ of every bending and torsion mode of the structural-dynamic
+    /// slam, 0 ≤ ζ < 1; 0 (the default) is the paper's undamped half-sine shock spectrum.
+    pub modal_damping_ratio: f64,
     pub law: SlamLaw,
 }
 
@@ -469,6 +472,21 @@ impl Craft {
                     "slam.pulse_duration",
                     0.09,
                 )?,
+                modal_damping_ratio: match &s.modal_damping_ratio {
+                    None => 0.0,
+                    Some(q) => {
+                        let field = "slam.modal_damping_ratio";
+                        let zeta = v.non_negative(q, Dim::Dimensionless, field)?;
+                        if zeta >= 1.0 {
+                            return Err(src.invalid(
+                                q,
+                                field,
+                                format!("must be below 1 (an underdamped mode), got {}", q.value),
+                            ));
+                        }
+                        zeta
+                    }
+                },
                 law: match &s.force_law {
                     input::SlamLawIn::PressureCoefficient { coefficient, area } => {
                         SlamLaw::PressureCoefficient {

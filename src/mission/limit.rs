@@ -15,7 +15,9 @@ use crate::combine::{combine, Envelope, Parts};
 use crate::dynamics::Model;
 use crate::error::{Error, Result};
 use crate::loads::{integrate, static_loads, LoadKind, StationSpec, Stations};
-use crate::slam::cases::{landing, quasi_static_slam, structural_dynamic_slam, Contact, SdResult};
+use crate::slam::cases::{
+    landing, quasi_static_slam, structural_dynamic_slam, Contact, SdPulse, SdResult,
+};
 use crate::slam::rate::{force_at_rate, slam_rate_per_hour, SlamTerm};
 
 /// Long-term slam statistics of one hard-structure point.
@@ -208,20 +210,22 @@ impl LimitLoads {
                 let (f, xf) = bend
                     .map(|p| (p.design_force_n, p.x_from_aft_m))
                     .unwrap_or((0.0, craft.length_m));
-                let torque = tors
-                    .map(|p| -p.design_force_n * (p.y_m - design.cg_y_m))
-                    .unwrap_or(0.0);
+                // The torque acts at the off-centre point's own station (regression: it was
+                // applied at the bending point's x).
+                let (torque, xt) = tors
+                    .map(|p| (-p.design_force_n * (p.y_m - design.cg_y_m), p.x_from_aft_m))
+                    .unwrap_or((0.0, craft.length_m));
                 let xs_user: Vec<f64> = st.x_m.iter().map(|x| x + design.cg_from_aft_m).collect();
-                let res = structural_dynamic_slam(
-                    craft,
-                    &design,
-                    f,
-                    xf,
-                    torque,
-                    &xs_user,
-                    spec_slam.pulse_duration_s,
-                    m.modal_combination,
-                )?;
+                let pulse = SdPulse {
+                    force_n: f,
+                    force_x_from_aft_m: xf,
+                    torque_nm: torque,
+                    torque_x_from_aft_m: xt,
+                    duration_s: spec_slam.pulse_duration_s,
+                    modal_damping_ratio: spec_slam.modal_damping_ratio,
+                };
+                let res =
+                    structural_dynamic_slam(craft, &design, &pulse, &xs_user, m.modal_combination)?;
                 dynamic[0] = m.combination.dynamic_part(&res.shear_n).to_vec();
                 dynamic[1] = m.combination.dynamic_part(&res.bending_nm).to_vec();
                 dynamic[2] = m.combination.dynamic_part(&res.torsion_nm).to_vec();

@@ -24,7 +24,7 @@ use crate::loads::{add_rigid_inertia, LoadField, PointForce};
 use crate::slam::modes::{
     combine_modes, dynamic_increment, FreeFreeBeam, FreeFreeShaft, ModalCombination,
 };
-use crate::slam::shock::half_sine_amplification;
+use crate::slam::shock::{half_sine_amplification, half_sine_amplification_damped};
 use crate::slam::SlamError;
 use nalgebra::{Matrix3, Vector3};
 use num_complex::Complex64;
@@ -248,7 +248,7 @@ pub struct ModeSummary {
     pub index: usize,
     pub period_s: f64,
     pub tau_over_period: f64,
-    /// Half-sine maximax amplification A_n(τ/T_n).
+    /// Half-sine maximax amplification A_n(τ/T_n, ζ) (ζ = [`SdResult::modal_damping_ratio`]).
     pub amplification: f64,
 }
 
@@ -269,6 +269,8 @@ pub struct SdResult {
     pub stations_x_from_aft_m: Vec<f64>,
     pub combination: ModalCombination,
     pub pulse_s: f64,
+    /// Damping ratio ζ of every mode used for the amplifications (0: undamped spectrum).
+    pub modal_damping_ratio: f64,
     pub mass_per_length_kg_per_m: f64,
     pub polar_inertia_per_length_kgm: f64,
     pub bending_modes: Vec<ModeSummary>,
@@ -278,33 +280,59 @@ pub struct SdResult {
     pub torsion_nm: SdLoads,
 }
 
+/// The two half-sine slam pulses of the structural-dynamic case and the modal damping.
+/// Positions are user axes: x forward of the aft end of the hull (the beam's s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SdPulse {
+    /// Amplitude of the upward slam force F (applied as −F), N.
+    pub force_n: f64,
+    /// Where the force acts (the bending point's x), m from the aft end.
+    pub force_x_from_aft_m: f64,
+    /// Amplitude of the torque pulse about +x (starboard down positive: an upward slam F at
+    /// lateral offset y from the c.g. is −F·y), N·m.
+    pub torque_nm: f64,
+    /// Where the torque acts (the off-centre point's own x), m from the aft end.
+    pub torque_x_from_aft_m: f64,
+    /// Half-sine duration τ, s (paper: 0.09 s).
+    pub duration_s: f64,
+    /// Viscous damping ratio ζ of every bending and torsion mode, 0 ≤ ζ < 1; 0 is the
+    /// paper's undamped spectrum and uses its closed form exactly.
+    pub modal_damping_ratio: f64,
+}
+
 fn slam_err(e: SlamError) -> Error {
     Error::Request(format!("structural-dynamic slam: {e}"))
 }
 
-/// Structural-dynamic slam (seed 003 §E.3, DESIGN §7): a half-sine pulse of duration
-/// `pulse_s` and amplitude `force_n` (upward slam force, applied as −F) at `x_from_aft_m`, and
-/// the torque pulse `torque_nm` (about +x, starboard down positive: an upward slam F at
-/// lateral offset y from the c.g. is −F·y; DESIGN: amplitude F_1/50·|y_i|) at the same
-/// station, on the uniform free-free beam (EI from `craft.hull_beam`, mass per length default
-/// M/L) — first 4 bending modes — and free-free shaft (GJ, polar inertia per length default
-/// I_φ/L) — first 5 torsion modes. Each mode's static loads are scaled by the half-sine
-/// amplification A_n(τ/T_n) and combined by `combination`; the increment subtracts each
-/// mode's static part so it can be added to the quasi-static loads without double counting.
+/// Half-sine maximax amplification at τ/T = `r`: the undamped closed form at ζ = 0 (so that
+/// ζ = 0 reproduces the paper's spectrum bit for bit), the exact damped solution otherwise.
+fn amplification(r: f64, zeta: f64) -> std::result::Result<f64, SlamError> {
+    if zeta == 0.0 {
+        half_sine_amplification(r)
+    } else {
+        half_sine_amplification_damped(r, zeta)
+    }
+}
+
+/// Structural-dynamic slam (seed 003 §E.3, DESIGN §7): a half-sine force pulse of duration
+/// τ and amplitude F (upward slam force, applied as −F) at the bending point's station, and a
+/// half-sine torque pulse (DESIGN: amplitude F_1/50·|y_i|) at the off-centre point's own
+/// station (see [`SdPulse`]), on the uniform free-free beam (EI from `craft.hull_beam`, mass
+/// per length default M/L) — first 4 bending modes — and free-free shaft (GJ, polar inertia
+/// per length default I_φ/L) — first 5 torsion modes. Each mode's static loads are scaled by
+/// the half-sine maximax amplification A_n(τ/T_n, ζ) of [`crate::slam::shock`] (undamped,
+/// the paper's, at ζ = 0) and combined by `combination`; the increment subtracts each mode's
+/// static part so it can be added to the quasi-static loads without double counting.
 /// Stations are x from the aft end, within [0, L].
 ///
 /// # Errors
-/// [`Error::Request`] if the craft has no `hull_beam`, or for a non-positive pulse, a
-/// non-finite force/torque or a station off the hull.
-#[allow(clippy::too_many_arguments)]
+/// [`Error::Request`] if the craft has no `hull_beam`, or for a non-positive pulse, a damping
+/// ratio outside [0, 1), a non-finite force/torque or a station off the hull.
 pub fn structural_dynamic_slam(
     craft: &Craft,
     cfg: &Configuration,
-    force_n: f64,
-    x_from_aft_m: f64,
-    torque_nm: f64,
+    pulse: &SdPulse,
     stations_x_from_aft_m: &[f64],
-    pulse_s: f64,
     combination: ModalCombination,
 ) -> Result<SdResult> {
     let beam = craft.hull_beam.ok_or_else(|| {
@@ -313,10 +341,15 @@ pub fn structural_dynamic_slam(
             craft.name
         ))
     })?;
+    let pulse_s = pulse.duration_s;
     if !(pulse_s.is_finite() && pulse_s > 0.0) {
         return Err(Error::Request(format!(
             "slam pulse duration must be positive, got {pulse_s} s"
         )));
+    }
+    let zeta = pulse.modal_damping_ratio;
+    if !(zeta.is_finite() && (0.0..1.0).contains(&zeta)) {
+        return Err(slam_err(SlamError::InvalidDamping { value: zeta }));
     }
     let l = craft.length_m;
     let tol = 1e-9 * l;
@@ -327,7 +360,8 @@ pub fn structural_dynamic_slam(
             s
         }
     };
-    let s_f = snap(x_from_aft_m);
+    let s_f = snap(pulse.force_x_from_aft_m);
+    let s_t = snap(pulse.torque_x_from_aft_m);
     let stations: Vec<f64> = stations_x_from_aft_m.iter().map(|&s| snap(s)).collect();
     let mass_per_length = beam.mass_per_length_kg_per_m.unwrap_or(cfg.mass_kg / l);
     let polar = beam
@@ -342,7 +376,7 @@ pub fn structural_dynamic_slam(
             index,
             period_s,
             tau_over_period: r,
-            amplification: half_sine_amplification(r).map_err(slam_err)?,
+            amplification: amplification(r, zeta).map_err(slam_err)?,
         })
     };
     let bending_modes = bar
@@ -357,10 +391,10 @@ pub fn structural_dynamic_slam(
         .collect::<Result<Vec<_>>>()?;
 
     let modal = bar
-        .static_modal_response(-force_n, s_f, BENDING_MODES, &stations)
+        .static_modal_response(-pulse.force_n, s_f, BENDING_MODES, &stations)
         .map_err(slam_err)?;
     let twist = shaft
-        .static_modal_response(torque_nm, s_f, TORSION_MODES, &stations)
+        .static_modal_response(pulse.torque_nm, s_t, TORSION_MODES, &stations)
         .map_err(slam_err)?;
     let a_b: Vec<f64> = bending_modes.iter().map(|m| m.amplification).collect();
     let a_t: Vec<f64> = torsion_modes.iter().map(|m| m.amplification).collect();
@@ -385,6 +419,7 @@ pub fn structural_dynamic_slam(
         stations_x_from_aft_m: stations,
         combination,
         pulse_s,
+        modal_damping_ratio: zeta,
         mass_per_length_kg_per_m: mass_per_length,
         polar_inertia_per_length_kgm: polar,
         bending_modes,

@@ -3,7 +3,8 @@
 //!
 //! The paper idealises the hull as a uniform free-free beam (first 4 bending modes) and a
 //! uniform free-free shaft (first 5 torsion modes), loads it with a half-sine slam pulse of
-//! τ = 0.09 s and scales each mode's static response by the maximax half-sine shock spectrum.
+//! τ = 0.09 s and scales each mode's static response by the maximax half-sine shock spectrum
+//! (undamped, as in the paper; with an optional modal damping ratio ζ, the damped spectrum).
 //! [`shock`] holds the shock spectrum, [`modes`] the free-free modes, their static modal loads
 //! and the modal combination rules.
 //!
