@@ -1021,3 +1021,119 @@ fn torsion_pulse_acts_at_the_corner_x_not_the_bending_point_x() {
     // The old station gives a visibly different distribution, so the check has teeth.
     assert!(differs > 0.05 * scale, "{differs} vs {scale}");
 }
+
+/// A 24 m × 11 m craft (SI) of two weight conditions: `loaded` carries a 300 kN payload at
+/// mid-length 3 m to starboard, `empty` none. The payload sits at the c.g.'s x in both, so
+/// the product of inertia vanishes and the roll acceleration per newton at (x, y) is
+/// |y − y_cg|/I_φ exactly, with y_cg and I_φ different in the two conditions.
+fn offset_payload_craft() -> String {
+    let spec = stiff(Spec::plain(24.0, 11.0, 1.44e6));
+    let text = spec
+        .yaml()
+        .replace("conditions: [only]", "conditions: [loaded, empty]")
+        .replace(
+            "  items: []\n",
+            "  items:\n    - { name: payload, x: 12, y: 3, weight: { loaded: 3.0e5, empty: 0 } }\n",
+        );
+    assert!(text.contains("loaded: 3.0e5"));
+    text + "hard_structure:\n"
+        + "  - { name: bow centre, x: 24, y: 0, height: 1.0, footprint_length: 2.4, footprint_width: 4 }\n"
+        + "  - { name: bow stbd, x: 24, y: 4.5, height: 1.0, footprint_length: 2.4, footprint_width: 2 }\n"
+        + "  - { name: bow port, x: 22, y: -5, height: 1.0, footprint_length: 2.4, footprint_width: 2 }\n"
+        + "hull_beam: { ei: 2.0e10, gj: 3.0e10 }\n"
+        + "slam:\n  force_law:\n    pressure_coefficient: { coefficient: 4.0, area: 10 }\n"
+}
+
+#[test]
+fn off_centre_roll_acceleration_and_torsion_levels_weigh_the_weight_conditions() {
+    // By hand: y_cg and I_φ of each condition from the weights, the scale s_c of each
+    // condition, and the level r solving 3600 Σ_c P_c ν_c(v(r/s_c)) = 1/50 with Eq. 17 and the
+    // inverse pressure law v = √(2F/(ρ C A)) written out here, solved by bisection.
+    let m = one_cell_mission(&offset_payload_craft(), "{ loaded: 0.5, empty: 0.5 }");
+    let (r, lim) = limit_loads(&m);
+    let g = common::G;
+    let (m_u, m_p, b, y_p) = (1.44e6 / g, 3.0e5 / g, 11.0, 3.0);
+    let y_cg = [m_p * y_p / (m_u + m_p), 0.0];
+    let i_phi = [
+        m_u * (b * b / 12.0 + y_cg[0] * y_cg[0]) + m_p * (y_p - y_cg[0]).powi(2),
+        m_u * b * b / 12.0,
+    ];
+    for (c, cfg) in m.craft.configurations().iter().enumerate() {
+        assert!((cfg.cg_y_m - y_cg[c]).abs() < 1e-12);
+        assert!((cfg.roll_inertia_kgm2() / i_phi[c] - 1.0).abs() < 1e-12);
+        assert!(cfg.product_of_inertia_kgm2().abs() < 1e-6 * i_phi[c]);
+    }
+    let (rho, area_c) = (1025.0, 4.0 * 10.0);
+    let target = 1.0 / 50.0;
+    assert!((r.target_rate_per_h - target).abs() < 1e-15);
+    let weights: Vec<usize> = r.conditions.iter().map(|c| c.condition.weight).collect();
+    assert_eq!(weights, vec![0, 1]);
+    let level = |terms: &[SlamTerm], scale: &dyn Fn(usize) -> f64| -> f64 {
+        let rate = |resp: f64| -> f64 {
+            let mut sum = 0.0;
+            for (t, &w) in terms.iter().zip(&weights) {
+                let s = scale(w);
+                if s == 0.0 {
+                    continue;
+                }
+                let v2 = 2.0 * (resp / s) / (rho * area_c);
+                sum += t.probability * t.sigma_dot_mps / (2.0 * PI * t.sigma_m)
+                    * (-t.clearance_m.powi(2) / (2.0 * t.sigma_m.powi(2))
+                        - v2 / (2.0 * t.sigma_dot_mps.powi(2)))
+                    .exp();
+            }
+            3600.0 * sum
+        };
+        let (mut lo, mut hi) = (0.0, 1.0);
+        while rate(hi) > target {
+            hi *= 2.0;
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if rate(mid) > target {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    };
+    let mut off_centre = 0;
+    for p in &lim.points {
+        assert!(p.design_force_n > 0.0, "{} not reached", p.name);
+        let arm = |w: usize| (p.y_m - y_cg[w]).abs();
+        let roll = |w: usize| arm(w) / i_phi[w];
+        let hand_roll = level(&p.terms, &roll);
+        let hand_torsion = level(&p.terms, &arm);
+        assert!(
+            (p.design_roll_acceleration_rad_s2 / hand_roll - 1.0).abs() < 1e-9,
+            "{}: roll {} vs hand {hand_roll}",
+            p.name,
+            p.design_roll_acceleration_rad_s2
+        );
+        assert!(
+            (p.design_torsion_nm / hand_torsion - 1.0).abs() < 1e-9,
+            "{}: torsion {} vs hand {hand_torsion}",
+            p.name,
+            p.design_torsion_nm
+        );
+        // Between the smallest and the largest per-condition F·s_c (the largest is the
+        // conservative max-over-conditions figure).
+        let (s0, s1) = (roll(0), roll(1));
+        let f = p.design_force_n;
+        let tol = 1.0 + 1e-12;
+        assert!(p.design_roll_acceleration_rad_s2 <= s0.max(s1) * f * tol);
+        assert!(p.design_roll_acceleration_rad_s2 * tol >= s0.min(s1) * f);
+        if p.y_m != 0.0 {
+            off_centre += 1;
+            // Not the design condition's F·|y − y_cg|/I_φ the report used to print.
+            let design_only = f * roll(0);
+            assert!(
+                (p.design_roll_acceleration_rad_s2 / design_only - 1.0).abs() > 1e-3,
+                "{}",
+                p.name
+            );
+        }
+    }
+    assert_eq!(off_centre, 2);
+}

@@ -8,17 +8,31 @@
 //! trim/heel displacement there; the quasi-static, structural-dynamic and landing cases use
 //! the first (design) weight condition; the static load enters each envelope side with the
 //! weight condition that is worst for that side.
+//!
+//! Off-centre slams (seed 003 §E.2: "for asymmetric slamming the long term induced roll
+//! acceleration was also computed … and weighted for mission profile, heading angle, and craft
+//! weight in the same way"; DESIGN §6): every point's 1/50-hr roll acceleration and torsional
+//! moment are long-term levels of their own, r = s_c·F with a per-condition factor s_c, solved
+//! from 3600 Σ_c P_c ν_c(v(r/s_c)) = 1/return period ([`response_at_rate`]), so each weight
+//! condition enters with its own c.g. and inertia. Torsion: s_c = |y − y_cg,c| (the slam's
+//! moment about the c.g.'s longitudinal axis). Roll: s_c = |α_φ| per unit upward force at the
+//! point, the roll component of the rigid-body acceleration M_c⁻¹Q ([`rigid_acceleration`],
+//! the inertia balance of the quasi-static slam), which is |y − y_cg,c|/I_φ,c when the
+//! condition's product of inertia I_xy vanishes (every shipped craft).
 
 use super::run::{hard_point_channel_index, MissionResult};
 use super::{Mission, Regime};
 use crate::combine::{combine, Envelope, Parts};
 use crate::dynamics::Model;
 use crate::error::{Error, Result};
+use crate::loads::PointForce;
 use crate::loads::{integrate, static_loads, LoadKind, StationSpec, Stations};
 use crate::slam::cases::{
-    landing, quasi_static_slam, structural_dynamic_slam, Contact, SdPulse, SdResult,
+    generalized_force, landing, quasi_static_slam, rigid_acceleration, structural_dynamic_slam,
+    Contact, SdPulse, SdResult,
 };
-use crate::slam::rate::{force_at_rate, slam_rate_per_hour, SlamTerm};
+use crate::slam::rate::{force_at_rate, response_at_rate, slam_rate_per_hour, SlamTerm};
+use num_complex::Complex64;
 
 /// Long-term slam statistics of one hard-structure point.
 #[derive(Debug, Clone, PartialEq)]
@@ -35,6 +49,14 @@ pub struct PointSlam {
     /// Conditions whose rms relative submergence exceeds a quarter of the skirt depth
     /// (significant relative motion above the skirt depth: the linear model is doubtful).
     pub doubtful_conditions: Vec<usize>,
+    /// Roll acceleration (magnitude) exceeded once per return period, from slams at this point
+    /// over all on-cushion conditions, each with its own weight condition's c.g. and inertia
+    /// (module notes), rad/s². 0 when not reached or for a point on the c.g.'s line in every
+    /// condition of a craft without product of inertia.
+    pub design_roll_acceleration_rad_s2: f64,
+    /// Torsional moment F·|y − y_cg| (magnitude, about the c.g.'s longitudinal axis) exceeded
+    /// once per return period, likewise weighted over the conditions, N·m. 0 when not reached.
+    pub design_torsion_nm: f64,
 }
 
 impl PointSlam {
@@ -92,6 +114,10 @@ impl LimitLoads {
         let mut points = Vec::new();
         // Clearance of each point per condition (independent of the footprint).
         let mut clearances = vec![Vec::new(); craft.hard_points.len()];
+        // Per point and condition: lever arm |y − y_cg| (m) and roll acceleration per newton
+        // of upward slam force there (rad/s² per N), for the off-centre levels.
+        let mut arms_m = vec![Vec::new(); craft.hard_points.len()];
+        let mut roll_per_n = vec![Vec::new(); craft.hard_points.len()];
         for c in &r.conditions {
             let cfg = m.configuration(&c.condition);
             let st = Model::new(&cfg).static_state()?;
@@ -99,27 +125,58 @@ impl LimitLoads {
                 let (x, y) = cfg.to_cg_axes(h.x_from_aft_m, h.y_m);
                 let trim_down = -x * st[1] + y * st[2];
                 clearances[hi].push(h.height_m - cfg.cushion_depression_m() - trim_down);
+                arms_m[hi].push(y.abs());
+                let unit_up = PointForce {
+                    force_n: Complex64::from(-1.0),
+                    x_m: x,
+                    y_m: y,
+                };
+                let a = rigid_acceleration(&cfg, generalized_force(&[unit_up]))?;
+                roll_per_n[hi].push(a[2].abs());
             }
         }
         let on_cushion =
             |c: &super::run::ConditionResult| c.condition.regime != Regime::OffCushionWater;
+        // Indices of the conditions the slam statistics use, in the order of the terms.
+        let slam_conditions: Vec<usize> = r
+            .conditions
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| on_cushion(c))
+            .map(|(ci, _)| ci)
+            .collect();
         let terms_for = |hi: usize, scale: usize| -> Vec<SlamTerm> {
             let (is, iv) = hard_point_channel_index(hi, scale);
-            r.conditions
+            slam_conditions
                 .iter()
-                .enumerate()
-                .filter(|(_, c)| on_cushion(c))
-                .map(|(ci, c)| SlamTerm {
-                    probability: c.condition.probability,
-                    sigma_m: c.moments.motions[is].rms(),
-                    sigma_dot_mps: c.moments.motions[iv].rms(),
-                    clearance_m: clearances[hi][ci].max(0.0),
+                .map(|&ci| {
+                    let c = &r.conditions[ci];
+                    SlamTerm {
+                        probability: c.condition.probability,
+                        sigma_m: c.moments.motions[is].rms(),
+                        sigma_dot_mps: c.moments.motions[iv].rms(),
+                        clearance_m: clearances[hi][ci].max(0.0),
+                    }
                 })
                 .collect()
         };
         let force = |terms: &[SlamTerm]| match &craft.slam {
             Some(s) => force_at_rate(terms, &s.law, craft.water_density_kg_m3, target),
             None => 0.0,
+        };
+        // The level of a response s_c·F, s_c per condition (the terms' order).
+        let response = |terms: &[SlamTerm], per_condition: &[f64]| -> Result<f64> {
+            match &craft.slam {
+                Some(s) => {
+                    let scaled: Vec<(SlamTerm, f64)> = terms
+                        .iter()
+                        .zip(&slam_conditions)
+                        .map(|(t, &ci)| (*t, per_condition[ci]))
+                        .collect();
+                    response_at_rate(&scaled, &s.law, craft.water_density_kg_m3, target)
+                }
+                None => Ok(0.0),
+            }
         };
         for (hi, h) in craft.hard_points.iter().enumerate() {
             let terms = terms_for(hi, 0);
@@ -139,6 +196,8 @@ impl LimitLoads {
                 design_force_n: force(&terms),
                 design_force_half_footprint_n: force(&terms_for(hi, 1)),
                 design_force_double_footprint_n: force(&terms_for(hi, 2)),
+                design_roll_acceleration_rad_s2: response(&terms, &roll_per_n[hi])?,
+                design_torsion_nm: response(&terms, &arms_m[hi])?,
                 terms,
                 doubtful_conditions: doubtful,
             });
