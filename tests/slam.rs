@@ -15,7 +15,7 @@ mod common;
 use acv_loads::combine::{combine, Component, Parts, Rule, Side};
 use acv_loads::craft::{Configuration, Craft, SlamLaw};
 use acv_loads::loads::{closure_residual, integrate, LoadKind, Sectional, StationSpec, Stations};
-use acv_loads::mission::limit::LimitLoads;
+use acv_loads::mission::limit::{LimitLoads, SdStatus};
 use acv_loads::mission::run::MissionResult;
 use acv_loads::mission::Mission;
 use acv_loads::slam::cases::{
@@ -1136,4 +1136,42 @@ fn off_centre_roll_acceleration_and_torsion_levels_weigh_the_weight_conditions()
         }
     }
     assert_eq!(off_centre, 2);
+}
+
+#[test]
+fn slam_law_without_hull_beam_is_flagged_not_silently_zero() {
+    let base = shipped_text("aalc-150.yaml");
+    let (_, with) = limit_loads(&one_cell_mission(&base, "{ heavy: 1.0 }"));
+    assert_eq!(with.sd_status, SdStatus::Computed);
+    assert!(with.sd.is_some());
+
+    let beam_at = base.find("hull_beam:").unwrap();
+    let slam_at = base.find("slam:\n").unwrap();
+    assert!(beam_at < slam_at);
+    let no_beam = format!("{}{}", &base[..beam_at], &base[slam_at..]);
+    assert!(Craft::from_yaml("b.yaml", &no_beam)
+        .unwrap()
+        .hull_beam
+        .is_none());
+    let (_, lim) = limit_loads(&one_cell_mission(&no_beam, "{ heavy: 1.0 }"));
+    assert_eq!(lim.sd_status, SdStatus::NoHullBeam);
+    assert!(lim.sd.is_none());
+    assert!(lim.points.iter().any(|p| p.design_force_n > 0.0));
+    assert!(lim.dynamic.iter().all(|d| d.iter().all(|v| *v == 0.0)));
+    assert!(lim.sd_status.describe().contains("hull_beam"));
+
+    let no_slam = base[..slam_at].to_string();
+    let (_, lim) = limit_loads(&one_cell_mission(&no_slam, "{ heavy: 1.0 }"));
+    assert_eq!(lim.sd_status, SdStatus::NoSlamLaw);
+    assert!(lim.sd.is_none());
+
+    let high = base.replace("height: 5,", "height: 40,");
+    let (_, lim) = limit_loads(&one_cell_mission(&high, "{ heavy: 1.0 }"));
+    assert!(lim.points.iter().all(|p| p.design_force_n == 0.0));
+    assert_eq!(lim.sd_status, SdStatus::NotReached);
+    assert!(lim.sd.is_none());
+    assert!(lim
+        .points
+        .iter()
+        .all(|p| p.design_roll_acceleration_rad_s2 == 0.0 && p.design_torsion_nm == 0.0));
 }

@@ -79,6 +79,32 @@ impl PointSlam {
     }
 }
 
+/// Whether the structural-dynamic slam was computed, and if not why ([`LimitLoads::sd`] is
+/// `Some` exactly for [`SdStatus::Computed`]; otherwise the dynamic parts are zero).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SdStatus {
+    Computed,
+    /// The craft has no `slam` section: no slam loads at all.
+    NoSlamLaw,
+    /// The craft has a slam law but no `hull_beam`: the dynamic slam part is zero **by
+    /// omission**, not because the slam is weak (reports should say so).
+    NoHullBeam,
+    /// No hard point reaches the design slam level (or there are none): nothing to amplify.
+    NotReached,
+}
+
+impl SdStatus {
+    /// One sentence for reports.
+    pub fn describe(self) -> &'static str {
+        match self {
+            SdStatus::Computed => "structural-dynamic slam computed",
+            SdStatus::NoSlamLaw => "no slam law in the craft file: no slam loads",
+            SdStatus::NoHullBeam => "structural-dynamic slam omitted: the craft file has a slam law but no `hull_beam` (EI, GJ), so the dynamic slam part is zero",
+            SdStatus::NotReached => "no hard point reaches the design slam level: no structural-dynamic slam",
+        }
+    }
+}
+
 /// The five component distributions and the envelopes.
 #[derive(Debug, Clone)]
 pub struct LimitLoads {
@@ -93,6 +119,8 @@ pub struct LimitLoads {
     pub quasi_static: [Vec<f64>; 5],
     pub dynamic: [Vec<f64>; 5],
     pub sd: Option<SdResult>,
+    /// Why `sd` is `None` (notably [`SdStatus::NoHullBeam`]: slam law without `hull_beam`).
+    pub sd_status: SdStatus,
     pub envelopes: Vec<Envelope>,
     /// Landing cases: (contact, loads per kind).
     pub landing: Vec<(Contact, [Vec<f64>; 5])>,
@@ -239,6 +267,7 @@ impl LimitLoads {
         let mut quasi_static: [Vec<f64>; 5] = std::array::from_fn(zeros);
         let mut dynamic: [Vec<f64>; 5] = std::array::from_fn(zeros);
         let mut sd = None;
+        let mut sd_status = SdStatus::NoSlamLaw;
         if let Some(spec_slam) = &craft.slam {
             let bend = bending_point
                 .map(|i| &points[i])
@@ -265,7 +294,14 @@ impl LimitLoads {
                 ));
                 quasi_static[2] = v[2].clone();
             }
-            if craft.hull_beam.is_some() && (bend.is_some() || tors.is_some()) {
+            sd_status = if craft.hull_beam.is_none() {
+                SdStatus::NoHullBeam
+            } else if bend.is_none() && tors.is_none() {
+                SdStatus::NotReached
+            } else {
+                SdStatus::Computed
+            };
+            if sd_status == SdStatus::Computed {
                 let (f, xf) = bend
                     .map(|p| (p.design_force_n, p.x_from_aft_m))
                     .unwrap_or((0.0, craft.length_m));
@@ -344,6 +380,7 @@ impl LimitLoads {
             quasi_static,
             dynamic,
             sd,
+            sd_status,
             envelopes,
             landing: landing_cases,
         })
