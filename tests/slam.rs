@@ -563,6 +563,13 @@ fn structural_dynamic_slam_signs_increment_and_summary() {
         let e = structural_dynamic_slam(&craft, &cfg, &bad, &s_m, signed).unwrap_err();
         assert!(e.to_string().contains("damping ratio"), "{e}");
     }
+    // A damped spectrum is not evaluated for absurdly long pulses (its cost grows with τ/T).
+    let long = SdPulse {
+        modal_damping_ratio: 0.02,
+        ..undamped(f, l, 0.0, 1.0e4)
+    };
+    let e = structural_dynamic_slam(&craft, &cfg, &long, &s_m, signed).unwrap_err();
+    assert!(e.to_string().contains("natural periods"), "{e}");
 }
 
 #[test]

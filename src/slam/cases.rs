@@ -304,14 +304,23 @@ fn slam_err(e: SlamError) -> Error {
     Error::Request(format!("structural-dynamic slam: {e}"))
 }
 
+/// Longest pulse, in natural periods of a mode, for which the damped spectrum is evaluated:
+/// its cost grows in proportion to τ/T (≈ 5·10⁶ solution evaluations here), and a pulse this
+/// long is quasi-static (A → 1) anyway.
+pub const MAX_DAMPED_TAU_OVER_PERIOD: f64 = 1.0e4;
+
 /// Half-sine maximax amplification at τ/T = `r`: the undamped closed form at ζ = 0 (so that
 /// ζ = 0 reproduces the paper's spectrum bit for bit), the exact damped solution otherwise.
-fn amplification(r: f64, zeta: f64) -> std::result::Result<f64, SlamError> {
+fn amplification(r: f64, zeta: f64) -> Result<f64> {
     if zeta == 0.0 {
-        half_sine_amplification(r)
-    } else {
-        half_sine_amplification_damped(r, zeta)
+        return half_sine_amplification(r).map_err(slam_err);
     }
+    if r > MAX_DAMPED_TAU_OVER_PERIOD {
+        return Err(Error::Request(format!(
+            "structural-dynamic slam: the pulse lasts {r:.4e} natural periods of a mode, beyond the {MAX_DAMPED_TAU_OVER_PERIOD:e} the damped shock spectrum is evaluated for (give modal_damping_ratio 0 or a shorter pulse)"
+        )));
+    }
+    half_sine_amplification_damped(r, zeta).map_err(slam_err)
 }
 
 /// Structural-dynamic slam (seed 003 §E.3, DESIGN §7): a half-sine force pulse of duration
@@ -376,7 +385,7 @@ pub fn structural_dynamic_slam(
             index,
             period_s,
             tau_over_period: r,
-            amplification: amplification(r, zeta).map_err(slam_err)?,
+            amplification: amplification(r, zeta)?,
         })
     };
     let bending_modes = bar
