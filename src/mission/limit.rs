@@ -8,15 +8,31 @@
 //! trim/heel displacement there; the quasi-static, structural-dynamic and landing cases use
 //! the first (design) weight condition; the static load enters each envelope side with the
 //! weight condition that is worst for that side.
+//!
+//! Off-centre slams (seed 003 §E.2: "for asymmetric slamming the long term induced roll
+//! acceleration was also computed … and weighted for mission profile, heading angle, and craft
+//! weight in the same way"; DESIGN §6): every point's 1/50-hr roll acceleration and torsional
+//! moment are long-term levels of their own, r = s_c·F with a per-condition factor s_c, solved
+//! from 3600 Σ_c P_c ν_c(v(r/s_c)) = 1/return period ([`response_at_rate`]), so each weight
+//! condition enters with its own c.g. and inertia. Torsion: s_c = |y − y_cg,c| (the slam's
+//! moment about the c.g.'s longitudinal axis). Roll: s_c = |α_φ| per unit upward force at the
+//! point, the roll component of the rigid-body acceleration M_c⁻¹Q ([`rigid_acceleration`],
+//! the inertia balance of the quasi-static slam), which is |y − y_cg,c|/I_φ,c when the
+//! condition's product of inertia I_xy vanishes (every shipped craft).
 
 use super::run::{hard_point_channel_index, MissionResult};
 use super::{Mission, Regime};
 use crate::combine::{combine, Envelope, Parts};
 use crate::dynamics::Model;
 use crate::error::{Error, Result};
+use crate::loads::PointForce;
 use crate::loads::{integrate, static_loads, LoadKind, StationSpec, Stations};
-use crate::slam::cases::{landing, quasi_static_slam, structural_dynamic_slam, Contact, SdResult};
-use crate::slam::rate::{force_at_rate, slam_rate_per_hour, SlamTerm};
+use crate::slam::cases::{
+    generalized_force, landing, quasi_static_slam, rigid_acceleration, structural_dynamic_slam,
+    Contact, SdPulse, SdResult,
+};
+use crate::slam::rate::{force_at_rate, response_at_rate, slam_rate_per_hour, SlamTerm};
+use num_complex::Complex64;
 
 /// Long-term slam statistics of one hard-structure point.
 #[derive(Debug, Clone, PartialEq)]
@@ -33,6 +49,14 @@ pub struct PointSlam {
     /// Conditions whose rms relative submergence exceeds a quarter of the skirt depth
     /// (significant relative motion above the skirt depth: the linear model is doubtful).
     pub doubtful_conditions: Vec<usize>,
+    /// Roll acceleration (magnitude) exceeded once per return period, from slams at this point
+    /// over all on-cushion conditions, each with its own weight condition's c.g. and inertia
+    /// (module notes), rad/s². 0 when not reached or for a point on the c.g.'s line in every
+    /// condition of a craft without product of inertia.
+    pub design_roll_acceleration_rad_s2: f64,
+    /// Torsional moment F·|y − y_cg| (magnitude, about the c.g.'s longitudinal axis) exceeded
+    /// once per return period, likewise weighted over the conditions, N·m. 0 when not reached.
+    pub design_torsion_nm: f64,
 }
 
 impl PointSlam {
@@ -55,6 +79,32 @@ impl PointSlam {
     }
 }
 
+/// Whether the structural-dynamic slam was computed, and if not why ([`LimitLoads::sd`] is
+/// `Some` exactly for [`SdStatus::Computed`]; otherwise the dynamic parts are zero).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SdStatus {
+    Computed,
+    /// The craft has no `slam` section: no slam loads at all.
+    NoSlamLaw,
+    /// The craft has a slam law but no `hull_beam`: the dynamic slam part is zero **by
+    /// omission**, not because the slam is weak (reports should say so).
+    NoHullBeam,
+    /// No hard point reaches the design slam level (or there are none): nothing to amplify.
+    NotReached,
+}
+
+impl SdStatus {
+    /// One sentence for reports.
+    pub fn describe(self) -> &'static str {
+        match self {
+            SdStatus::Computed => "structural-dynamic slam computed",
+            SdStatus::NoSlamLaw => "no slam law in the craft file: no slam loads",
+            SdStatus::NoHullBeam => "structural-dynamic slam omitted: the craft file has a slam law but no `hull_beam` (EI, GJ), so the dynamic slam part is zero",
+            SdStatus::NotReached => "no hard point reaches the design slam level: no structural-dynamic slam",
+        }
+    }
+}
+
 /// The five component distributions and the envelopes.
 #[derive(Debug, Clone)]
 pub struct LimitLoads {
@@ -69,6 +119,8 @@ pub struct LimitLoads {
     pub quasi_static: [Vec<f64>; 5],
     pub dynamic: [Vec<f64>; 5],
     pub sd: Option<SdResult>,
+    /// Why `sd` is `None` (notably [`SdStatus::NoHullBeam`]: slam law without `hull_beam`).
+    pub sd_status: SdStatus,
     pub envelopes: Vec<Envelope>,
     /// Landing cases: (contact, loads per kind).
     pub landing: Vec<(Contact, [Vec<f64>; 5])>,
@@ -90,6 +142,10 @@ impl LimitLoads {
         let mut points = Vec::new();
         // Clearance of each point per condition (independent of the footprint).
         let mut clearances = vec![Vec::new(); craft.hard_points.len()];
+        // Per point and condition: lever arm |y − y_cg| (m) and roll acceleration per newton
+        // of upward slam force there (rad/s² per N), for the off-centre levels.
+        let mut arms_m = vec![Vec::new(); craft.hard_points.len()];
+        let mut roll_per_n = vec![Vec::new(); craft.hard_points.len()];
         for c in &r.conditions {
             let cfg = m.configuration(&c.condition);
             let st = Model::new(&cfg).static_state()?;
@@ -97,27 +153,58 @@ impl LimitLoads {
                 let (x, y) = cfg.to_cg_axes(h.x_from_aft_m, h.y_m);
                 let trim_down = -x * st[1] + y * st[2];
                 clearances[hi].push(h.height_m - cfg.cushion_depression_m() - trim_down);
+                arms_m[hi].push(y.abs());
+                let unit_up = PointForce {
+                    force_n: Complex64::from(-1.0),
+                    x_m: x,
+                    y_m: y,
+                };
+                let a = rigid_acceleration(&cfg, generalized_force(&[unit_up]))?;
+                roll_per_n[hi].push(a[2].abs());
             }
         }
         let on_cushion =
             |c: &super::run::ConditionResult| c.condition.regime != Regime::OffCushionWater;
+        // Indices of the conditions the slam statistics use, in the order of the terms.
+        let slam_conditions: Vec<usize> = r
+            .conditions
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| on_cushion(c))
+            .map(|(ci, _)| ci)
+            .collect();
         let terms_for = |hi: usize, scale: usize| -> Vec<SlamTerm> {
             let (is, iv) = hard_point_channel_index(hi, scale);
-            r.conditions
+            slam_conditions
                 .iter()
-                .enumerate()
-                .filter(|(_, c)| on_cushion(c))
-                .map(|(ci, c)| SlamTerm {
-                    probability: c.condition.probability,
-                    sigma_m: c.moments.motions[is].rms(),
-                    sigma_dot_mps: c.moments.motions[iv].rms(),
-                    clearance_m: clearances[hi][ci].max(0.0),
+                .map(|&ci| {
+                    let c = &r.conditions[ci];
+                    SlamTerm {
+                        probability: c.condition.probability,
+                        sigma_m: c.moments.motions[is].rms(),
+                        sigma_dot_mps: c.moments.motions[iv].rms(),
+                        clearance_m: clearances[hi][ci].max(0.0),
+                    }
                 })
                 .collect()
         };
         let force = |terms: &[SlamTerm]| match &craft.slam {
             Some(s) => force_at_rate(terms, &s.law, craft.water_density_kg_m3, target),
             None => 0.0,
+        };
+        // The level of a response s_c·F, s_c per condition (the terms' order).
+        let response = |terms: &[SlamTerm], per_condition: &[f64]| -> Result<f64> {
+            match &craft.slam {
+                Some(s) => {
+                    let scaled: Vec<(SlamTerm, f64)> = terms
+                        .iter()
+                        .zip(&slam_conditions)
+                        .map(|(t, &ci)| (*t, per_condition[ci]))
+                        .collect();
+                    response_at_rate(&scaled, &s.law, craft.water_density_kg_m3, target)
+                }
+                None => Ok(0.0),
+            }
         };
         for (hi, h) in craft.hard_points.iter().enumerate() {
             let terms = terms_for(hi, 0);
@@ -137,6 +224,8 @@ impl LimitLoads {
                 design_force_n: force(&terms),
                 design_force_half_footprint_n: force(&terms_for(hi, 1)),
                 design_force_double_footprint_n: force(&terms_for(hi, 2)),
+                design_roll_acceleration_rad_s2: response(&terms, &roll_per_n[hi])?,
+                design_torsion_nm: response(&terms, &arms_m[hi])?,
                 terms,
                 doubtful_conditions: doubtful,
             });
@@ -178,6 +267,7 @@ impl LimitLoads {
         let mut quasi_static: [Vec<f64>; 5] = std::array::from_fn(zeros);
         let mut dynamic: [Vec<f64>; 5] = std::array::from_fn(zeros);
         let mut sd = None;
+        let mut sd_status = SdStatus::NoSlamLaw;
         if let Some(spec_slam) = &craft.slam {
             let bend = bending_point
                 .map(|i| &points[i])
@@ -204,24 +294,33 @@ impl LimitLoads {
                 ));
                 quasi_static[2] = v[2].clone();
             }
-            if craft.hull_beam.is_some() && (bend.is_some() || tors.is_some()) {
+            sd_status = if craft.hull_beam.is_none() {
+                SdStatus::NoHullBeam
+            } else if bend.is_none() && tors.is_none() {
+                SdStatus::NotReached
+            } else {
+                SdStatus::Computed
+            };
+            if sd_status == SdStatus::Computed {
                 let (f, xf) = bend
                     .map(|p| (p.design_force_n, p.x_from_aft_m))
                     .unwrap_or((0.0, craft.length_m));
-                let torque = tors
-                    .map(|p| -p.design_force_n * (p.y_m - design.cg_y_m))
-                    .unwrap_or(0.0);
+                // The torque acts at the off-centre point's own station (regression: it was
+                // applied at the bending point's x).
+                let (torque, xt) = tors
+                    .map(|p| (-p.design_force_n * (p.y_m - design.cg_y_m), p.x_from_aft_m))
+                    .unwrap_or((0.0, craft.length_m));
                 let xs_user: Vec<f64> = st.x_m.iter().map(|x| x + design.cg_from_aft_m).collect();
-                let res = structural_dynamic_slam(
-                    craft,
-                    &design,
-                    f,
-                    xf,
-                    torque,
-                    &xs_user,
-                    spec_slam.pulse_duration_s,
-                    m.modal_combination,
-                )?;
+                let pulse = SdPulse {
+                    force_n: f,
+                    force_x_from_aft_m: xf,
+                    torque_nm: torque,
+                    torque_x_from_aft_m: xt,
+                    duration_s: spec_slam.pulse_duration_s,
+                    modal_damping_ratio: spec_slam.modal_damping_ratio,
+                };
+                let res =
+                    structural_dynamic_slam(craft, &design, &pulse, &xs_user, m.modal_combination)?;
                 dynamic[0] = m.combination.dynamic_part(&res.shear_n).to_vec();
                 dynamic[1] = m.combination.dynamic_part(&res.bending_nm).to_vec();
                 dynamic[2] = m.combination.dynamic_part(&res.torsion_nm).to_vec();
@@ -281,6 +380,7 @@ impl LimitLoads {
             quasi_static,
             dynamic,
             sd,
+            sd_status,
             envelopes,
             landing: landing_cases,
         })
