@@ -141,6 +141,63 @@ pub fn seaway_files(m: &Mission, r: &MissionResult, u: UnitSystem) -> Vec<OutFil
     files
 }
 
+/// Index and value of the largest (`sign` = 1) or smallest (`sign` = −1) entry, the first
+/// one on ties (so the station reported is deterministic).
+fn extreme(v: &[f64], sign: f64) -> (usize, f64) {
+    let mut best = (0, f64::NAN);
+    for (i, x) in v.iter().enumerate() {
+        if best.1.is_nan() || sign * x > sign * best.1 {
+            best = (i, *x);
+        }
+    }
+    if best.1.is_nan() {
+        best.1 = 0.0;
+    }
+    best
+}
+
+/// Key of a station along (x) or across (y) the hull, with its unit suffix.
+fn station_key(prefix: &str, kind: LoadKind, u: UnitSystem) -> String {
+    col(
+        &format!(
+            "{prefix}_at_{}",
+            if kind.is_transverse() { "y" } else { "x" }
+        ),
+        Dim::Length,
+        u,
+    )
+}
+
+/// Station `i` of `kind` in the report's length unit.
+fn station_value(r: &MissionResult, kind: LoadKind, i: usize, u: UnitSystem) -> f64 {
+    let s = if kind.is_transverse() {
+        &r.stations_y_m
+    } else {
+        &r.stations_x_m
+    };
+    out(s[i], Dim::Length, u)
+}
+
+/// The description of condition `d` that summary.json gives next to a statistic.
+fn condition_json(m: &Mission, r: &MissionResult, d: usize, u: UnitSystem) -> serde_json::Value {
+    let c = &r.conditions[d].condition;
+    let mut o = serde_json::Map::new();
+    o.insert("index".into(), json!(d));
+    o.insert("regime".into(), json!(c.regime.name()));
+    o.insert(
+        "speed_kn".into(),
+        json!(c.speed_mps / crate::units::KNOT_MPS),
+    );
+    o.insert(
+        col("hs", Dim::Length, u),
+        json!(out(c.hs_m, Dim::Length, u)),
+    );
+    o.insert("heading_deg".into(), json!(c.heading_deg));
+    o.insert("weight".into(), json!(m.craft.conditions[c.weight]));
+    o.insert("probability".into(), json!(c.probability));
+    serde_json::Value::Object(o)
+}
+
 /// The seaway part of summary.json.
 pub fn seaway_summary(m: &Mission, r: &MissionResult, u: UnitSystem) -> serde_json::Value {
     let mut loads = serde_json::Map::new();
@@ -150,31 +207,25 @@ pub fn seaway_summary(m: &Mission, r: &MissionResult, u: UnitSystem) -> serde_js
         } else {
             r.mid_index
         };
+        let d = kind.dim();
         let level = r.level(kind)[i];
         let (kf, ks) = r.k_sigma(kind);
-        let dom = r.dominant_condition[kind_index(kind)].map(|d| {
-            let c = &r.conditions[d].condition;
-            json!({
-                "index": d,
-                "regime": c.regime.name(),
-                "speed_kn": c.speed_mps / crate::units::KNOT_MPS,
-                "hs": out(c.hs_m, Dim::Length, u),
-                "heading_deg": c.heading_deg,
-                "weight": m.craft.conditions[c.weight],
-            })
-        });
-        let peak = r.level(kind).iter().cloned().fold(0.0, f64::max);
-        loads.insert(
-            kind.name().to_string(),
-            json!({
-                "unit": kind.dim().label(u),
-                "limit_level_at_mid": out(level, kind.dim(), u),
-                "limit_level_peak_along_hull": out(peak, kind.dim(), u),
-                "k_sigma_most_frequent_condition": kf,
-                "k_sigma_most_severe_condition": ks,
-                "dominant_condition_at_design_level": dom,
-            }),
+        let dom = r.dominant_condition[kind_index(kind)].map(|c| condition_json(m, r, c, u));
+        let (ip, peak) = extreme(r.level(kind), 1.0);
+        let mut o = serde_json::Map::new();
+        o.insert(col("limit_level_at_mid", d, u), json!(out(level, d, u)));
+        o.insert(
+            col("limit_level_peak_along_hull", d, u),
+            json!(out(peak.max(0.0), d, u)),
         );
+        o.insert(
+            station_key("limit_level_peak", kind, u),
+            json!(station_value(r, kind, ip, u)),
+        );
+        o.insert("k_sigma_most_frequent_condition".into(), json!(kf));
+        o.insert("k_sigma_most_severe_condition".into(), json!(ks));
+        o.insert("dominant_condition_at_design_level".into(), json!(dom));
+        loads.insert(kind.name().to_string(), serde_json::Value::Object(o));
     }
     let limited = r
         .conditions
@@ -399,23 +450,45 @@ impl<'a> MissionReport<'a> {
         let (m, r, u, lim) = (self.mission, self.result, self.units, &self.limits);
         let mut v = seaway_summary(m, r, u);
         let design = m.craft.configuration(0);
+        let (f, mo) = (Dim::Force, Dim::Moment);
         let points: Vec<serde_json::Value> = lim
             .points
             .iter()
             .map(|p| {
-                json!({
-                    "point": p.name,
-                    "design_slam_force": out(p.design_force_n, Dim::Force, u),
-                    "unit": Dim::Force.label(u),
-                    "reached": p.design_force_n > 0.0,
-                    "torsion_from_design_slam": out(p.design_force_n * (p.y_m - design.cg_y_m).abs(), Dim::Moment, u),
-                    "roll_acceleration_from_design_slam_rad_s2": p.design_force_n * (p.y_m - design.cg_y_m).abs() / design.roll_inertia_kgm2(),
-                    "footprint_sensitivity": {
-                        "design_slam_force_half_footprint": out(p.design_force_half_footprint_n, Dim::Force, u),
-                        "design_slam_force_double_footprint": out(p.design_force_double_footprint_n, Dim::Force, u),
-                    },
-                    "conditions_with_rms_relative_motion_above_quarter_skirt_depth": p.doubtful_conditions.len(),
-                })
+                let arm = (p.y_m - design.cg_y_m).abs();
+                let mut o = serde_json::Map::new();
+                o.insert("point".into(), json!(p.name));
+                o.insert(
+                    col("design_slam_force", f, u),
+                    json!(out(p.design_force_n, f, u)),
+                );
+                o.insert("reached".into(), json!(p.design_force_n > 0.0));
+                o.insert(
+                    col("torsion_from_design_slam", mo, u),
+                    json!(out(p.design_force_n * arm, mo, u)),
+                );
+                o.insert(
+                    "roll_acceleration_from_design_slam_rad_s2".into(),
+                    json!(p.design_force_n * arm / design.roll_inertia_kgm2()),
+                );
+                let mut fp = serde_json::Map::new();
+                fp.insert(
+                    col("design_slam_force_half_footprint", f, u),
+                    json!(out(p.design_force_half_footprint_n, f, u)),
+                );
+                fp.insert(
+                    col("design_slam_force_double_footprint", f, u),
+                    json!(out(p.design_force_double_footprint_n, f, u)),
+                );
+                o.insert(
+                    "footprint_sensitivity".into(),
+                    serde_json::Value::Object(fp),
+                );
+                o.insert(
+                    "conditions_with_rms_relative_motion_above_quarter_skirt_depth".into(),
+                    json!(p.doubtful_conditions.len()),
+                );
+                serde_json::Value::Object(o)
             })
             .collect();
         let sd = lim.sd.as_ref().map(|s| {
@@ -435,24 +508,44 @@ impl<'a> MissionReport<'a> {
             } else {
                 mid
             };
-            let peak_up = e.upper.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-            let peak_lo = e.lower.iter().cloned().fold(f64::INFINITY, f64::min);
-            env.insert(
-                kind.name().into(),
-                json!({
-                    "unit": kind.dim().label(u),
-                    "upper_at_mid": out(e.upper[i], kind.dim(), u),
-                    "lower_at_mid": out(e.lower[i], kind.dim(), u),
-                    "upper_peak": out(peak_up, kind.dim(), u),
-                    "lower_peak": out(peak_lo, kind.dim(), u),
-                    "governing_at_mid": e.governing.get(i).map(|g| g.component.name()),
-                }),
+            let d = kind.dim();
+            let (iu, peak_up) = extreme(&e.upper, 1.0);
+            let (il, peak_lo) = extreme(&e.lower, -1.0);
+            let mut o = serde_json::Map::new();
+            o.insert(col("upper_at_mid", d, u), json!(out(e.upper[i], d, u)));
+            o.insert(col("lower_at_mid", d, u), json!(out(e.lower[i], d, u)));
+            o.insert(col("upper_peak", d, u), json!(out(peak_up, d, u)));
+            o.insert(
+                station_key("upper_peak", kind, u),
+                json!(station_value(r, kind, iu, u)),
             );
+            o.insert(col("lower_peak", d, u), json!(out(peak_lo, d, u)));
+            o.insert(
+                station_key("lower_peak", kind, u),
+                json!(station_value(r, kind, il, u)),
+            );
+            o.insert(
+                "governing_at_mid".into(),
+                json!(e.governing.get(i).map(|g| g.component.name())),
+            );
+            env.insert(kind.name().into(), serde_json::Value::Object(o));
         }
         let landing: Vec<serde_json::Value> = lim
             .landing
             .iter()
-            .map(|(c, v)| json!({"contact": c.name(), "bending_at_mid": out(v[1][mid], Dim::Moment, u), "torsion_peak_abs": out(v[2].iter().map(|x| x.abs()).fold(0.0, f64::max), Dim::Moment, u)}))
+            .map(|(c, v)| {
+                let abs: Vec<f64> = v[2].iter().map(|x| x.abs()).collect();
+                let (it, tp) = extreme(&abs, 1.0);
+                let mut o = serde_json::Map::new();
+                o.insert("contact".into(), json!(c.name()));
+                o.insert(col("bending_at_mid", mo, u), json!(out(v[1][mid], mo, u)));
+                o.insert(col("torsion_peak_abs", mo, u), json!(out(tp, mo, u)));
+                o.insert(
+                    station_key("torsion_peak_abs", LoadKind::Torsion, u),
+                    json!(station_value(r, LoadKind::Torsion, it, u)),
+                );
+                serde_json::Value::Object(o)
+            })
             .collect();
         v["combination_rule"] = json!(m.combination.name());
         v["slam_force_law"] = json!(m.craft.slam.as_ref().map(|s| s.law.describe()));

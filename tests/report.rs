@@ -1,0 +1,206 @@
+//! Report outputs of `acv-loads mission` and `compare` as a structural engineer reads them:
+//! units in every key and column, sign conventions stated, no meaningless numbers. One
+//! regression test per defect found in a review of the AALC and ASEV outputs.
+
+use acv_loads::loads::LoadKind;
+use acv_loads::mission::run::MissionResult;
+use acv_loads::mission::Mission;
+use acv_loads::report::mission::MissionReport;
+use acv_loads::units::UnitSystem;
+use serde_json::Value;
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+const FT: f64 = 0.3048;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// A shipped mission with 11 × 5 stations instead of 41 × 21 (same conditions, cheaper).
+fn small(file: &str) -> Mission {
+    let base = root().join("missions");
+    let t = std::fs::read_to_string(base.join(file)).unwrap();
+    let from = "stations: { along: 41, across: 21 }";
+    assert!(t.contains(from), "{file} no longer holds `{from}`");
+    let t = t.replace(from, "stations: { along: 11, across: 5 }");
+    let mut resolve = move |rel: &str| {
+        let p = base.join(rel);
+        std::fs::read_to_string(&p)
+            .map(|t| (p.display().to_string(), t))
+            .map_err(|e| e.to_string())
+    };
+    Mission::from_yaml(file, &t, &mut resolve).unwrap()
+}
+
+/// The small AALC mission, run once and shared.
+fn aalc() -> &'static (Mission, MissionResult) {
+    static R: OnceLock<(Mission, MissionResult)> = OnceLock::new();
+    R.get_or_init(|| {
+        let m = small("aalc.yaml");
+        let r = m.run(&|_, _| {}).unwrap();
+        (m, r)
+    })
+}
+
+fn report<'a>(m: &'a Mission, r: &'a MissionResult, u: UnitSystem) -> MissionReport<'a> {
+    MissionReport::new(m, r, u).unwrap()
+}
+
+fn file(rep: &MissionReport, name: &str) -> String {
+    let files = rep.files();
+    let (_, bytes) = files
+        .iter()
+        .find(|(n, _)| n == name)
+        .unwrap_or_else(|| panic!("no {name}"));
+    String::from_utf8(bytes.clone()).unwrap()
+}
+
+/// Header and rows of a CSV text (comment lines skipped).
+fn table(csv: &str) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut lines = csv.lines().filter(|l| !l.starts_with('#'));
+    let header = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect();
+    (header, rows)
+}
+
+fn comments(csv: &str) -> Vec<&str> {
+    csv.lines().filter(|l| l.starts_with('#')).collect()
+}
+
+/// Every numeric leaf of a JSON value, with the key it sits under and its path.
+fn numeric_leaves(v: &Value, key: &str, path: &str, out: &mut Vec<(String, String)>) {
+    match v {
+        Value::Object(o) => {
+            for (k, x) in o {
+                numeric_leaves(x, k, &format!("{path}.{k}"), out);
+            }
+        }
+        Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                numeric_leaves(x, key, &format!("{path}[{i}]"), out);
+            }
+        }
+        Value::Number(_) => out.push((key.to_string(), path.to_string())),
+        _ => {}
+    }
+}
+
+fn has_key(v: &Value, key: &str) -> bool {
+    match v {
+        Value::Object(o) => o.iter().any(|(k, x)| k == key || has_key(x, key)),
+        Value::Array(a) => a.iter().any(|x| has_key(x, key)),
+        _ => false,
+    }
+}
+
+/// summary.json gave numbers whose unit was only in a sibling `"unit"` key, or nowhere:
+/// `torsion_from_design_slam` (lb·ft) sat beside `"unit": "lb"`, the footprint forces,
+/// landing moments and the dominant condition's `hs` had no unit at all, and no peak said
+/// where along the hull it was. Every number key now ends in its unit suffix, as CSV
+/// columns do, the `unit` keys are gone and each peak has its station.
+#[test]
+fn summary_json_keys_carry_units_and_peak_stations() {
+    let (m, r) = aalc();
+    let dimensionless = [
+        "index",
+        "condition",
+        "conditions",
+        "conditions_evaluated_at_speed_limit",
+        "failed_frequencies",
+        "probability",
+        "relative_rms_change_on_halving",
+        "k_sigma_most_frequent_condition",
+        "k_sigma_most_severe_condition",
+        "conditions_with_rms_relative_motion_above_quarter_skirt_depth",
+        "landing_load_factor",
+        "mode",
+        "tau_over_period",
+        "amplification",
+    ];
+    for (u, suffixes) in [
+        (
+            UnitSystem::Us,
+            [
+                "_lb", "_lbft", "_ft", "_kn", "_deg", "_s", "_h", "_per_h", "_rad_s2",
+            ],
+        ),
+        (
+            UnitSystem::Si,
+            [
+                "_n", "_nm", "_m", "_kn", "_deg", "_s", "_h", "_per_h", "_rad_s2",
+            ],
+        ),
+    ] {
+        let v = report(m, r, u).summary_json();
+        assert!(!has_key(&v, "unit"), "a sibling `unit` key is left");
+        let mut leaves = Vec::new();
+        numeric_leaves(&v, "", "", &mut leaves);
+        assert!(leaves.len() > 100);
+        for (k, path) in &leaves {
+            assert!(
+                dimensionless.contains(&k.as_str()) || suffixes.iter().any(|s| k.ends_with(s)),
+                "{u:?}: {path} has no unit suffix"
+            );
+        }
+    }
+    let rep = report(m, r, UnitSystem::Us);
+    let v = rep.summary_json();
+    // The torsion of a slam at the starboard bow point is F × 17 ft (c.g. on the centreline).
+    let stbd = v["slam"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["point"] == "bow stbd")
+        .unwrap();
+    let f = stbd["design_slam_force_lb"].as_f64().unwrap();
+    let t = stbd["torsion_from_design_slam_lbft"].as_f64().unwrap();
+    assert!(
+        f > 0.0 && (t - 17.0 * f).abs() < 1e-6 * t,
+        "{t} vs 17 ft × {f}"
+    );
+    assert!(stbd["footprint_sensitivity"]["design_slam_force_half_footprint_lb"].is_number());
+    assert!(v["landing"][0]["bending_at_mid_lbft"].is_number());
+    assert!(v["landing"][2]["torsion_peak_abs_lbft"].as_f64().unwrap() > 0.0);
+    let dom = &v["seaway_limit_loads"]["bending"]["dominant_condition_at_design_level"];
+    assert!(dom["hs_ft"].as_f64().unwrap() > 0.0 && dom.get("hs").is_none());
+    // Peaks and their stations agree with the envelope at that station.
+    let (hog, sag) = rep.envelope(LoadKind::Bending);
+    let b = &v["envelopes"]["bending"];
+    let at = |key: &str| {
+        let x = b[key].as_f64().unwrap() * FT;
+        r.stations_x_m
+            .iter()
+            .position(|s| (s - x).abs() < 1e-9)
+            .unwrap()
+    };
+    let to_lbft = 1.0 / (4.4482216152605 * FT);
+    let peak = hog.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    assert!((b["upper_peak_lbft"].as_f64().unwrap() - peak * to_lbft).abs() < 1e-6 * peak.abs());
+    assert_eq!(hog[at("upper_peak_at_x_ft")], peak);
+    let low = sag.iter().cloned().fold(f64::INFINITY, f64::min);
+    assert_eq!(sag[at("lower_peak_at_x_ft")], low);
+    let s = &v["seaway_limit_loads"]["bending"];
+    let lv = r.level(LoadKind::Bending);
+    let x = s["limit_level_peak_at_x_ft"].as_f64().unwrap() * FT;
+    let i = r
+        .stations_x_m
+        .iter()
+        .position(|s| (s - x).abs() < 1e-9)
+        .unwrap();
+    assert_eq!(lv[i], lv.iter().cloned().fold(0.0, f64::max));
+    assert!(v["seaway_limit_loads"]["transverse_shear"]["limit_level_peak_at_y_ft"].is_number());
+    assert!(v["envelopes"]["transverse_bending"]["upper_peak_at_y_ft"].is_number());
+    // SI keys.
+    let si = report(m, r, UnitSystem::Si).summary_json();
+    assert!(si["slam"][0]["design_slam_force_n"].is_number());
+    assert!(si["envelopes"]["bending"]["upper_at_mid_nm"].is_number());
+    assert!(si["envelopes"]["bending"]["upper_peak_at_x_m"].is_number());
+}
