@@ -204,3 +204,53 @@ fn summary_json_keys_carry_units_and_peak_stations() {
     assert!(si["envelopes"]["bending"]["upper_at_mid_nm"].is_number());
     assert!(si["envelopes"]["bending"]["upper_peak_at_x_m"].is_number());
 }
+
+/// `k_sigma_most_frequent_condition` for torsion was 4.4e17: torsion vanishes by symmetry in
+/// the most frequent (head-sea) condition, so σ was round-off and level/σ meaningless. It is
+/// now `null` with the reason in `…_note`, and each Kσ names its condition.
+#[test]
+fn k_sigma_is_null_when_sigma_is_round_off() {
+    let (m, r) = aalc();
+    let v = report(m, r, UnitSystem::Us).summary_json();
+    let t = &v["seaway_limit_loads"]["torsion"];
+    assert!(
+        t["k_sigma_most_frequent_condition"].is_null(),
+        "{}",
+        t["k_sigma_most_frequent_condition"]
+    );
+    let note = t["k_sigma_most_frequent_condition_note"].as_str().unwrap();
+    assert!(note.contains("round-off"), "{note}");
+    let c = &t["most_frequent_condition"];
+    assert_eq!(c["heading_deg"].as_f64(), Some(180.0), "head seas: {c}");
+    for key in ["index", "regime", "speed_kn", "hs_ft", "weight", "rms_lbft"] {
+        assert!(!c[key].is_null(), "most_frequent_condition.{key}");
+    }
+    let pmax = r
+        .conditions
+        .iter()
+        .map(|c| c.condition.probability)
+        .fold(0.0, f64::max);
+    let i = c["index"].as_u64().unwrap() as usize;
+    assert_eq!(r.conditions[i].condition.probability, pmax);
+    // Where σ is not round-off, Kσ is the library's, a plausible 2–100, and its note null.
+    for kind in LoadKind::ALL {
+        let s = &v["seaway_limit_loads"][kind.name()];
+        let (kf, ks) = r.k_sigma(kind);
+        for (which, lib) in [("most_frequent", kf), ("most_severe", ks)] {
+            let k = &s[format!("k_sigma_{which}_condition")];
+            let note = &s[format!("k_sigma_{which}_condition_note")];
+            assert!(s[format!("{which}_condition")]["index"].is_u64());
+            if let Some(k) = k.as_f64() {
+                assert!(note.is_null());
+                assert!(
+                    (k - lib).abs() <= 1e-12 * lib,
+                    "{kind:?} {which}: {k} vs {lib}"
+                );
+                assert!((2.0..100.0).contains(&k), "{kind:?} {which}: {k}");
+            } else {
+                assert!(note.is_string(), "{kind:?} {which}");
+            }
+        }
+    }
+    assert!(v["seaway_limit_loads"]["torsion"]["k_sigma_most_severe_condition"].is_number());
+}

@@ -198,6 +198,72 @@ fn condition_json(m: &Mission, r: &MissionResult, d: usize, u: UnitSystem) -> se
     serde_json::Value::Object(o)
 }
 
+/// Kσ = design level / σ of one condition, with the condition it belongs to.
+struct KSigma {
+    condition: usize,
+    sigma: f64,
+    /// `None` when σ is zero or round-off against the level.
+    k: Option<f64>,
+    /// Why `k` is `None`.
+    note: Option<String>,
+}
+
+/// σ below this fraction of the design level is round-off (a load that vanishes in that
+/// condition, e.g. torsion by symmetry in head seas): Kσ would be a meaningless 1e17.
+const SIGMA_ROUND_OFF: f64 = 1e-9;
+
+/// Kσ at mid-section (centreline) for the most frequent and the most severe condition, the
+/// conditions chosen as [`MissionResult::k_sigma`] chooses them.
+fn k_sigma(r: &MissionResult, kind: LoadKind) -> Vec<(&'static str, KSigma)> {
+    let i = if kind.is_transverse() {
+        r.centreline_index
+    } else {
+        r.mid_index
+    };
+    let level = r.level(kind)[i];
+    let sig = |c: usize| r.conditions[c].moments.load(kind)[i].rms();
+    let n = r.conditions.len();
+    let frequent = (0..n).max_by(|a, b| {
+        let p = |c: usize| r.conditions[c].condition.probability;
+        p(*a).total_cmp(&p(*b))
+    });
+    let severe = (0..n).max_by(|a, b| sig(*a).total_cmp(&sig(*b)));
+    let mut v = Vec::new();
+    for (which, c) in [("most_frequent", frequent), ("most_severe", severe)] {
+        let Some(c) = c else { continue };
+        let sigma = sig(c);
+        let (k, note) = if sigma > SIGMA_ROUND_OFF * level && sigma > 0.0 {
+            (Some(level / sigma), None)
+        } else {
+            (
+                None,
+                Some(if level > 0.0 {
+                    format!(
+                        "undefined: sigma of {} in this condition is {:.1e} x the design level, below {SIGMA_ROUND_OFF:e} (round-off: the load vanishes there, as torsion does by symmetry in head seas)",
+                        kind.name(),
+                        sigma / level
+                    )
+                } else {
+                    format!(
+                        "undefined: the design level and sigma of {} in this condition are both 0",
+                        kind.name()
+                    )
+                }),
+            )
+        };
+        v.push((
+            which,
+            KSigma {
+                condition: c,
+                sigma,
+                k,
+                note,
+            },
+        ));
+    }
+    v
+}
+
 /// The seaway part of summary.json.
 pub fn seaway_summary(m: &Mission, r: &MissionResult, u: UnitSystem) -> serde_json::Value {
     let mut loads = serde_json::Map::new();
@@ -209,7 +275,6 @@ pub fn seaway_summary(m: &Mission, r: &MissionResult, u: UnitSystem) -> serde_js
         };
         let d = kind.dim();
         let level = r.level(kind)[i];
-        let (kf, ks) = r.k_sigma(kind);
         let dom = r.dominant_condition[kind_index(kind)].map(|c| condition_json(m, r, c, u));
         let (ip, peak) = extreme(r.level(kind), 1.0);
         let mut o = serde_json::Map::new();
@@ -222,8 +287,13 @@ pub fn seaway_summary(m: &Mission, r: &MissionResult, u: UnitSystem) -> serde_js
             station_key("limit_level_peak", kind, u),
             json!(station_value(r, kind, ip, u)),
         );
-        o.insert("k_sigma_most_frequent_condition".into(), json!(kf));
-        o.insert("k_sigma_most_severe_condition".into(), json!(ks));
+        for (which, ks) in k_sigma(r, kind) {
+            let mut c = condition_json(m, r, ks.condition, u);
+            c[col("rms", d, u)] = json!(out(ks.sigma, d, u));
+            o.insert(format!("k_sigma_{which}_condition"), json!(ks.k));
+            o.insert(format!("k_sigma_{which}_condition_note"), json!(ks.note));
+            o.insert(format!("{which}_condition"), c);
+        }
         o.insert("dominant_condition_at_design_level".into(), json!(dom));
         loads.insert(kind.name().to_string(), serde_json::Value::Object(o));
     }
