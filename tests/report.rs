@@ -254,3 +254,47 @@ fn k_sigma_is_null_when_sigma_is_round_off() {
     }
     assert!(v["seaway_limit_loads"]["torsion"]["k_sigma_most_severe_condition"].is_number());
 }
+
+/// The slam law description (slam.csv comment, summary.json `slam_force_law`) printed
+/// `A = 11.89158912 m²` in US outputs and left ρ_w out. It is now in the output unit system
+/// (`A = 128 ft²`) and states ρ_w with its unit.
+#[test]
+fn slam_law_is_described_in_the_output_units() {
+    let (m, r) = aalc();
+    let us = report(m, r, UnitSystem::Us);
+    let law = us.summary_json()["slam_force_law"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    assert!(
+        law.contains("A = 128 ft²") && law.contains("ρ_w = 1.9905 slug/ft³"),
+        "{law}"
+    );
+    assert!(!law.contains("m²"), "{law}");
+    let csv = file(&us, "slam.csv");
+    assert!(
+        comments(&csv)
+            .iter()
+            .any(|l| l.contains("slam force law") && l.contains(&law)),
+        "{csv}"
+    );
+    let si = report(m, r, UnitSystem::Si).summary_json()["slam_force_law"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    assert!(
+        si.contains("A = 11.89158912 m²") && si.contains("kg/m³") && !si.contains("ft"),
+        "{si}"
+    );
+    // A tabulated law: velocities and forces in the output units.
+    let mut t = m.clone();
+    t.craft.slam.as_mut().unwrap().law = acv_loads::craft::SlamLaw::Table {
+        velocity_mps: vec![0.0, 10.0 * FT],
+        force_n: vec![0.0, 1000.0 * 4.4482216152605],
+    };
+    let law = report(&t, r, UnitSystem::Us).summary_json()["slam_force_law"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    assert!(law.contains("(10 ft/s, 1000 lb)"), "{law}");
+}

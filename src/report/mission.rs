@@ -1,6 +1,7 @@
 //! Mission outputs: every file of the output directory as (name, bytes).
 
 use super::{col, num, out, sign_convention_lines, Csv};
+use crate::craft::SlamLaw;
 use crate::loads::LoadKind;
 use crate::mission::run::{kind_index, MissionResult};
 use crate::mission::Mission;
@@ -139,6 +140,38 @@ pub fn seaway_files(m: &Mission, r: &MissionResult, u: UnitSystem) -> Vec<OutFil
     }
     files.push(("conditions.csv".to_string(), cond.to_bytes()));
     files
+}
+
+/// One line naming the slam force law and its parameters in the report's unit system
+/// (the law's own `describe` is SI), with the water density the pressure law uses.
+pub fn describe_slam_law(law: &SlamLaw, water_density_kg_m3: f64, u: UnitSystem) -> String {
+    let q = |v: f64, d: Dim| format!("{} {}", num(out(v, d, u)), d.label(u));
+    match law {
+        SlamLaw::PressureCoefficient {
+            coefficient,
+            area_m2,
+        } => format!(
+            "pressure-coefficient law F = ½ ρ_w C A v², C = {}, A = {}, ρ_w = {}",
+            num(*coefficient),
+            q(*area_m2, Dim::Area),
+            q(water_density_kg_m3, Dim::Density)
+        ),
+        SlamLaw::Table {
+            velocity_mps,
+            force_n,
+        } => {
+            let rows: Vec<String> = velocity_mps
+                .iter()
+                .zip(force_n)
+                .map(|(v, f)| format!("({}, {})", q(*v, Dim::Speed), q(*f, Dim::Force)))
+                .collect();
+            format!(
+                "tabulated law F(v), {} rows {}, linear between rows, F ∝ v² beyond the last and below the first",
+                rows.len(),
+                rows.join(", ")
+            )
+        }
+    }
 }
 
 /// Index and value of the largest (`sign` = 1) or smallest (`sign` = −1) entry, the first
@@ -488,7 +521,10 @@ impl<'a> MissionReport<'a> {
         header(m, &mut slam);
         match &m.craft.slam {
             Some(s) => {
-                slam.comment(format!("slam force law: {}", s.law.describe()));
+                slam.comment(format!(
+                    "slam force law: {}",
+                    describe_slam_law(&s.law, m.craft.water_density_kg_m3, u)
+                ));
             }
             None => {
                 slam.comment("the craft file gives no slam force law: no slam loads");
@@ -618,7 +654,11 @@ impl<'a> MissionReport<'a> {
             })
             .collect();
         v["combination_rule"] = json!(m.combination.name());
-        v["slam_force_law"] = json!(m.craft.slam.as_ref().map(|s| s.law.describe()));
+        v["slam_force_law"] = json!(m.craft.slam.as_ref().map(|s| describe_slam_law(
+            &s.law,
+            m.craft.water_density_kg_m3,
+            u
+        )));
         v["slam"] = json!(points);
         v["structural_dynamic"] = json!(sd);
         v["envelopes"] = serde_json::Value::Object(env);
