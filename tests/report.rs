@@ -298,3 +298,47 @@ fn slam_law_is_described_in_the_output_units() {
         .to_string();
     assert!(law.contains("(10 ft/s, 1000 lb)"), "{law}");
 }
+
+/// exceedance_midsection.csv had one `level` column holding lb and lb·ft mixed (the unit in a
+/// separate `level_unit` column). It is now wide: a unit-suffixed level column and a rate
+/// column per load.
+#[test]
+fn exceedance_levels_have_one_unit_per_column() {
+    let (m, r) = aalc();
+    for (u, f, mo) in [(UnitSystem::Us, "lb", "lbft"), (UnitSystem::Si, "n", "nm")] {
+        let csv = file(&report(m, r, u), "exceedance_midsection.csv");
+        let (header, rows) = table(&csv);
+        let want: Vec<String> = [
+            ("shear", f),
+            ("bending_moment", mo),
+            ("torsion", mo),
+            ("transverse_shear", f),
+            ("transverse_bending_moment", mo),
+        ]
+        .iter()
+        .flat_map(|(n, s)| {
+            [
+                format!("{n}_level_{s}"),
+                format!("{n}_occurrences_per_hour"),
+            ]
+        })
+        .collect();
+        assert_eq!(header, want);
+        assert_eq!(rows.len(), 61);
+        assert!(comments(&csv)
+            .iter()
+            .any(|l| l.contains("mid-section station x =")));
+        // The bending columns are the library's curve at the mid-section, in lb·ft / N·m.
+        let curve = r.exceedance_curve(LoadKind::Bending, r.mid_index, 61);
+        let scale = match u {
+            UnitSystem::Us => 1.0 / (4.4482216152605 * FT),
+            UnitSystem::Si => 1.0,
+        };
+        for (row, (l, rate)) in rows.iter().zip(&curve) {
+            let lv: f64 = row[2].parse().unwrap();
+            let rv: f64 = row[3].parse().unwrap();
+            assert!((lv - l * scale).abs() <= 1e-9 * (l * scale).abs().max(1.0));
+            assert!((rv - rate).abs() <= 1e-9 * rate.abs().max(1e-300));
+        }
+    }
+}

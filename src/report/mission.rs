@@ -28,43 +28,43 @@ fn header(m: &Mission, c: &mut Csv) {
 /// The long-term seaway files (the mission issue's outputs).
 pub fn seaway_files(m: &Mission, r: &MissionResult, u: UnitSystem) -> Vec<OutFile> {
     let mut files = Vec::new();
-    // Exceedance curves at mid-section (longitudinal) and centreline (transverse).
-    let mut ex = Csv::new(vec![
-        "load".into(),
-        "station".into(),
-        "level".into(),
-        "level_unit".into(),
-        "occurrences_per_hour".into(),
-    ]);
+    // Exceedance curves at mid-section (longitudinal) and centreline (transverse): one
+    // level column (with its unit) and one rate column per load, 61 rows.
+    const LEVELS: usize = 61;
+    let mut head = Vec::new();
+    for kind in LoadKind::ALL {
+        head.push(col(&format!("{}_level", kind.column_name()), kind.dim(), u));
+        head.push(format!("{}_occurrences_per_hour", kind.column_name()));
+    }
+    let mut ex = Csv::new(head);
     header(m, &mut ex);
     ex.comment("long-term exceedance: rate of peaks at or above each level, per operating hour, summed over all conditions");
-    for kind in LoadKind::ALL {
-        let (i, at) = if kind.is_transverse() {
-            (
-                r.centreline_index,
-                format!(
-                    "y={}",
-                    num(out(r.stations_y_m[r.centreline_index], Dim::Length, u))
-                ),
-            )
-        } else {
-            (
-                r.mid_index,
-                format!(
-                    "x={}",
-                    num(out(r.stations_x_m[r.mid_index], Dim::Length, u))
-                ),
-            )
-        };
-        for (l, rate) in r.exceedance_curve(kind, i, 61) {
-            ex.push(vec![
-                kind.name().into(),
-                format!("{at} {}", Dim::Length.suffix(u)),
-                num(out(l, kind.dim(), u)),
-                kind.dim().label(u).into(),
-                num(rate),
-            ]);
+    ex.comment(format!(
+        "shear, bending_moment, torsion at the mid-section station x = {} {l}; transverse_shear, transverse_bending_moment at the centreline station y = {} {l}",
+        num(out(r.stations_x_m[r.mid_index], Dim::Length, u)),
+        num(out(r.stations_y_m[r.centreline_index], Dim::Length, u)),
+        l = Dim::Length.label(u)
+    ));
+    ex.comment("each load has its own levels, evenly from 0 to 1.5 x max(design level, largest single-condition rms)");
+    let curves: Vec<Vec<(f64, f64)>> = LoadKind::ALL
+        .iter()
+        .map(|&kind| {
+            let i = if kind.is_transverse() {
+                r.centreline_index
+            } else {
+                r.mid_index
+            };
+            r.exceedance_curve(kind, i, LEVELS)
+        })
+        .collect();
+    for row in 0..LEVELS {
+        let mut cells = Vec::new();
+        for (kind, c) in LoadKind::ALL.iter().zip(&curves) {
+            let (l, rate) = c[row];
+            cells.push(out(l, kind.dim(), u));
+            cells.push(rate);
         }
+        ex.push_numbers(&cells);
     }
     files.push(("exceedance_midsection.csv".to_string(), ex.to_bytes()));
 
