@@ -342,3 +342,33 @@ fn exceedance_levels_have_one_unit_per_column() {
         }
     }
 }
+
+/// envelopes_transverse.csv and seaway_limit_transverse.csv lacked the axes and sign-convention
+/// comment lines the longitudinal files have and the docs promise, and nothing defined hog and
+/// sag for transverse bending. Both now state them.
+#[test]
+fn transverse_files_state_axes_and_signs() {
+    let (m, r) = aalc();
+    let rep = report(m, r, UnitSystem::Us);
+    for name in ["envelopes_transverse.csv", "seaway_limit_transverse.csv"] {
+        let csv = file(&rep, name);
+        let c = comments(&csv);
+        let has = |needle: &str| c.iter().any(|l| l.contains(needle));
+        assert!(has("axes: x forward, y starboard, z down"), "{name}");
+        assert!(has("transverse shear: net downward force"), "{name}");
+        assert!(
+            has("transverse bending") && has("positive = hogging across the beam"),
+            "{name}"
+        );
+        assert!(has("sags, negative"), "{name}");
+    }
+    for name in [
+        "envelopes_longitudinal.csv",
+        "seaway_limit_longitudinal.csv",
+    ] {
+        let csv = file(&rep, name);
+        assert!(comments(&csv)
+            .iter()
+            .any(|l| l.contains("bending: positive = hogging")));
+    }
+}

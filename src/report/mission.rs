@@ -1,6 +1,6 @@
 //! Mission outputs: every file of the output directory as (name, bytes).
 
-use super::{col, num, out, sign_convention_lines, Csv};
+use super::{col, num, out, sign_convention_lines, transverse_sign_convention_lines, Csv};
 use crate::craft::SlamLaw;
 use crate::loads::LoadKind;
 use crate::mission::run::{kind_index, MissionResult};
@@ -95,6 +95,9 @@ pub fn seaway_files(m: &Mission, r: &MissionResult, u: UnitSystem) -> Vec<OutFil
     ]);
     header(m, &mut tra);
     tra.comment("seaway load amplitude exceeded once per return period at each transverse station");
+    for l in transverse_sign_convention_lines() {
+        tra.comment(l);
+    }
     for (i, y) in r.stations_y_m.iter().enumerate() {
         tra.push_numbers(&[
             out(*y, Dim::Length, u),
@@ -494,6 +497,10 @@ impl<'a> MissionReport<'a> {
         let mut tra = Csv::new(header_t);
         header(m, &mut tra);
         tra.comment("transverse loads: static +/- seaway (no slam)");
+        tra.comment("static_upper_side / static_lower_side: static load of the weight condition that is worst for that side");
+        for l in transverse_sign_convention_lines() {
+            tra.comment(l);
+        }
         for (j, y) in r.stations_y_m.iter().enumerate() {
             let mut row = vec![out(*y, Dim::Length, u)];
             for kind in TRA {

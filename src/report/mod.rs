@@ -98,6 +98,16 @@ pub fn sign_convention_lines() -> Vec<String> {
     ]
 }
 
+/// The sign conventions every transverse load file states (the transverse loads are those
+/// of the part of the hull to port of a station y).
+pub fn transverse_sign_convention_lines() -> Vec<String> {
+    vec![
+        "axes: x forward, y starboard, z down; stations y from the centreline, positive to starboard".into(),
+        "transverse shear: net downward force on the part of the hull to port of the station; positive/negative envelopes = static (upper/lower side) +/- seaway".into(),
+        "transverse bending: moment about the fore-and-aft axis of the forces to port of the station; positive = hogging across the beam (upper fibres in tension, the centreline bowed up relative to the sides; a downward load on the centreline of a hull supported at its sides sags, negative); hog envelope = static upper side + seaway, sag = static lower side - seaway".into(),
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
