@@ -372,3 +372,84 @@ fn transverse_files_state_axes_and_signs() {
             .any(|l| l.contains("bending: positive = hogging")));
     }
 }
+
+/// The console summary printed "static 237455" for bending: the hog-side static of one
+/// weight condition, while the sag envelope used the other's. It now prints both static
+/// sides, each with the weight condition it comes from, and the peak of each envelope with
+/// its station, not only the mid-section value.
+#[test]
+fn console_summary_names_both_static_sides_and_envelope_peaks() {
+    use acv_loads::dynamics::Model;
+    use acv_loads::loads::{static_loads, StationSpec, Stations};
+    use acv_loads::report::tables::fmt_sig;
+    let (m, r) = aalc();
+    let rep = report(m, r, UnitSystem::Us);
+    let text = rep.summary_text();
+    let line = |start: &str| {
+        text.lines()
+            .find(|l| l.trim_start().starts_with(start))
+            .unwrap_or_else(|| panic!("no `{start}` line in\n{text}"))
+            .to_string()
+    };
+    // Static bending at mid-section per weight condition, computed here.
+    let spec = StationSpec::List {
+        x_from_aft_m: r.stations_x_m.clone(),
+        y_m: r.stations_y_m.clone(),
+    };
+    let statics: Vec<(String, f64)> = m
+        .craft
+        .configurations()
+        .iter()
+        .zip(&m.craft.conditions)
+        .map(|(cfg, name)| {
+            let st = Stations::new(cfg, &spec).unwrap();
+            let s = static_loads(&Model::new(cfg), &st).unwrap();
+            (name.clone(), s.bending_nm[r.mid_index].re)
+        })
+        .collect();
+    let hog = statics.iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+    let sag = statics.iter().min_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+    assert_ne!(
+        hog.0, sag.0,
+        "the AALC's two sides come from different weights"
+    );
+    let lbft = 1.0 / (4.4482216152605 * FT);
+    let b = line("bending at mid-section");
+    for (side, (w, v)) in [("hog", hog), ("sag", sag)] {
+        let want = format!("{} lb·ft ({w}) on the {side} side", fmt_sig(v * lbft));
+        assert!(b.contains(&want), "`{want}` not in {b}");
+    }
+    // The peak lines follow each load's line.
+    let lines: Vec<&str> = text.lines().collect();
+    let k = lines
+        .iter()
+        .position(|l| l.contains("bending at mid-section"))
+        .unwrap();
+    let (up, lo) = rep.envelope(LoadKind::Bending);
+    let iu = (0..up.len()).fold(0, |a, i| if up[i] > up[a] { i } else { a });
+    let want = format!(
+        "peaks along the hull: hog {} lb·ft at x = {} ft, sag ",
+        fmt_sig(up[iu] * lbft),
+        fmt_sig(r.stations_x_m[iu] / FT)
+    );
+    assert!(
+        lines[k + 1].contains(&want),
+        "`{want}` not in {}",
+        lines[k + 1]
+    );
+    let il = (0..lo.len()).fold(0, |a, i| if lo[i] < lo[a] { i } else { a });
+    assert!(lines[k + 1].ends_with(&format!(
+        "sag {} lb·ft at x = {} ft",
+        fmt_sig(lo[il] * lbft),
+        fmt_sig(r.stations_x_m[il] / FT)
+    )));
+    // Torsion of the symmetric craft: static zero by symmetry, the same in every weight.
+    let t = line("torsion at mid-section");
+    assert!(
+        t.contains("static 0 lb·ft (all weights) on the positive side"),
+        "{t}"
+    );
+    assert!(line("transverse_bending at centreline y = 0 ft").contains("on the sag side"));
+    assert!(text.contains("peaks across the hull: hog"));
+    assert!(!text.contains("e-1"), "round-off printed:\n{text}");
+}

@@ -366,6 +366,9 @@ pub struct MissionReport<'a> {
     pub result: &'a MissionResult,
     pub limits: crate::mission::limit::LimitLoads,
     pub units: UnitSystem,
+    /// Static load per weight condition (craft order), per kind, per station (SI): which
+    /// condition gives each envelope side its static load.
+    static_by_weight: Vec<[Vec<f64>; 5]>,
 }
 
 const LON: [LoadKind; 3] = [LoadKind::Shear, LoadKind::Bending, LoadKind::Torsion];
@@ -386,12 +389,47 @@ impl<'a> MissionReport<'a> {
         units: UnitSystem,
     ) -> crate::Result<Self> {
         let limits = crate::mission::limit::LimitLoads::compute(mission, result)?;
+        let spec = crate::loads::StationSpec::List {
+            x_from_aft_m: result.stations_x_m.clone(),
+            y_m: result.stations_y_m.clone(),
+        };
+        let mut static_by_weight = Vec::new();
+        for cfg in mission.craft.configurations() {
+            let st = crate::loads::Stations::new(&cfg, &spec)?;
+            let s = crate::loads::static_loads(&crate::dynamics::Model::new(&cfg), &st)?;
+            static_by_weight.push(LoadKind::ALL.map(|k| s.get(k).iter().map(|c| c.re).collect()));
+        }
         Ok(MissionReport {
             mission,
             result,
             limits,
             units,
+            static_by_weight,
         })
+    }
+
+    /// The largest |static load| of `kind` over stations and weight conditions: static
+    /// values below 1e-9 of it are round-off (a zero by symmetry).
+    fn static_scale(&self, kind: LoadKind) -> f64 {
+        let k = kind_index(kind);
+        self.static_by_weight
+            .iter()
+            .flat_map(|s| s[k].iter())
+            .fold(0.0f64, |a, x| a.max(x.abs()))
+    }
+
+    /// The weight condition whose static load of `kind` at station `i` is the largest
+    /// (`sign` = 1, the upper side) or smallest (−1), or "all weights" when they agree to
+    /// round-off.
+    fn static_side_weight(&self, kind: LoadKind, i: usize, sign: f64) -> String {
+        let k = kind_index(kind);
+        let v: Vec<f64> = self.static_by_weight.iter().map(|s| s[k][i]).collect();
+        let (hi, lo) = (extreme(&v, 1.0).1, extreme(&v, -1.0).1);
+        if v.len() > 1 && hi - lo <= 1e-9 * self.static_scale(kind) {
+            return "all weights".into();
+        }
+        let (w, _) = extreme(&v, sign);
+        self.mission.craft.conditions[w].clone()
     }
 
     /// Upper and lower envelope of one load kind at the stations (SI).
@@ -720,30 +758,50 @@ impl<'a> MissionReport<'a> {
             }
         }
         let mid = r.mid_index;
+        let sig = super::tables::fmt_sig;
         for kind in LoadKind::ALL {
             let k = kind_index(kind);
             let e = &lim.envelopes[k];
-            let i = if kind.is_transverse() {
-                r.centreline_index
+            let (i, at, axis, along) = if kind.is_transverse() {
+                (r.centreline_index, "centreline", "y", "across")
             } else {
-                mid
+                (mid, "mid-section", "x", "along")
             };
             let (a, b) = side_names(kind);
+            let d = kind.dim();
+            let q = |v: f64| format!("{} {}", sig(out(v, d, u)), d.label(u));
+            let round_off = 1e-9 * self.static_scale(kind);
+            let q_static = |v: f64| q(if v.abs() <= round_off { 0.0 } else { v });
+            let station = |j: usize| {
+                format!(
+                    "{axis} = {} {}",
+                    sig(station_value(r, kind, j, u)),
+                    Dim::Length.label(u)
+                )
+            };
             let _ = writeln!(
                 s,
-                "  {:<19} at {}: seaway 1/{}-hr {} {u_}, static {}, {a} {} / {b} {} {u_}",
+                "  {} at {at} {}: seaway 1/{}-hr {}; static {} ({}) on the {a} side, {} ({}) on the {b} side; {a} {} / {b} {}",
                 kind.name(),
-                if kind.is_transverse() {
-                    "centreline"
-                } else {
-                    "mid-section"
-                },
+                station(i),
                 num(m.return_period_h),
-                super::tables::fmt_sig(out(r.level(kind)[i], kind.dim(), u)),
-                super::tables::fmt_sig(out(lim.static_upper[k][i], kind.dim(), u)),
-                super::tables::fmt_sig(out(e.upper[i], kind.dim(), u)),
-                super::tables::fmt_sig(out(e.lower[i], kind.dim(), u)),
-                u_ = kind.dim().label(u),
+                q(r.level(kind)[i]),
+                q_static(lim.static_upper[k][i]),
+                self.static_side_weight(kind, i, 1.0),
+                q_static(lim.static_lower[k][i]),
+                self.static_side_weight(kind, i, -1.0),
+                q(e.upper[i]),
+                q(e.lower[i]),
+            );
+            let (iu, pu) = extreme(&e.upper, 1.0);
+            let (il, pl) = extreme(&e.lower, -1.0);
+            let _ = writeln!(
+                s,
+                "      peaks {along} the hull: {a} {} at {}, {b} {} at {}",
+                q(pu),
+                station(iu),
+                q(pl),
+                station(il),
             );
         }
         s
