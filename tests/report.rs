@@ -453,3 +453,71 @@ fn console_summary_names_both_static_sides_and_envelope_peaks() {
     assert!(text.contains("peaks across the hull: hog"));
     assert!(!text.contains("e-1"), "round-off printed:\n{text}");
 }
+
+/// The console summary never printed the frequency-grid check, so a check on the dominant
+/// condition that failed to converge (`grid_check` Err) went unseen. It now prints the
+/// result, and a warning when it failed.
+#[test]
+fn console_summary_warns_when_the_grid_check_fails() {
+    let (m, r) = aalc();
+    let text = report(m, r, UnitSystem::Us).summary_text();
+    let (d, ok) = r.grid_check.as_ref().unwrap();
+    assert!(ok.is_ok());
+    assert!(
+        text.contains(&format!("frequency-grid check on condition {d} ")),
+        "{text}"
+    );
+    assert!(!text.contains("warning: the frequency-grid check"));
+    let mut bad = r.clone();
+    bad.grid_check = Some((
+        *d,
+        Err("the rms did not settle to 1e-3 in 6 halvings".into()),
+    ));
+    let text = report(m, &bad, UnitSystem::Us).summary_text();
+    let w = text
+        .lines()
+        .find(|l| l.contains("warning: the frequency-grid check"))
+        .unwrap_or_else(|| panic!("no warning in\n{text}"));
+    assert!(
+        w.contains("did not converge") && w.contains("did not settle to 1e-3"),
+        "{w}"
+    );
+}
+
+/// The console summary said nothing when the model could not be solved at some frequencies
+/// (`failed_abs_freq`, left out of the sums). It now warns, with the counts.
+#[test]
+fn console_summary_warns_about_failed_frequencies() {
+    let (m, r) = aalc();
+    let text = report(m, r, UnitSystem::Us).summary_text();
+    assert!(!text.contains("could not be solved"), "{text}");
+    let mut bad = r.clone();
+    bad.conditions[3].moments.failed_abs_freq.extend([0.5, 0.7]);
+    bad.conditions[9].moments.failed_abs_freq.push(1.1);
+    let text = report(m, &bad, UnitSystem::Us).summary_text();
+    assert!(
+        text.contains("warning: the model could not be solved at 3 frequencies in 2 conditions"),
+        "{text}"
+    );
+}
+
+/// A craft with a slam law but no `hull_beam` silently had no structural-dynamic slam. The
+/// summary now notes that the dynamic slam part is omitted and why.
+#[test]
+fn console_summary_notes_omitted_dynamic_slam() {
+    let (m, r) = aalc();
+    let needle = "no `hull_beam`: the structural-dynamic slam part is omitted";
+    assert!(!report(m, r, UnitSystem::Us).summary_text().contains(needle));
+    let mut bare = m.clone();
+    bare.craft.hull_beam = None;
+    let rep = report(&bare, r, UnitSystem::Us);
+    let text = rep.summary_text();
+    assert!(text.contains(needle), "{text}");
+    assert!(rep.limits.sd.is_none());
+    // No slam law: nothing to omit, no note.
+    let mut none = bare.clone();
+    none.craft.slam = None;
+    assert!(!report(&none, r, UnitSystem::Us)
+        .summary_text()
+        .contains(needle));
+}

@@ -733,6 +733,36 @@ impl<'a> MissionReport<'a> {
         if limited > 0 {
             let _ = writeln!(s, "  note: {limited} conditions had their cell speed above the craft's speed-in-waves limit and were evaluated at the limit");
         }
+        match &r.grid_check {
+            Some((d, Ok(change))) => {
+                let _ = writeln!(s, "  frequency-grid check on condition {d} (dominant at mid-section bending): the rms changes by {change:.1e} when the step is halved");
+            }
+            Some((d, Err(e))) => {
+                let _ = writeln!(s, "  warning: the frequency-grid check on condition {d} (dominant at mid-section bending) did not converge: {e}; the spectral sums may be under-resolved");
+            }
+            None => {
+                let _ = writeln!(s, "  note: no frequency-grid check (no condition reaches the design level of mid-section bending)");
+            }
+        }
+        let failed: Vec<usize> = r
+            .conditions
+            .iter()
+            .map(|c| c.moments.failed_abs_freq.len())
+            .filter(|n| *n > 0)
+            .collect();
+        if !failed.is_empty() {
+            let n: usize = failed.iter().sum();
+            let _ = writeln!(
+                s,
+                "  warning: the model could not be solved at {n} frequenc{} in {} condition{}; they are left out of the spectral sums, so those conditions' loads are underestimated (conditions.csv `failed_frequencies`)",
+                if n == 1 { "y" } else { "ies" },
+                failed.len(),
+                if failed.len() == 1 { "" } else { "s" }
+            );
+        }
+        if m.craft.slam.is_some() && m.craft.hull_beam.is_none() {
+            let _ = writeln!(s, "  note: the craft has a slam force law but no `hull_beam`: the structural-dynamic slam part is omitted (its modes need EI and GJ), so the envelopes hold static, quasi-static slam and seaway only and the dynamic_slam columns are 0");
+        }
         for p in &lim.points {
             if p.design_force_n > 0.0 {
                 let _ = writeln!(
