@@ -5,7 +5,7 @@
 use acv_loads::loads::LoadKind;
 use acv_loads::mission::run::MissionResult;
 use acv_loads::mission::Mission;
-use acv_loads::report::mission::MissionReport;
+use acv_loads::report::mission::{Comparison, MissionReport};
 use acv_loads::units::UnitSystem;
 use serde_json::Value;
 use std::path::PathBuf;
@@ -520,4 +520,71 @@ fn console_summary_notes_omitted_dynamic_slam() {
     assert!(!report(&none, r, UnitSystem::Us)
         .summary_text()
         .contains(needle));
+}
+
+/// compare printed "NaN" as the ratio when the second mission's value was 0 (a mission
+/// without slam). The text now prints "∞" for x/0 (x ≠ 0) and "—" for 0/0, and compare.csv
+/// leaves the ratio cell empty.
+#[test]
+fn compare_ratio_against_zero_is_not_nan() {
+    let (m, r) = aalc();
+    let mut calm = m.clone();
+    calm.name = "noslam".into();
+    calm.craft.slam = None;
+    let with = report(m, r, UnitSystem::Us);
+    let without = report(&calm, r, UnitSystem::Us);
+    let row = |text: &str, label: &str| {
+        text.lines()
+            .find(|l| l.contains(label))
+            .unwrap_or_else(|| panic!("no {label} in\n{text}"))
+            .to_string()
+    };
+    let text = Comparison::new(&with, &without).table();
+    assert!(!text.contains("NaN"), "{text}");
+    for label in [
+        "mid bending: quasi-static slam",
+        "mid bending: dynamic slam",
+    ] {
+        assert!(
+            row(&text, label).trim_end().ends_with(" ∞"),
+            "{}",
+            row(&text, label)
+        );
+    }
+    assert!(row(&text, "mid bending: seaway")
+        .trim_end()
+        .ends_with(" 1.00"));
+    let same = Comparison::new(&without, &without).table();
+    assert!(!same.contains("NaN"), "{same}");
+    assert!(row(&same, "mid bending: quasi-static slam")
+        .trim_end()
+        .ends_with(" —"));
+    assert_eq!(Comparison::ratio_text(-2.0, 0.0), "−∞");
+    assert_eq!(Comparison::ratio_text(3.0, 2.0), "1.50");
+    // compare.csv: the ratio cell is empty, the others parse.
+    let files = Comparison::new(&with, &without).files();
+    let csv = String::from_utf8(
+        files
+            .iter()
+            .find(|f| f.0 == "compare.csv")
+            .unwrap()
+            .1
+            .clone(),
+    )
+    .unwrap();
+    let (header, rows) = table(&csv);
+    assert_eq!(
+        header,
+        [
+            "quantity",
+            "first_aalc_lbft",
+            "second_noslam_lbft",
+            "ratio_first_over_second"
+        ]
+    );
+    let cell = |key: &str| rows.iter().find(|r| r[0] == key).unwrap()[3].clone();
+    assert_eq!(cell("mid_bending_quasi_static_slam"), "");
+    assert_eq!(cell("mid_bending_dynamic_slam"), "");
+    assert_eq!(cell("mid_bending_seaway"), "1");
+    assert!(rows.iter().all(|r| r[1].parse::<f64>().is_ok()));
 }

@@ -913,7 +913,110 @@ impl<'a> Comparison<'a> {
             super::plot::compare_svg(self, LoadKind::Torsion).into_bytes(),
         ));
         files.push(("compare.txt".into(), self.table().into_bytes()));
+        files.push(("compare.csv".into(), self.table_csv()));
         files
+    }
+
+    /// The compared quantities: (CSV key, label, first, second, dimension), SI.
+    fn rows(&self) -> Vec<(String, String, f64, f64, Dim)> {
+        let mut rows = Vec::new();
+        let mid = |rep: &MissionReport, v: &[f64]| Self::at_fraction(rep, v, 0.5);
+        let (ua, la) = self.a.envelope(LoadKind::Bending);
+        let (ub, lb) = self.b.envelope(LoadKind::Bending);
+        let mo = Dim::Moment;
+        rows.push((
+            "mid_section_hogging".into(),
+            "mid-section hogging".into(),
+            mid(self.a, ua),
+            mid(self.b, ub),
+            mo,
+        ));
+        rows.push((
+            "mid_section_sagging".into(),
+            "mid-section sagging".into(),
+            mid(self.a, la),
+            mid(self.b, lb),
+            mo,
+        ));
+        let peak = |rep: &MissionReport| {
+            let (up, lo) = rep.envelope(LoadKind::Torsion);
+            up.iter().chain(lo).map(|x| x.abs()).fold(0.0, f64::max)
+        };
+        rows.push((
+            "peak_abs_torsion".into(),
+            "peak torsion".into(),
+            peak(self.a),
+            peak(self.b),
+            mo,
+        ));
+        for (x, y) in Self::components(self.a)
+            .iter()
+            .zip(Self::components(self.b))
+        {
+            rows.push((
+                format!("mid_bending_{}", x.0.replace([' ', '-'], "_")),
+                format!("  mid bending: {}", x.0),
+                x.1,
+                y.1,
+                mo,
+            ));
+        }
+        rows
+    }
+
+    /// The mid-section bending components (sag side), as magnitudes.
+    fn components(rep: &MissionReport) -> [(&'static str, f64); 4] {
+        let k = kind_index(LoadKind::Bending);
+        let i = rep.result.mid_index;
+        let l = &rep.limits;
+        [
+            ("static", l.static_lower[k][i].abs()),
+            ("quasi-static slam", l.quasi_static[k][i].abs()),
+            ("dynamic slam", l.dynamic[k][i].abs()),
+            ("seaway", rep.result.level(LoadKind::Bending)[i]),
+        ]
+    }
+
+    /// first/second, `None` when the second is 0 (no ratio to give).
+    fn ratio(va: f64, vb: f64) -> Option<f64> {
+        (vb != 0.0).then(|| va / vb)
+    }
+
+    /// The ratio as printed: two decimals, "∞" (or "−∞") for x/0 with x ≠ 0, "—" for 0/0.
+    pub fn ratio_text(va: f64, vb: f64) -> String {
+        match Self::ratio(va, vb) {
+            Some(r) => format!("{r:.2}"),
+            None if va > 0.0 => "∞".into(),
+            None if va < 0.0 => "−∞".into(),
+            None => "—".into(),
+        }
+    }
+
+    /// compare.csv: the table of `compare.txt`, the ratio cell empty where the second
+    /// mission's value is 0.
+    pub fn table_csv(&self) -> Vec<u8> {
+        let u = self.a.units;
+        let (na, nb) = (&self.a.mission.name, &self.b.mission.name);
+        let rows = self.rows();
+        // One unit per column: every compared quantity is a moment.
+        debug_assert!(rows.iter().all(|r| r.4 == Dim::Moment));
+        let mut c = Csv::new(vec![
+            "quantity".into(),
+            col(&format!("first_{na}"), Dim::Moment, u),
+            col(&format!("second_{nb}"), Dim::Moment, u),
+            "ratio_first_over_second".into(),
+        ]);
+        c.comment(format!("missions `{na}` (first) and `{nb}` (second): mid-section bending envelopes, peak |torsion| envelope and the mid-section bending components as magnitudes (static: lower side)"));
+        c.comment("ratio_first_over_second is empty where the second mission's value is 0");
+        for (key, _, va, vb, dim) in rows {
+            c.push(vec![
+                key,
+                num(out(va, dim, u)),
+                num(out(vb, dim, u)),
+                Self::ratio(va, vb).map(num).unwrap_or_default(),
+            ]);
+        }
+        c.to_bytes()
     }
 
     pub fn table(&self) -> String {
@@ -922,74 +1025,23 @@ impl<'a> Comparison<'a> {
         let mut s = String::new();
         let (na, nb) = (&self.a.mission.name, &self.b.mission.name);
         let _ = writeln!(s, "{:<44} {:>14} {:>14} {:>8}", "", na, nb, "ratio");
-        let row = |s: &mut String, label: &str, va: f64, vb: f64, dim: Dim| {
-            let ratio = if vb.abs() > 0.0 { va / vb } else { f64::NAN };
+        for (_, label, va, vb, dim) in self.rows() {
             let _ = writeln!(
                 s,
-                "{:<44} {:>14} {:>14} {:>8.2}",
+                "{:<44} {:>14} {:>14} {:>8}",
                 format!("{label} ({})", dim.label(u)),
                 super::tables::fmt_sig(out(va, dim, u)),
                 super::tables::fmt_sig(out(vb, dim, u)),
-                ratio
+                Self::ratio_text(va, vb)
             );
-        };
-        let mid = |rep: &MissionReport, v: &[f64]| Self::at_fraction(rep, v, 0.5);
-        let (ua, la) = self.a.envelope(LoadKind::Bending);
-        let (ub, lb) = self.b.envelope(LoadKind::Bending);
-        row(
-            &mut s,
-            "mid-section hogging",
-            mid(self.a, ua),
-            mid(self.b, ub),
-            Dim::Moment,
-        );
-        row(
-            &mut s,
-            "mid-section sagging",
-            mid(self.a, la),
-            mid(self.b, lb),
-            Dim::Moment,
-        );
-        let peak = |rep: &MissionReport| {
-            let (up, lo) = rep.envelope(LoadKind::Torsion);
-            up.iter().chain(lo).map(|x| x.abs()).fold(0.0, f64::max)
-        };
-        row(
-            &mut s,
-            "peak torsion",
-            peak(self.a),
-            peak(self.b),
-            Dim::Moment,
-        );
+        }
         // Which component makes the difference at mid-section bending (sag side).
-        let comp = |rep: &MissionReport| {
-            let k = kind_index(LoadKind::Bending);
-            let i = rep.result.mid_index;
-            let l = &rep.limits;
-            [
-                ("static", l.static_lower[k][i].abs()),
-                ("quasi-static slam", l.quasi_static[k][i].abs()),
-                ("dynamic slam", l.dynamic[k][i].abs()),
-                ("seaway", rep.result.level(LoadKind::Bending)[i]),
-            ]
-        };
-        let ca = comp(self.a);
-        let cb = comp(self.b);
-        let (name, diff) = ca
+        let (name, diff) = Self::components(self.a)
             .iter()
-            .zip(&cb)
+            .zip(&Self::components(self.b))
             .map(|(x, y)| (x.0, x.1 - y.1))
             .max_by(|p, q| p.1.abs().total_cmp(&q.1.abs()))
             .unwrap_or(("none", 0.0));
-        for (x, y) in ca.iter().zip(&cb) {
-            row(
-                &mut s,
-                &format!("  mid bending: {}", x.0),
-                x.1,
-                y.1,
-                Dim::Moment,
-            );
-        }
         let _ = writeln!(
             s,
             "the component that differs most at mid-section bending: {name} ({} {})",
