@@ -588,3 +588,81 @@ fn compare_ratio_against_zero_is_not_nan() {
     assert_eq!(cell("mid_bending_seaway"), "1");
     assert!(rows.iter().all(|r| r[1].parse::<f64>().is_ok()));
 }
+
+/// SVG axis ticks fell at non-round values (9.958e6, −4.505e6: the data range in quarters)
+/// and 0 was not labelled; the legend said upper/lower and no line gave the sign
+/// convention. Ticks are now nice (1, 2, 2.5, 5 × 10^k steps) and include 0, the legend says
+/// hog/sag or positive/negative as the CSVs do, and a caption states the convention.
+#[test]
+fn svg_ticks_are_nice_and_include_zero() {
+    use acv_loads::report::plot::{nice_step, nice_ticks, tick_label};
+    for target in [5, 6] {
+        assert_eq!(
+            nice_ticks(-1.174e7, 9.958e6, target),
+            vec![-1.0e7, -5.0e6, 0.0, 5.0e6]
+        );
+    }
+    assert_eq!(nice_ticks(0.0, 82.2, 6), vec![0.0, 20.0, 40.0, 60.0, 80.0]);
+    assert_eq!(nice_step(1.0, 6), 0.2);
+    assert_eq!(nice_step(14.0, 6), 2.5);
+    assert_eq!(nice_step(-3.0e-3, 3), 1.0e-3);
+    let labels: Vec<String> = nice_ticks(0.0, 1.0, 6)
+        .iter()
+        .map(|v| tick_label(*v, 0.2))
+        .collect();
+    assert_eq!(labels, ["0", "0.2", "0.4", "0.6", "0.8", "1"]);
+    assert_eq!(tick_label(-1.5e7, 2.5e6), "-1.5e7");
+    assert_eq!(tick_label(7.5e6, 2.5e6), "7.5e6");
+    assert_eq!(tick_label(0.25, 0.25), "0.25");
+    assert_eq!(nice_step(f64::NAN, 6), 1.0);
+    assert!(nice_ticks(0.0, f64::NAN, 6).is_empty());
+
+    let (m, r) = aalc();
+    let rep = report(m, r, UnitSystem::Us);
+    for (name, a, b) in [
+        ("envelope_bending.svg", "hog", "sag"),
+        ("envelope_torsion.svg", "positive", "negative"),
+    ] {
+        let svg = file(&rep, name);
+        assert_eq!(svg, file(&rep, name), "deterministic");
+        // Load-axis labels: every one a whole multiple of one nice step, 0 among them.
+        let ys: Vec<f64> = svg
+            .lines()
+            .filter(|l| l.contains(r#"text-anchor="end""#))
+            .map(|l| {
+                let t = &l[l.find('>').unwrap() + 1..l.rfind("</text>").unwrap()];
+                t.parse::<f64>().unwrap_or_else(|_| panic!("{t}"))
+            })
+            .collect();
+        assert!(ys.len() >= 3 && ys.contains(&0.0), "{name}: {ys:?}");
+        let step = ys[1] - ys[0];
+        let mant = step / 10f64.powi(step.log10().floor() as i32);
+        assert!(
+            [1.0, 2.0, 2.5, 5.0].iter().any(|m| (m - mant).abs() < 1e-9),
+            "{name}: step {step}"
+        );
+        for y in &ys {
+            assert!(
+                ((y / step) - (y / step).round()).abs() < 1e-9,
+                "{name}: {y}"
+            );
+        }
+        assert!(svg.contains(&format!(">{a} envelope<")), "{name}");
+        assert!(svg.contains(&format!(">{b} envelope<")), "{name}");
+        assert!(svg.contains(&format!(">static, {a} side<")), "{name}");
+        assert!(!svg.contains(">upper<") && !svg.contains(">lower<"));
+        assert!(svg.contains("sign convention: "), "{name}");
+    }
+    assert!(file(&rep, "envelope_bending.svg").contains("bending positive = hogging"));
+    let other = report(m, r, UnitSystem::Us);
+    let cmp = Comparison::new(&rep, &other).files();
+    let svg = String::from_utf8(
+        cmp.iter()
+            .find(|f| f.0 == "compare_bending.svg")
+            .unwrap()
+            .1
+            .clone(),
+    )
+    .unwrap();
+    assert!(svg.contains(">aalc hog<") && svg.contains(">aalc sag<") && svg.contains(">0.6<"));
+}

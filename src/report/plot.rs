@@ -7,12 +7,14 @@ use crate::units::Dim;
 use std::fmt::Write;
 
 const W: f64 = 860.0;
-const H: f64 = 440.0;
+const H: f64 = 460.0;
 /// Margins: left (tick labels and axis title), right (legend), top (title), bottom.
 const LEFT: f64 = 100.0;
 const RIGHT: f64 = 190.0;
 const TOP: f64 = 40.0;
-const BOTTOM: f64 = 55.0;
+const BOTTOM: f64 = 75.0;
+/// About this many tick intervals per axis.
+const TICK_TARGET: usize = 6;
 const COLOURS: [&str; 6] = [
     "steelblue",
     "firebrick",
@@ -35,7 +37,69 @@ fn esc(t: &str) -> String {
         .replace('>', "&gt;")
 }
 
-fn svg(title: &str, x_label: &str, y_label: &str, series: &[Series]) -> String {
+/// A "nice" tick step for about `target` intervals over `span`: the smallest of
+/// 1, 2, 2.5, 5 × 10^k that is at least span/target (1 for an empty or non-finite span).
+pub fn nice_step(span: f64, target: usize) -> f64 {
+    let raw = span.abs() / target.max(1) as f64;
+    if !(raw.is_finite() && raw > 0.0) {
+        return 1.0;
+    }
+    let mut p = 10f64.powi(raw.log10().floor() as i32);
+    loop {
+        for m in [1.0, 2.0, 2.5, 5.0] {
+            if m * p >= raw * (1.0 - 1e-12) {
+                return m * p;
+            }
+        }
+        p *= 10.0;
+    }
+}
+
+/// Ticks at the multiples of the nice step (see [`nice_step`]) that lie in [lo, hi]; 0 is
+/// one of them whenever the range spans it. Each tick is an integer times the step, so the
+/// values (and their labels) are exact and deterministic.
+pub fn nice_ticks(lo: f64, hi: f64, target: usize) -> Vec<f64> {
+    let step = nice_step(hi - lo, target);
+    let (a, b) = ((lo / step - 1e-9).ceil(), (hi / step + 1e-9).floor());
+    if !(a.is_finite() && b.is_finite()) {
+        return Vec::new();
+    }
+    (a as i64..=b as i64).map(|i| tick_value(i, step)).collect()
+}
+
+/// i × step, with 0 as +0.
+fn tick_value(i: i64, step: f64) -> f64 {
+    if i == 0 {
+        0.0
+    } else {
+        i as f64 * step
+    }
+}
+
+/// A tick label: plain decimals for moderate values ("20", "0.25"), otherwise a short
+/// mantissa and exponent ("5e6", "-1.5e7"); "0" for zero.
+pub fn tick_label(v: f64, step: f64) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    let trim = |t: String| {
+        if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            t
+        }
+    };
+    if step >= 1e-3 && v.abs() < 1e5 {
+        let decimals = (-(step.log10().floor()) as i32 + 1).max(0) as usize;
+        trim(format!("{v:.decimals$}"))
+    } else {
+        let e = v.abs().log10().floor() as i32;
+        let m = v / 10f64.powi(e);
+        format!("{}e{e}", trim(format!("{m:.3}")))
+    }
+}
+
+fn svg(title: &str, caption: &str, x_label: &str, y_label: &str, series: &[Series]) -> String {
     let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64, 0.0f64);
     for s in series {
         for (&x, &y) in s.x.iter().zip(&s.y) {
@@ -51,6 +115,13 @@ fn svg(title: &str, x_label: &str, y_label: &str, series: &[Series]) -> String {
     if y1.partial_cmp(&y0) != Some(std::cmp::Ordering::Greater) {
         y1 = y0 + 1.0;
     }
+    // The load axis runs between nice ticks enclosing the data; the x axis spans the hull.
+    let y_step = nice_step(y1 - y0, TICK_TARGET);
+    (y0, y1) = (
+        (y0 / y_step - 1e-9).floor() * y_step,
+        (y1 / y_step + 1e-9).ceil() * y_step,
+    );
+    let x_step = nice_step(x1 - x0, TICK_TARGET);
     let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
     let px = |x: f64| LEFT + (x - x0) / (x1 - x0) * pw;
     let py = |y: f64| TOP + ph - (y - y0) / (y1 - y0) * ph;
@@ -77,22 +148,30 @@ fn svg(title: &str, x_label: &str, y_label: &str, series: &[Series]) -> String {
         LEFT + pw,
         py(0.0)
     );
-    for i in 0..=4 {
-        let f = i as f64 / 4.0;
-        let (xv, yv) = (x0 + f * (x1 - x0), y0 + f * (y1 - y0));
+    for xv in nice_ticks(x0, x1, TICK_TARGET) {
         let _ = writeln!(
             s,
             r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text>"#,
             px(xv),
             TOP + ph + 18.0,
-            super::tables::fmt_sig(xv)
+            tick_label(xv, x_step)
         );
+        let _ = writeln!(
+            s,
+            r#"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="grey"/>"#,
+            px(xv),
+            TOP + ph,
+            px(xv),
+            TOP + ph + 5.0
+        );
+    }
+    for yv in nice_ticks(y0, y1, TICK_TARGET) {
         let _ = writeln!(
             s,
             r#"<text x="{:.1}" y="{:.1}" text-anchor="end">{}</text>"#,
             LEFT - 6.0,
             py(yv) + 4.0,
-            super::tables::fmt_sig(yv)
+            tick_label(yv, y_step)
         );
         let _ = writeln!(
             s,
@@ -106,8 +185,14 @@ fn svg(title: &str, x_label: &str, y_label: &str, series: &[Series]) -> String {
         s,
         r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text>"#,
         LEFT + pw / 2.0,
-        H - 12.0,
+        H - 34.0,
         esc(x_label)
+    );
+    let _ = writeln!(
+        s,
+        r#"<text x="{LEFT}" y="{:.1}" font-size="11" fill="dimgrey">{}</text>"#,
+        H - 12.0,
+        esc(caption)
     );
     let _ = writeln!(
         s,
@@ -149,6 +234,27 @@ fn svg(title: &str, x_label: &str, y_label: &str, series: &[Series]) -> String {
     s
 }
 
+/// The envelope sides as the CSVs name them: hog/sag for bending, positive/negative else.
+fn sides(kind: LoadKind) -> (&'static str, &'static str) {
+    if matches!(kind, LoadKind::Bending | LoadKind::TransverseBending) {
+        ("hog", "sag")
+    } else {
+        ("positive", "negative")
+    }
+}
+
+/// The sign convention of `kind`, one caption line.
+fn caption(kind: LoadKind) -> String {
+    match kind {
+        LoadKind::Shear => "sign convention: shear = net downward force on the hull aft of the station; positive up the axis",
+        LoadKind::Bending => "sign convention: bending positive = hogging (upper fibres in tension), negative = sagging",
+        LoadKind::Torsion => "sign convention: torsion = moment about +x (forward) of the forces aft of the station, positive starboard-down",
+        LoadKind::TransverseShear => "sign convention: transverse shear = net downward force on the hull to port of the station",
+        LoadKind::TransverseBending => "sign convention: transverse bending positive = hogging across the beam (upper fibres in tension)",
+    }
+    .into()
+}
+
 /// One mission's envelope of `kind` with each component visible.
 pub fn envelope_svg(rep: &MissionReport, kind: LoadKind) -> String {
     let u = rep.units;
@@ -166,19 +272,20 @@ pub fn envelope_svg(rep: &MissionReport, kind: LoadKind) -> String {
         .map(|x| Dim::Length.from_si(*x, u))
         .collect();
     let e = &lim.envelopes[k];
+    let (a, b) = sides(kind);
     let series = vec![
         Series {
-            name: "upper".into(),
+            name: format!("{a} envelope"),
             x: &xs,
             y: conv(&e.upper),
         },
         Series {
-            name: "lower".into(),
+            name: format!("{b} envelope"),
             x: &xs,
             y: conv(&e.lower),
         },
         Series {
-            name: "static".into(),
+            name: format!("static, {a} side"),
             x: &xs,
             y: conv(&lim.static_upper[k]),
         },
@@ -205,6 +312,7 @@ pub fn envelope_svg(rep: &MissionReport, kind: LoadKind) -> String {
             kind.name(),
             rep.mission.combination.name()
         ),
+        &caption(kind),
         &format!("x from aft edge ({})", Dim::Length.label(u)),
         &format!("{} ({})", kind.name(), kind.dim().label(u)),
         &series,
@@ -234,13 +342,14 @@ pub fn compare_svg(c: &Comparison, kind: LoadKind) -> String {
                 .map(|x| kind.dim().from_si(*x, u))
                 .collect::<Vec<_>>()
         };
+        let (a, b) = sides(kind);
         series.push(Series {
-            name: format!("{} upper", rep.mission.name),
+            name: format!("{} {a}", rep.mission.name),
             x: xs,
             y: conv(up),
         });
         series.push(Series {
-            name: format!("{} lower", rep.mission.name),
+            name: format!("{} {b}", rep.mission.name),
             x: xs,
             y: conv(lo),
         });
@@ -252,6 +361,7 @@ pub fn compare_svg(c: &Comparison, kind: LoadKind) -> String {
             c.a.mission.name,
             c.b.mission.name
         ),
+        &caption(kind),
         "x / L from aft edge",
         &format!("{} ({})", kind.name(), kind.dim().label(u)),
         &series,
