@@ -1,6 +1,7 @@
 //! Mission outputs: every file of the output directory as (name, bytes).
 
-use super::{col, num, out, sign_convention_lines, Csv};
+use super::{col, num, out, sign_convention_lines, transverse_sign_convention_lines, Csv};
+use crate::craft::SlamLaw;
 use crate::loads::LoadKind;
 use crate::mission::run::{kind_index, MissionResult};
 use crate::mission::Mission;
@@ -27,43 +28,43 @@ fn header(m: &Mission, c: &mut Csv) {
 /// The long-term seaway files (the mission issue's outputs).
 pub fn seaway_files(m: &Mission, r: &MissionResult, u: UnitSystem) -> Vec<OutFile> {
     let mut files = Vec::new();
-    // Exceedance curves at mid-section (longitudinal) and centreline (transverse).
-    let mut ex = Csv::new(vec![
-        "load".into(),
-        "station".into(),
-        "level".into(),
-        "level_unit".into(),
-        "occurrences_per_hour".into(),
-    ]);
+    // Exceedance curves at mid-section (longitudinal) and centreline (transverse): one
+    // level column (with its unit) and one rate column per load, 61 rows.
+    const LEVELS: usize = 61;
+    let mut head = Vec::new();
+    for kind in LoadKind::ALL {
+        head.push(col(&format!("{}_level", kind.column_name()), kind.dim(), u));
+        head.push(format!("{}_occurrences_per_hour", kind.column_name()));
+    }
+    let mut ex = Csv::new(head);
     header(m, &mut ex);
     ex.comment("long-term exceedance: rate of peaks at or above each level, per operating hour, summed over all conditions");
-    for kind in LoadKind::ALL {
-        let (i, at) = if kind.is_transverse() {
-            (
-                r.centreline_index,
-                format!(
-                    "y={}",
-                    num(out(r.stations_y_m[r.centreline_index], Dim::Length, u))
-                ),
-            )
-        } else {
-            (
-                r.mid_index,
-                format!(
-                    "x={}",
-                    num(out(r.stations_x_m[r.mid_index], Dim::Length, u))
-                ),
-            )
-        };
-        for (l, rate) in r.exceedance_curve(kind, i, 61) {
-            ex.push(vec![
-                kind.name().into(),
-                format!("{at} {}", Dim::Length.suffix(u)),
-                num(out(l, kind.dim(), u)),
-                kind.dim().label(u).into(),
-                num(rate),
-            ]);
+    ex.comment(format!(
+        "shear, bending_moment, torsion at the mid-section station x = {} {l}; transverse_shear, transverse_bending_moment at the centreline station y = {} {l}",
+        num(out(r.stations_x_m[r.mid_index], Dim::Length, u)),
+        num(out(r.stations_y_m[r.centreline_index], Dim::Length, u)),
+        l = Dim::Length.label(u)
+    ));
+    ex.comment("each load has its own levels, evenly from 0 to 1.5 x max(design level, largest single-condition rms)");
+    let curves: Vec<Vec<(f64, f64)>> = LoadKind::ALL
+        .iter()
+        .map(|&kind| {
+            let i = if kind.is_transverse() {
+                r.centreline_index
+            } else {
+                r.mid_index
+            };
+            r.exceedance_curve(kind, i, LEVELS)
+        })
+        .collect();
+    for row in 0..LEVELS {
+        let mut cells = Vec::new();
+        for (kind, c) in LoadKind::ALL.iter().zip(&curves) {
+            let (l, rate) = c[row];
+            cells.push(out(l, kind.dim(), u));
+            cells.push(rate);
         }
+        ex.push_numbers(&cells);
     }
     files.push(("exceedance_midsection.csv".to_string(), ex.to_bytes()));
 
@@ -94,6 +95,9 @@ pub fn seaway_files(m: &Mission, r: &MissionResult, u: UnitSystem) -> Vec<OutFil
     ]);
     header(m, &mut tra);
     tra.comment("seaway load amplitude exceeded once per return period at each transverse station");
+    for l in transverse_sign_convention_lines() {
+        tra.comment(l);
+    }
     for (i, y) in r.stations_y_m.iter().enumerate() {
         tra.push_numbers(&[
             out(*y, Dim::Length, u),
@@ -141,6 +145,161 @@ pub fn seaway_files(m: &Mission, r: &MissionResult, u: UnitSystem) -> Vec<OutFil
     files
 }
 
+/// One line naming the slam force law and its parameters in the report's unit system
+/// (the law's own `describe` is SI), with the water density the pressure law uses.
+pub fn describe_slam_law(law: &SlamLaw, water_density_kg_m3: f64, u: UnitSystem) -> String {
+    let q = |v: f64, d: Dim| format!("{} {}", num(out(v, d, u)), d.label(u));
+    match law {
+        SlamLaw::PressureCoefficient {
+            coefficient,
+            area_m2,
+        } => format!(
+            "pressure-coefficient law F = ½ ρ_w C A v², C = {}, A = {}, ρ_w = {}",
+            num(*coefficient),
+            q(*area_m2, Dim::Area),
+            q(water_density_kg_m3, Dim::Density)
+        ),
+        SlamLaw::Table {
+            velocity_mps,
+            force_n,
+        } => {
+            let rows: Vec<String> = velocity_mps
+                .iter()
+                .zip(force_n)
+                .map(|(v, f)| format!("({}, {})", q(*v, Dim::Speed), q(*f, Dim::Force)))
+                .collect();
+            format!(
+                "tabulated law F(v), {} rows {}, linear between rows, F ∝ v² beyond the last and below the first",
+                rows.len(),
+                rows.join(", ")
+            )
+        }
+    }
+}
+
+/// Index and value of the largest (`sign` = 1) or smallest (`sign` = −1) entry, the first
+/// one on ties (so the station reported is deterministic).
+fn extreme(v: &[f64], sign: f64) -> (usize, f64) {
+    let mut best = (0, f64::NAN);
+    for (i, x) in v.iter().enumerate() {
+        if best.1.is_nan() || sign * x > sign * best.1 {
+            best = (i, *x);
+        }
+    }
+    if best.1.is_nan() {
+        best.1 = 0.0;
+    }
+    best
+}
+
+/// Key of a station along (x) or across (y) the hull, with its unit suffix.
+fn station_key(prefix: &str, kind: LoadKind, u: UnitSystem) -> String {
+    col(
+        &format!(
+            "{prefix}_at_{}",
+            if kind.is_transverse() { "y" } else { "x" }
+        ),
+        Dim::Length,
+        u,
+    )
+}
+
+/// Station `i` of `kind` in the report's length unit.
+fn station_value(r: &MissionResult, kind: LoadKind, i: usize, u: UnitSystem) -> f64 {
+    let s = if kind.is_transverse() {
+        &r.stations_y_m
+    } else {
+        &r.stations_x_m
+    };
+    out(s[i], Dim::Length, u)
+}
+
+/// The description of condition `d` that summary.json gives next to a statistic.
+fn condition_json(m: &Mission, r: &MissionResult, d: usize, u: UnitSystem) -> serde_json::Value {
+    let c = &r.conditions[d].condition;
+    let mut o = serde_json::Map::new();
+    o.insert("index".into(), json!(d));
+    o.insert("regime".into(), json!(c.regime.name()));
+    o.insert(
+        "speed_kn".into(),
+        json!(c.speed_mps / crate::units::KNOT_MPS),
+    );
+    o.insert(
+        col("hs", Dim::Length, u),
+        json!(out(c.hs_m, Dim::Length, u)),
+    );
+    o.insert("heading_deg".into(), json!(c.heading_deg));
+    o.insert("weight".into(), json!(m.craft.conditions[c.weight]));
+    o.insert("probability".into(), json!(c.probability));
+    serde_json::Value::Object(o)
+}
+
+/// Kσ = design level / σ of one condition, with the condition it belongs to.
+struct KSigma {
+    condition: usize,
+    sigma: f64,
+    /// `None` when σ is zero or round-off against the level.
+    k: Option<f64>,
+    /// Why `k` is `None`.
+    note: Option<String>,
+}
+
+/// σ below this fraction of the design level is round-off (a load that vanishes in that
+/// condition, e.g. torsion by symmetry in head seas): Kσ would be a meaningless 1e17.
+const SIGMA_ROUND_OFF: f64 = 1e-9;
+
+/// Kσ at mid-section (centreline) for the most frequent and the most severe condition, the
+/// conditions chosen as [`MissionResult::k_sigma`] chooses them.
+fn k_sigma(r: &MissionResult, kind: LoadKind) -> Vec<(&'static str, KSigma)> {
+    let i = if kind.is_transverse() {
+        r.centreline_index
+    } else {
+        r.mid_index
+    };
+    let level = r.level(kind)[i];
+    let sig = |c: usize| r.conditions[c].moments.load(kind)[i].rms();
+    let n = r.conditions.len();
+    let frequent = (0..n).max_by(|a, b| {
+        let p = |c: usize| r.conditions[c].condition.probability;
+        p(*a).total_cmp(&p(*b))
+    });
+    let severe = (0..n).max_by(|a, b| sig(*a).total_cmp(&sig(*b)));
+    let mut v = Vec::new();
+    for (which, c) in [("most_frequent", frequent), ("most_severe", severe)] {
+        let Some(c) = c else { continue };
+        let sigma = sig(c);
+        let (k, note) = if sigma > SIGMA_ROUND_OFF * level && sigma > 0.0 {
+            (Some(level / sigma), None)
+        } else {
+            (
+                None,
+                Some(if level > 0.0 {
+                    format!(
+                        "undefined: sigma of {} in this condition is {:.1e} x the design level, below {SIGMA_ROUND_OFF:e} (round-off: the load vanishes there, as torsion does by symmetry in head seas)",
+                        kind.name(),
+                        sigma / level
+                    )
+                } else {
+                    format!(
+                        "undefined: the design level and sigma of {} in this condition are both 0",
+                        kind.name()
+                    )
+                }),
+            )
+        };
+        v.push((
+            which,
+            KSigma {
+                condition: c,
+                sigma,
+                k,
+                note,
+            },
+        ));
+    }
+    v
+}
+
 /// The seaway part of summary.json.
 pub fn seaway_summary(m: &Mission, r: &MissionResult, u: UnitSystem) -> serde_json::Value {
     let mut loads = serde_json::Map::new();
@@ -150,31 +309,29 @@ pub fn seaway_summary(m: &Mission, r: &MissionResult, u: UnitSystem) -> serde_js
         } else {
             r.mid_index
         };
+        let d = kind.dim();
         let level = r.level(kind)[i];
-        let (kf, ks) = r.k_sigma(kind);
-        let dom = r.dominant_condition[kind_index(kind)].map(|d| {
-            let c = &r.conditions[d].condition;
-            json!({
-                "index": d,
-                "regime": c.regime.name(),
-                "speed_kn": c.speed_mps / crate::units::KNOT_MPS,
-                "hs": out(c.hs_m, Dim::Length, u),
-                "heading_deg": c.heading_deg,
-                "weight": m.craft.conditions[c.weight],
-            })
-        });
-        let peak = r.level(kind).iter().cloned().fold(0.0, f64::max);
-        loads.insert(
-            kind.name().to_string(),
-            json!({
-                "unit": kind.dim().label(u),
-                "limit_level_at_mid": out(level, kind.dim(), u),
-                "limit_level_peak_along_hull": out(peak, kind.dim(), u),
-                "k_sigma_most_frequent_condition": kf,
-                "k_sigma_most_severe_condition": ks,
-                "dominant_condition_at_design_level": dom,
-            }),
+        let dom = r.dominant_condition[kind_index(kind)].map(|c| condition_json(m, r, c, u));
+        let (ip, peak) = extreme(r.level(kind), 1.0);
+        let mut o = serde_json::Map::new();
+        o.insert(col("limit_level_at_mid", d, u), json!(out(level, d, u)));
+        o.insert(
+            col("limit_level_peak_along_hull", d, u),
+            json!(out(peak.max(0.0), d, u)),
         );
+        o.insert(
+            station_key("limit_level_peak", kind, u),
+            json!(station_value(r, kind, ip, u)),
+        );
+        for (which, ks) in k_sigma(r, kind) {
+            let mut c = condition_json(m, r, ks.condition, u);
+            c[col("rms", d, u)] = json!(out(ks.sigma, d, u));
+            o.insert(format!("k_sigma_{which}_condition"), json!(ks.k));
+            o.insert(format!("k_sigma_{which}_condition_note"), json!(ks.note));
+            o.insert(format!("{which}_condition"), c);
+        }
+        o.insert("dominant_condition_at_design_level".into(), json!(dom));
+        loads.insert(kind.name().to_string(), serde_json::Value::Object(o));
     }
     let limited = r
         .conditions
@@ -209,6 +366,9 @@ pub struct MissionReport<'a> {
     pub result: &'a MissionResult,
     pub limits: crate::mission::limit::LimitLoads,
     pub units: UnitSystem,
+    /// Static load per weight condition (craft order), per kind, per station (SI): which
+    /// condition gives each envelope side its static load.
+    static_by_weight: Vec<[Vec<f64>; 5]>,
 }
 
 const LON: [LoadKind; 3] = [LoadKind::Shear, LoadKind::Bending, LoadKind::Torsion];
@@ -229,12 +389,47 @@ impl<'a> MissionReport<'a> {
         units: UnitSystem,
     ) -> crate::Result<Self> {
         let limits = crate::mission::limit::LimitLoads::compute(mission, result)?;
+        let spec = crate::loads::StationSpec::List {
+            x_from_aft_m: result.stations_x_m.clone(),
+            y_m: result.stations_y_m.clone(),
+        };
+        let mut static_by_weight = Vec::new();
+        for cfg in mission.craft.configurations() {
+            let st = crate::loads::Stations::new(&cfg, &spec)?;
+            let s = crate::loads::static_loads(&crate::dynamics::Model::new(&cfg), &st)?;
+            static_by_weight.push(LoadKind::ALL.map(|k| s.get(k).iter().map(|c| c.re).collect()));
+        }
         Ok(MissionReport {
             mission,
             result,
             limits,
             units,
+            static_by_weight,
         })
+    }
+
+    /// The largest |static load| of `kind` over stations and weight conditions: static
+    /// values below 1e-9 of it are round-off (a zero by symmetry).
+    fn static_scale(&self, kind: LoadKind) -> f64 {
+        let k = kind_index(kind);
+        self.static_by_weight
+            .iter()
+            .flat_map(|s| s[k].iter())
+            .fold(0.0f64, |a, x| a.max(x.abs()))
+    }
+
+    /// The weight condition whose static load of `kind` at station `i` is the largest
+    /// (`sign` = 1, the upper side) or smallest (−1), or "all weights" when they agree to
+    /// round-off.
+    fn static_side_weight(&self, kind: LoadKind, i: usize, sign: f64) -> String {
+        let k = kind_index(kind);
+        let v: Vec<f64> = self.static_by_weight.iter().map(|s| s[k][i]).collect();
+        let (hi, lo) = (extreme(&v, 1.0).1, extreme(&v, -1.0).1);
+        if v.len() > 1 && hi - lo <= 1e-9 * self.static_scale(kind) {
+            return "all weights".into();
+        }
+        let (w, _) = extreme(&v, sign);
+        self.mission.craft.conditions[w].clone()
     }
 
     /// Upper and lower envelope of one load kind at the stations (SI).
@@ -340,6 +535,10 @@ impl<'a> MissionReport<'a> {
         let mut tra = Csv::new(header_t);
         header(m, &mut tra);
         tra.comment("transverse loads: static +/- seaway (no slam)");
+        tra.comment("static_upper_side / static_lower_side: static load of the weight condition that is worst for that side");
+        for l in transverse_sign_convention_lines() {
+            tra.comment(l);
+        }
         for (j, y) in r.stations_y_m.iter().enumerate() {
             let mut row = vec![out(*y, Dim::Length, u)];
             for kind in TRA {
@@ -367,7 +566,10 @@ impl<'a> MissionReport<'a> {
         header(m, &mut slam);
         match &m.craft.slam {
             Some(s) => {
-                slam.comment(format!("slam force law: {}", s.law.describe()));
+                slam.comment(format!(
+                    "slam force law: {}",
+                    describe_slam_law(&s.law, m.craft.water_density_kg_m3, u)
+                ));
             }
             None => {
                 slam.comment("the craft file gives no slam force law: no slam loads");
@@ -399,23 +601,45 @@ impl<'a> MissionReport<'a> {
         let (m, r, u, lim) = (self.mission, self.result, self.units, &self.limits);
         let mut v = seaway_summary(m, r, u);
         let design = m.craft.configuration(0);
+        let (f, mo) = (Dim::Force, Dim::Moment);
         let points: Vec<serde_json::Value> = lim
             .points
             .iter()
             .map(|p| {
-                json!({
-                    "point": p.name,
-                    "design_slam_force": out(p.design_force_n, Dim::Force, u),
-                    "unit": Dim::Force.label(u),
-                    "reached": p.design_force_n > 0.0,
-                    "torsion_from_design_slam": out(p.design_force_n * (p.y_m - design.cg_y_m).abs(), Dim::Moment, u),
-                    "roll_acceleration_from_design_slam_rad_s2": p.design_force_n * (p.y_m - design.cg_y_m).abs() / design.roll_inertia_kgm2(),
-                    "footprint_sensitivity": {
-                        "design_slam_force_half_footprint": out(p.design_force_half_footprint_n, Dim::Force, u),
-                        "design_slam_force_double_footprint": out(p.design_force_double_footprint_n, Dim::Force, u),
-                    },
-                    "conditions_with_rms_relative_motion_above_quarter_skirt_depth": p.doubtful_conditions.len(),
-                })
+                let arm = (p.y_m - design.cg_y_m).abs();
+                let mut o = serde_json::Map::new();
+                o.insert("point".into(), json!(p.name));
+                o.insert(
+                    col("design_slam_force", f, u),
+                    json!(out(p.design_force_n, f, u)),
+                );
+                o.insert("reached".into(), json!(p.design_force_n > 0.0));
+                o.insert(
+                    col("torsion_from_design_slam", mo, u),
+                    json!(out(p.design_force_n * arm, mo, u)),
+                );
+                o.insert(
+                    "roll_acceleration_from_design_slam_rad_s2".into(),
+                    json!(p.design_force_n * arm / design.roll_inertia_kgm2()),
+                );
+                let mut fp = serde_json::Map::new();
+                fp.insert(
+                    col("design_slam_force_half_footprint", f, u),
+                    json!(out(p.design_force_half_footprint_n, f, u)),
+                );
+                fp.insert(
+                    col("design_slam_force_double_footprint", f, u),
+                    json!(out(p.design_force_double_footprint_n, f, u)),
+                );
+                o.insert(
+                    "footprint_sensitivity".into(),
+                    serde_json::Value::Object(fp),
+                );
+                o.insert(
+                    "conditions_with_rms_relative_motion_above_quarter_skirt_depth".into(),
+                    json!(p.doubtful_conditions.len()),
+                );
+                serde_json::Value::Object(o)
             })
             .collect();
         let sd = lim.sd.as_ref().map(|s| {
@@ -435,27 +659,51 @@ impl<'a> MissionReport<'a> {
             } else {
                 mid
             };
-            let peak_up = e.upper.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-            let peak_lo = e.lower.iter().cloned().fold(f64::INFINITY, f64::min);
-            env.insert(
-                kind.name().into(),
-                json!({
-                    "unit": kind.dim().label(u),
-                    "upper_at_mid": out(e.upper[i], kind.dim(), u),
-                    "lower_at_mid": out(e.lower[i], kind.dim(), u),
-                    "upper_peak": out(peak_up, kind.dim(), u),
-                    "lower_peak": out(peak_lo, kind.dim(), u),
-                    "governing_at_mid": e.governing.get(i).map(|g| g.component.name()),
-                }),
+            let d = kind.dim();
+            let (iu, peak_up) = extreme(&e.upper, 1.0);
+            let (il, peak_lo) = extreme(&e.lower, -1.0);
+            let mut o = serde_json::Map::new();
+            o.insert(col("upper_at_mid", d, u), json!(out(e.upper[i], d, u)));
+            o.insert(col("lower_at_mid", d, u), json!(out(e.lower[i], d, u)));
+            o.insert(col("upper_peak", d, u), json!(out(peak_up, d, u)));
+            o.insert(
+                station_key("upper_peak", kind, u),
+                json!(station_value(r, kind, iu, u)),
             );
+            o.insert(col("lower_peak", d, u), json!(out(peak_lo, d, u)));
+            o.insert(
+                station_key("lower_peak", kind, u),
+                json!(station_value(r, kind, il, u)),
+            );
+            o.insert(
+                "governing_at_mid".into(),
+                json!(e.governing.get(i).map(|g| g.component.name())),
+            );
+            env.insert(kind.name().into(), serde_json::Value::Object(o));
         }
         let landing: Vec<serde_json::Value> = lim
             .landing
             .iter()
-            .map(|(c, v)| json!({"contact": c.name(), "bending_at_mid": out(v[1][mid], Dim::Moment, u), "torsion_peak_abs": out(v[2].iter().map(|x| x.abs()).fold(0.0, f64::max), Dim::Moment, u)}))
+            .map(|(c, v)| {
+                let abs: Vec<f64> = v[2].iter().map(|x| x.abs()).collect();
+                let (it, tp) = extreme(&abs, 1.0);
+                let mut o = serde_json::Map::new();
+                o.insert("contact".into(), json!(c.name()));
+                o.insert(col("bending_at_mid", mo, u), json!(out(v[1][mid], mo, u)));
+                o.insert(col("torsion_peak_abs", mo, u), json!(out(tp, mo, u)));
+                o.insert(
+                    station_key("torsion_peak_abs", LoadKind::Torsion, u),
+                    json!(station_value(r, LoadKind::Torsion, it, u)),
+                );
+                serde_json::Value::Object(o)
+            })
             .collect();
         v["combination_rule"] = json!(m.combination.name());
-        v["slam_force_law"] = json!(m.craft.slam.as_ref().map(|s| s.law.describe()));
+        v["slam_force_law"] = json!(m.craft.slam.as_ref().map(|s| describe_slam_law(
+            &s.law,
+            m.craft.water_density_kg_m3,
+            u
+        )));
         v["slam"] = json!(points);
         v["structural_dynamic"] = json!(sd);
         v["envelopes"] = serde_json::Value::Object(env);
@@ -485,6 +733,36 @@ impl<'a> MissionReport<'a> {
         if limited > 0 {
             let _ = writeln!(s, "  note: {limited} conditions had their cell speed above the craft's speed-in-waves limit and were evaluated at the limit");
         }
+        match &r.grid_check {
+            Some((d, Ok(change))) => {
+                let _ = writeln!(s, "  frequency-grid check on condition {d} (dominant at mid-section bending): the rms changes by {change:.1e} when the step is halved");
+            }
+            Some((d, Err(e))) => {
+                let _ = writeln!(s, "  warning: the frequency-grid check on condition {d} (dominant at mid-section bending) did not converge: {e}; the spectral sums may be under-resolved");
+            }
+            None => {
+                let _ = writeln!(s, "  note: no frequency-grid check (no condition reaches the design level of mid-section bending)");
+            }
+        }
+        let failed: Vec<usize> = r
+            .conditions
+            .iter()
+            .map(|c| c.moments.failed_abs_freq.len())
+            .filter(|n| *n > 0)
+            .collect();
+        if !failed.is_empty() {
+            let n: usize = failed.iter().sum();
+            let _ = writeln!(
+                s,
+                "  warning: the model could not be solved at {n} frequenc{} in {} condition{}; they are left out of the spectral sums, so those conditions' loads are underestimated (conditions.csv `failed_frequencies`)",
+                if n == 1 { "y" } else { "ies" },
+                failed.len(),
+                if failed.len() == 1 { "" } else { "s" }
+            );
+        }
+        if m.craft.slam.is_some() && m.craft.hull_beam.is_none() {
+            let _ = writeln!(s, "  note: the craft has a slam force law but no `hull_beam`: the structural-dynamic slam part is omitted (its modes need EI and GJ), so the envelopes hold static, quasi-static slam and seaway only and the dynamic_slam columns are 0");
+        }
         for p in &lim.points {
             if p.design_force_n > 0.0 {
                 let _ = writeln!(
@@ -510,30 +788,50 @@ impl<'a> MissionReport<'a> {
             }
         }
         let mid = r.mid_index;
+        let sig = super::tables::fmt_sig;
         for kind in LoadKind::ALL {
             let k = kind_index(kind);
             let e = &lim.envelopes[k];
-            let i = if kind.is_transverse() {
-                r.centreline_index
+            let (i, at, axis, along) = if kind.is_transverse() {
+                (r.centreline_index, "centreline", "y", "across")
             } else {
-                mid
+                (mid, "mid-section", "x", "along")
             };
             let (a, b) = side_names(kind);
+            let d = kind.dim();
+            let q = |v: f64| format!("{} {}", sig(out(v, d, u)), d.label(u));
+            let round_off = 1e-9 * self.static_scale(kind);
+            let q_static = |v: f64| q(if v.abs() <= round_off { 0.0 } else { v });
+            let station = |j: usize| {
+                format!(
+                    "{axis} = {} {}",
+                    sig(station_value(r, kind, j, u)),
+                    Dim::Length.label(u)
+                )
+            };
             let _ = writeln!(
                 s,
-                "  {:<19} at {}: seaway 1/{}-hr {} {u_}, static {}, {a} {} / {b} {} {u_}",
+                "  {} at {at} {}: seaway 1/{}-hr {}; static {} ({}) on the {a} side, {} ({}) on the {b} side; {a} {} / {b} {}",
                 kind.name(),
-                if kind.is_transverse() {
-                    "centreline"
-                } else {
-                    "mid-section"
-                },
+                station(i),
                 num(m.return_period_h),
-                super::tables::fmt_sig(out(r.level(kind)[i], kind.dim(), u)),
-                super::tables::fmt_sig(out(lim.static_upper[k][i], kind.dim(), u)),
-                super::tables::fmt_sig(out(e.upper[i], kind.dim(), u)),
-                super::tables::fmt_sig(out(e.lower[i], kind.dim(), u)),
-                u_ = kind.dim().label(u),
+                q(r.level(kind)[i]),
+                q_static(lim.static_upper[k][i]),
+                self.static_side_weight(kind, i, 1.0),
+                q_static(lim.static_lower[k][i]),
+                self.static_side_weight(kind, i, -1.0),
+                q(e.upper[i]),
+                q(e.lower[i]),
+            );
+            let (iu, pu) = extreme(&e.upper, 1.0);
+            let (il, pl) = extreme(&e.lower, -1.0);
+            let _ = writeln!(
+                s,
+                "      peaks {along} the hull: {a} {} at {}, {b} {} at {}",
+                q(pu),
+                station(iu),
+                q(pl),
+                station(il),
             );
         }
         s
@@ -615,7 +913,110 @@ impl<'a> Comparison<'a> {
             super::plot::compare_svg(self, LoadKind::Torsion).into_bytes(),
         ));
         files.push(("compare.txt".into(), self.table().into_bytes()));
+        files.push(("compare.csv".into(), self.table_csv()));
         files
+    }
+
+    /// The compared quantities: (CSV key, label, first, second, dimension), SI.
+    fn rows(&self) -> Vec<(String, String, f64, f64, Dim)> {
+        let mut rows = Vec::new();
+        let mid = |rep: &MissionReport, v: &[f64]| Self::at_fraction(rep, v, 0.5);
+        let (ua, la) = self.a.envelope(LoadKind::Bending);
+        let (ub, lb) = self.b.envelope(LoadKind::Bending);
+        let mo = Dim::Moment;
+        rows.push((
+            "mid_section_hogging".into(),
+            "mid-section hogging".into(),
+            mid(self.a, ua),
+            mid(self.b, ub),
+            mo,
+        ));
+        rows.push((
+            "mid_section_sagging".into(),
+            "mid-section sagging".into(),
+            mid(self.a, la),
+            mid(self.b, lb),
+            mo,
+        ));
+        let peak = |rep: &MissionReport| {
+            let (up, lo) = rep.envelope(LoadKind::Torsion);
+            up.iter().chain(lo).map(|x| x.abs()).fold(0.0, f64::max)
+        };
+        rows.push((
+            "peak_abs_torsion".into(),
+            "peak torsion".into(),
+            peak(self.a),
+            peak(self.b),
+            mo,
+        ));
+        for (x, y) in Self::components(self.a)
+            .iter()
+            .zip(Self::components(self.b))
+        {
+            rows.push((
+                format!("mid_bending_{}", x.0.replace([' ', '-'], "_")),
+                format!("  mid bending: {}", x.0),
+                x.1,
+                y.1,
+                mo,
+            ));
+        }
+        rows
+    }
+
+    /// The mid-section bending components (sag side), as magnitudes.
+    fn components(rep: &MissionReport) -> [(&'static str, f64); 4] {
+        let k = kind_index(LoadKind::Bending);
+        let i = rep.result.mid_index;
+        let l = &rep.limits;
+        [
+            ("static", l.static_lower[k][i].abs()),
+            ("quasi-static slam", l.quasi_static[k][i].abs()),
+            ("dynamic slam", l.dynamic[k][i].abs()),
+            ("seaway", rep.result.level(LoadKind::Bending)[i]),
+        ]
+    }
+
+    /// first/second, `None` when the second is 0 (no ratio to give).
+    fn ratio(va: f64, vb: f64) -> Option<f64> {
+        (vb != 0.0).then(|| va / vb)
+    }
+
+    /// The ratio as printed: two decimals, "∞" (or "−∞") for x/0 with x ≠ 0, "—" for 0/0.
+    pub fn ratio_text(va: f64, vb: f64) -> String {
+        match Self::ratio(va, vb) {
+            Some(r) => format!("{r:.2}"),
+            None if va > 0.0 => "∞".into(),
+            None if va < 0.0 => "−∞".into(),
+            None => "—".into(),
+        }
+    }
+
+    /// compare.csv: the table of `compare.txt`, the ratio cell empty where the second
+    /// mission's value is 0.
+    pub fn table_csv(&self) -> Vec<u8> {
+        let u = self.a.units;
+        let (na, nb) = (&self.a.mission.name, &self.b.mission.name);
+        let rows = self.rows();
+        // One unit per column: every compared quantity is a moment.
+        debug_assert!(rows.iter().all(|r| r.4 == Dim::Moment));
+        let mut c = Csv::new(vec![
+            "quantity".into(),
+            col(&format!("first_{na}"), Dim::Moment, u),
+            col(&format!("second_{nb}"), Dim::Moment, u),
+            "ratio_first_over_second".into(),
+        ]);
+        c.comment(format!("missions `{na}` (first) and `{nb}` (second): mid-section bending envelopes, peak |torsion| envelope and the mid-section bending components as magnitudes (static: lower side)"));
+        c.comment("ratio_first_over_second is empty where the second mission's value is 0");
+        for (key, _, va, vb, dim) in rows {
+            c.push(vec![
+                key,
+                num(out(va, dim, u)),
+                num(out(vb, dim, u)),
+                Self::ratio(va, vb).map(num).unwrap_or_default(),
+            ]);
+        }
+        c.to_bytes()
     }
 
     pub fn table(&self) -> String {
@@ -624,74 +1025,23 @@ impl<'a> Comparison<'a> {
         let mut s = String::new();
         let (na, nb) = (&self.a.mission.name, &self.b.mission.name);
         let _ = writeln!(s, "{:<44} {:>14} {:>14} {:>8}", "", na, nb, "ratio");
-        let row = |s: &mut String, label: &str, va: f64, vb: f64, dim: Dim| {
-            let ratio = if vb.abs() > 0.0 { va / vb } else { f64::NAN };
+        for (_, label, va, vb, dim) in self.rows() {
             let _ = writeln!(
                 s,
-                "{:<44} {:>14} {:>14} {:>8.2}",
+                "{:<44} {:>14} {:>14} {:>8}",
                 format!("{label} ({})", dim.label(u)),
                 super::tables::fmt_sig(out(va, dim, u)),
                 super::tables::fmt_sig(out(vb, dim, u)),
-                ratio
+                Self::ratio_text(va, vb)
             );
-        };
-        let mid = |rep: &MissionReport, v: &[f64]| Self::at_fraction(rep, v, 0.5);
-        let (ua, la) = self.a.envelope(LoadKind::Bending);
-        let (ub, lb) = self.b.envelope(LoadKind::Bending);
-        row(
-            &mut s,
-            "mid-section hogging",
-            mid(self.a, ua),
-            mid(self.b, ub),
-            Dim::Moment,
-        );
-        row(
-            &mut s,
-            "mid-section sagging",
-            mid(self.a, la),
-            mid(self.b, lb),
-            Dim::Moment,
-        );
-        let peak = |rep: &MissionReport| {
-            let (up, lo) = rep.envelope(LoadKind::Torsion);
-            up.iter().chain(lo).map(|x| x.abs()).fold(0.0, f64::max)
-        };
-        row(
-            &mut s,
-            "peak torsion",
-            peak(self.a),
-            peak(self.b),
-            Dim::Moment,
-        );
+        }
         // Which component makes the difference at mid-section bending (sag side).
-        let comp = |rep: &MissionReport| {
-            let k = kind_index(LoadKind::Bending);
-            let i = rep.result.mid_index;
-            let l = &rep.limits;
-            [
-                ("static", l.static_lower[k][i].abs()),
-                ("quasi-static slam", l.quasi_static[k][i].abs()),
-                ("dynamic slam", l.dynamic[k][i].abs()),
-                ("seaway", rep.result.level(LoadKind::Bending)[i]),
-            ]
-        };
-        let ca = comp(self.a);
-        let cb = comp(self.b);
-        let (name, diff) = ca
+        let (name, diff) = Self::components(self.a)
             .iter()
-            .zip(&cb)
+            .zip(&Self::components(self.b))
             .map(|(x, y)| (x.0, x.1 - y.1))
             .max_by(|p, q| p.1.abs().total_cmp(&q.1.abs()))
             .unwrap_or(("none", 0.0));
-        for (x, y) in ca.iter().zip(&cb) {
-            row(
-                &mut s,
-                &format!("  mid bending: {}", x.0),
-                x.1,
-                y.1,
-                Dim::Moment,
-            );
-        }
         let _ = writeln!(
             s,
             "the component that differs most at mid-section bending: {name} ({} {})",

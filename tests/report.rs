@@ -1,0 +1,668 @@
+//! Report outputs of `acv-loads mission` and `compare` as a structural engineer reads them:
+//! units in every key and column, sign conventions stated, no meaningless numbers. One
+//! regression test per defect found in a review of the AALC and ASEV outputs.
+
+use acv_loads::loads::LoadKind;
+use acv_loads::mission::run::MissionResult;
+use acv_loads::mission::Mission;
+use acv_loads::report::mission::{Comparison, MissionReport};
+use acv_loads::units::UnitSystem;
+use serde_json::Value;
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+const FT: f64 = 0.3048;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// A shipped mission with 11 × 5 stations instead of 41 × 21 (same conditions, cheaper).
+fn small(file: &str) -> Mission {
+    let base = root().join("missions");
+    let t = std::fs::read_to_string(base.join(file)).unwrap();
+    let from = "stations: { along: 41, across: 21 }";
+    assert!(t.contains(from), "{file} no longer holds `{from}`");
+    let t = t.replace(from, "stations: { along: 11, across: 5 }");
+    let mut resolve = move |rel: &str| {
+        let p = base.join(rel);
+        std::fs::read_to_string(&p)
+            .map(|t| (p.display().to_string(), t))
+            .map_err(|e| e.to_string())
+    };
+    Mission::from_yaml(file, &t, &mut resolve).unwrap()
+}
+
+/// The small AALC mission, run once and shared.
+fn aalc() -> &'static (Mission, MissionResult) {
+    static R: OnceLock<(Mission, MissionResult)> = OnceLock::new();
+    R.get_or_init(|| {
+        let m = small("aalc.yaml");
+        let r = m.run(&|_, _| {}).unwrap();
+        (m, r)
+    })
+}
+
+fn report<'a>(m: &'a Mission, r: &'a MissionResult, u: UnitSystem) -> MissionReport<'a> {
+    MissionReport::new(m, r, u).unwrap()
+}
+
+fn file(rep: &MissionReport, name: &str) -> String {
+    let files = rep.files();
+    let (_, bytes) = files
+        .iter()
+        .find(|(n, _)| n == name)
+        .unwrap_or_else(|| panic!("no {name}"));
+    String::from_utf8(bytes.clone()).unwrap()
+}
+
+/// Header and rows of a CSV text (comment lines skipped).
+fn table(csv: &str) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut lines = csv.lines().filter(|l| !l.starts_with('#'));
+    let header = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect();
+    (header, rows)
+}
+
+fn comments(csv: &str) -> Vec<&str> {
+    csv.lines().filter(|l| l.starts_with('#')).collect()
+}
+
+/// Every numeric leaf of a JSON value, with the key it sits under and its path.
+fn numeric_leaves(v: &Value, key: &str, path: &str, out: &mut Vec<(String, String)>) {
+    match v {
+        Value::Object(o) => {
+            for (k, x) in o {
+                numeric_leaves(x, k, &format!("{path}.{k}"), out);
+            }
+        }
+        Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                numeric_leaves(x, key, &format!("{path}[{i}]"), out);
+            }
+        }
+        Value::Number(_) => out.push((key.to_string(), path.to_string())),
+        _ => {}
+    }
+}
+
+fn has_key(v: &Value, key: &str) -> bool {
+    match v {
+        Value::Object(o) => o.iter().any(|(k, x)| k == key || has_key(x, key)),
+        Value::Array(a) => a.iter().any(|x| has_key(x, key)),
+        _ => false,
+    }
+}
+
+/// summary.json gave numbers whose unit was only in a sibling `"unit"` key, or nowhere:
+/// `torsion_from_design_slam` (lb·ft) sat beside `"unit": "lb"`, the footprint forces,
+/// landing moments and the dominant condition's `hs` had no unit at all, and no peak said
+/// where along the hull it was. Every number key now ends in its unit suffix, as CSV
+/// columns do, the `unit` keys are gone and each peak has its station.
+#[test]
+fn summary_json_keys_carry_units_and_peak_stations() {
+    let (m, r) = aalc();
+    let dimensionless = [
+        "index",
+        "condition",
+        "conditions",
+        "conditions_evaluated_at_speed_limit",
+        "failed_frequencies",
+        "probability",
+        "relative_rms_change_on_halving",
+        "k_sigma_most_frequent_condition",
+        "k_sigma_most_severe_condition",
+        "conditions_with_rms_relative_motion_above_quarter_skirt_depth",
+        "landing_load_factor",
+        "mode",
+        "tau_over_period",
+        "amplification",
+    ];
+    for (u, suffixes) in [
+        (
+            UnitSystem::Us,
+            [
+                "_lb", "_lbft", "_ft", "_kn", "_deg", "_s", "_h", "_per_h", "_rad_s2",
+            ],
+        ),
+        (
+            UnitSystem::Si,
+            [
+                "_n", "_nm", "_m", "_kn", "_deg", "_s", "_h", "_per_h", "_rad_s2",
+            ],
+        ),
+    ] {
+        let v = report(m, r, u).summary_json();
+        assert!(!has_key(&v, "unit"), "a sibling `unit` key is left");
+        let mut leaves = Vec::new();
+        numeric_leaves(&v, "", "", &mut leaves);
+        assert!(leaves.len() > 100);
+        for (k, path) in &leaves {
+            assert!(
+                dimensionless.contains(&k.as_str()) || suffixes.iter().any(|s| k.ends_with(s)),
+                "{u:?}: {path} has no unit suffix"
+            );
+        }
+    }
+    let rep = report(m, r, UnitSystem::Us);
+    let v = rep.summary_json();
+    // The torsion of a slam at the starboard bow point is F × 17 ft (c.g. on the centreline).
+    let stbd = v["slam"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["point"] == "bow stbd")
+        .unwrap();
+    let f = stbd["design_slam_force_lb"].as_f64().unwrap();
+    let t = stbd["torsion_from_design_slam_lbft"].as_f64().unwrap();
+    assert!(
+        f > 0.0 && (t - 17.0 * f).abs() < 1e-6 * t,
+        "{t} vs 17 ft × {f}"
+    );
+    assert!(stbd["footprint_sensitivity"]["design_slam_force_half_footprint_lb"].is_number());
+    assert!(v["landing"][0]["bending_at_mid_lbft"].is_number());
+    assert!(v["landing"][2]["torsion_peak_abs_lbft"].as_f64().unwrap() > 0.0);
+    let dom = &v["seaway_limit_loads"]["bending"]["dominant_condition_at_design_level"];
+    assert!(dom["hs_ft"].as_f64().unwrap() > 0.0 && dom.get("hs").is_none());
+    // Peaks and their stations agree with the envelope at that station.
+    let (hog, sag) = rep.envelope(LoadKind::Bending);
+    let b = &v["envelopes"]["bending"];
+    let at = |key: &str| {
+        let x = b[key].as_f64().unwrap() * FT;
+        r.stations_x_m
+            .iter()
+            .position(|s| (s - x).abs() < 1e-9)
+            .unwrap()
+    };
+    let to_lbft = 1.0 / (4.4482216152605 * FT);
+    let peak = hog.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    assert!((b["upper_peak_lbft"].as_f64().unwrap() - peak * to_lbft).abs() < 1e-6 * peak.abs());
+    assert_eq!(hog[at("upper_peak_at_x_ft")], peak);
+    let low = sag.iter().cloned().fold(f64::INFINITY, f64::min);
+    assert_eq!(sag[at("lower_peak_at_x_ft")], low);
+    let s = &v["seaway_limit_loads"]["bending"];
+    let lv = r.level(LoadKind::Bending);
+    let x = s["limit_level_peak_at_x_ft"].as_f64().unwrap() * FT;
+    let i = r
+        .stations_x_m
+        .iter()
+        .position(|s| (s - x).abs() < 1e-9)
+        .unwrap();
+    assert_eq!(lv[i], lv.iter().cloned().fold(0.0, f64::max));
+    assert!(v["seaway_limit_loads"]["transverse_shear"]["limit_level_peak_at_y_ft"].is_number());
+    assert!(v["envelopes"]["transverse_bending"]["upper_peak_at_y_ft"].is_number());
+    // SI keys.
+    let si = report(m, r, UnitSystem::Si).summary_json();
+    assert!(si["slam"][0]["design_slam_force_n"].is_number());
+    assert!(si["envelopes"]["bending"]["upper_at_mid_nm"].is_number());
+    assert!(si["envelopes"]["bending"]["upper_peak_at_x_m"].is_number());
+}
+
+/// `k_sigma_most_frequent_condition` for torsion was 4.4e17: torsion vanishes by symmetry in
+/// the most frequent (head-sea) condition, so σ was round-off and level/σ meaningless. It is
+/// now `null` with the reason in `…_note`, and each Kσ names its condition.
+#[test]
+fn k_sigma_is_null_when_sigma_is_round_off() {
+    let (m, r) = aalc();
+    let v = report(m, r, UnitSystem::Us).summary_json();
+    let t = &v["seaway_limit_loads"]["torsion"];
+    assert!(
+        t["k_sigma_most_frequent_condition"].is_null(),
+        "{}",
+        t["k_sigma_most_frequent_condition"]
+    );
+    let note = t["k_sigma_most_frequent_condition_note"].as_str().unwrap();
+    assert!(note.contains("round-off"), "{note}");
+    let c = &t["most_frequent_condition"];
+    assert_eq!(c["heading_deg"].as_f64(), Some(180.0), "head seas: {c}");
+    for key in ["index", "regime", "speed_kn", "hs_ft", "weight", "rms_lbft"] {
+        assert!(!c[key].is_null(), "most_frequent_condition.{key}");
+    }
+    let pmax = r
+        .conditions
+        .iter()
+        .map(|c| c.condition.probability)
+        .fold(0.0, f64::max);
+    let i = c["index"].as_u64().unwrap() as usize;
+    assert_eq!(r.conditions[i].condition.probability, pmax);
+    // Where σ is not round-off, Kσ is the library's, a plausible 2–100, and its note null.
+    for kind in LoadKind::ALL {
+        let s = &v["seaway_limit_loads"][kind.name()];
+        let (kf, ks) = r.k_sigma(kind);
+        for (which, lib) in [("most_frequent", kf), ("most_severe", ks)] {
+            let k = &s[format!("k_sigma_{which}_condition")];
+            let note = &s[format!("k_sigma_{which}_condition_note")];
+            assert!(s[format!("{which}_condition")]["index"].is_u64());
+            if let Some(k) = k.as_f64() {
+                assert!(note.is_null());
+                assert!(
+                    (k - lib).abs() <= 1e-12 * lib,
+                    "{kind:?} {which}: {k} vs {lib}"
+                );
+                assert!((2.0..100.0).contains(&k), "{kind:?} {which}: {k}");
+            } else {
+                assert!(note.is_string(), "{kind:?} {which}");
+            }
+        }
+    }
+    assert!(v["seaway_limit_loads"]["torsion"]["k_sigma_most_severe_condition"].is_number());
+}
+
+/// The slam law description (slam.csv comment, summary.json `slam_force_law`) printed
+/// `A = 11.89158912 m²` in US outputs and left ρ_w out. It is now in the output unit system
+/// (`A = 128 ft²`) and states ρ_w with its unit.
+#[test]
+fn slam_law_is_described_in_the_output_units() {
+    let (m, r) = aalc();
+    let us = report(m, r, UnitSystem::Us);
+    let law = us.summary_json()["slam_force_law"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    assert!(
+        law.contains("A = 128 ft²") && law.contains("ρ_w = 1.9905 slug/ft³"),
+        "{law}"
+    );
+    assert!(!law.contains("m²"), "{law}");
+    let csv = file(&us, "slam.csv");
+    assert!(
+        comments(&csv)
+            .iter()
+            .any(|l| l.contains("slam force law") && l.contains(&law)),
+        "{csv}"
+    );
+    let si = report(m, r, UnitSystem::Si).summary_json()["slam_force_law"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    assert!(
+        si.contains("A = 11.89158912 m²") && si.contains("kg/m³") && !si.contains("ft"),
+        "{si}"
+    );
+    // A tabulated law: velocities and forces in the output units.
+    let mut t = m.clone();
+    t.craft.slam.as_mut().unwrap().law = acv_loads::craft::SlamLaw::Table {
+        velocity_mps: vec![0.0, 10.0 * FT],
+        force_n: vec![0.0, 1000.0 * 4.4482216152605],
+    };
+    let law = report(&t, r, UnitSystem::Us).summary_json()["slam_force_law"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    assert!(law.contains("(10 ft/s, 1000 lb)"), "{law}");
+}
+
+/// exceedance_midsection.csv had one `level` column holding lb and lb·ft mixed (the unit in a
+/// separate `level_unit` column). It is now wide: a unit-suffixed level column and a rate
+/// column per load.
+#[test]
+fn exceedance_levels_have_one_unit_per_column() {
+    let (m, r) = aalc();
+    for (u, f, mo) in [(UnitSystem::Us, "lb", "lbft"), (UnitSystem::Si, "n", "nm")] {
+        let csv = file(&report(m, r, u), "exceedance_midsection.csv");
+        let (header, rows) = table(&csv);
+        let want: Vec<String> = [
+            ("shear", f),
+            ("bending_moment", mo),
+            ("torsion", mo),
+            ("transverse_shear", f),
+            ("transverse_bending_moment", mo),
+        ]
+        .iter()
+        .flat_map(|(n, s)| {
+            [
+                format!("{n}_level_{s}"),
+                format!("{n}_occurrences_per_hour"),
+            ]
+        })
+        .collect();
+        assert_eq!(header, want);
+        assert_eq!(rows.len(), 61);
+        assert!(comments(&csv)
+            .iter()
+            .any(|l| l.contains("mid-section station x =")));
+        // The bending columns are the library's curve at the mid-section, in lb·ft / N·m.
+        let curve = r.exceedance_curve(LoadKind::Bending, r.mid_index, 61);
+        let scale = match u {
+            UnitSystem::Us => 1.0 / (4.4482216152605 * FT),
+            UnitSystem::Si => 1.0,
+        };
+        for (row, (l, rate)) in rows.iter().zip(&curve) {
+            let lv: f64 = row[2].parse().unwrap();
+            let rv: f64 = row[3].parse().unwrap();
+            assert!((lv - l * scale).abs() <= 1e-9 * (l * scale).abs().max(1.0));
+            assert!((rv - rate).abs() <= 1e-9 * rate.abs().max(1e-300));
+        }
+    }
+}
+
+/// envelopes_transverse.csv and seaway_limit_transverse.csv lacked the axes and sign-convention
+/// comment lines the longitudinal files have and the docs promise, and nothing defined hog and
+/// sag for transverse bending. Both now state them.
+#[test]
+fn transverse_files_state_axes_and_signs() {
+    let (m, r) = aalc();
+    let rep = report(m, r, UnitSystem::Us);
+    for name in ["envelopes_transverse.csv", "seaway_limit_transverse.csv"] {
+        let csv = file(&rep, name);
+        let c = comments(&csv);
+        let has = |needle: &str| c.iter().any(|l| l.contains(needle));
+        assert!(has("axes: x forward, y starboard, z down"), "{name}");
+        assert!(has("transverse shear: net downward force"), "{name}");
+        assert!(
+            has("transverse bending") && has("positive = hogging across the beam"),
+            "{name}"
+        );
+        assert!(has("sags, negative"), "{name}");
+    }
+    for name in [
+        "envelopes_longitudinal.csv",
+        "seaway_limit_longitudinal.csv",
+    ] {
+        let csv = file(&rep, name);
+        assert!(comments(&csv)
+            .iter()
+            .any(|l| l.contains("bending: positive = hogging")));
+    }
+}
+
+/// The console summary printed "static 237455" for bending: the hog-side static of one
+/// weight condition, while the sag envelope used the other's. It now prints both static
+/// sides, each with the weight condition it comes from, and the peak of each envelope with
+/// its station, not only the mid-section value.
+#[test]
+fn console_summary_names_both_static_sides_and_envelope_peaks() {
+    use acv_loads::dynamics::Model;
+    use acv_loads::loads::{static_loads, StationSpec, Stations};
+    use acv_loads::report::tables::fmt_sig;
+    let (m, r) = aalc();
+    let rep = report(m, r, UnitSystem::Us);
+    let text = rep.summary_text();
+    let line = |start: &str| {
+        text.lines()
+            .find(|l| l.trim_start().starts_with(start))
+            .unwrap_or_else(|| panic!("no `{start}` line in\n{text}"))
+            .to_string()
+    };
+    // Static bending at mid-section per weight condition, computed here.
+    let spec = StationSpec::List {
+        x_from_aft_m: r.stations_x_m.clone(),
+        y_m: r.stations_y_m.clone(),
+    };
+    let statics: Vec<(String, f64)> = m
+        .craft
+        .configurations()
+        .iter()
+        .zip(&m.craft.conditions)
+        .map(|(cfg, name)| {
+            let st = Stations::new(cfg, &spec).unwrap();
+            let s = static_loads(&Model::new(cfg), &st).unwrap();
+            (name.clone(), s.bending_nm[r.mid_index].re)
+        })
+        .collect();
+    let hog = statics.iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+    let sag = statics.iter().min_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+    assert_ne!(
+        hog.0, sag.0,
+        "the AALC's two sides come from different weights"
+    );
+    let lbft = 1.0 / (4.4482216152605 * FT);
+    let b = line("bending at mid-section");
+    for (side, (w, v)) in [("hog", hog), ("sag", sag)] {
+        let want = format!("{} lb·ft ({w}) on the {side} side", fmt_sig(v * lbft));
+        assert!(b.contains(&want), "`{want}` not in {b}");
+    }
+    // The peak lines follow each load's line.
+    let lines: Vec<&str> = text.lines().collect();
+    let k = lines
+        .iter()
+        .position(|l| l.contains("bending at mid-section"))
+        .unwrap();
+    let (up, lo) = rep.envelope(LoadKind::Bending);
+    let iu = (0..up.len()).fold(0, |a, i| if up[i] > up[a] { i } else { a });
+    let want = format!(
+        "peaks along the hull: hog {} lb·ft at x = {} ft, sag ",
+        fmt_sig(up[iu] * lbft),
+        fmt_sig(r.stations_x_m[iu] / FT)
+    );
+    assert!(
+        lines[k + 1].contains(&want),
+        "`{want}` not in {}",
+        lines[k + 1]
+    );
+    let il = (0..lo.len()).fold(0, |a, i| if lo[i] < lo[a] { i } else { a });
+    assert!(lines[k + 1].ends_with(&format!(
+        "sag {} lb·ft at x = {} ft",
+        fmt_sig(lo[il] * lbft),
+        fmt_sig(r.stations_x_m[il] / FT)
+    )));
+    // Torsion of the symmetric craft: static zero by symmetry, the same in every weight.
+    let t = line("torsion at mid-section");
+    assert!(
+        t.contains("static 0 lb·ft (all weights) on the positive side"),
+        "{t}"
+    );
+    assert!(line("transverse_bending at centreline y = 0 ft").contains("on the sag side"));
+    assert!(text.contains("peaks across the hull: hog"));
+    assert!(!text.contains("e-1"), "round-off printed:\n{text}");
+}
+
+/// The console summary never printed the frequency-grid check, so a check on the dominant
+/// condition that failed to converge (`grid_check` Err) went unseen. It now prints the
+/// result, and a warning when it failed.
+#[test]
+fn console_summary_warns_when_the_grid_check_fails() {
+    let (m, r) = aalc();
+    let text = report(m, r, UnitSystem::Us).summary_text();
+    let (d, ok) = r.grid_check.as_ref().unwrap();
+    assert!(ok.is_ok());
+    assert!(
+        text.contains(&format!("frequency-grid check on condition {d} ")),
+        "{text}"
+    );
+    assert!(!text.contains("warning: the frequency-grid check"));
+    let mut bad = r.clone();
+    bad.grid_check = Some((
+        *d,
+        Err("the rms did not settle to 1e-3 in 6 halvings".into()),
+    ));
+    let text = report(m, &bad, UnitSystem::Us).summary_text();
+    let w = text
+        .lines()
+        .find(|l| l.contains("warning: the frequency-grid check"))
+        .unwrap_or_else(|| panic!("no warning in\n{text}"));
+    assert!(
+        w.contains("did not converge") && w.contains("did not settle to 1e-3"),
+        "{w}"
+    );
+}
+
+/// The console summary said nothing when the model could not be solved at some frequencies
+/// (`failed_abs_freq`, left out of the sums). It now warns, with the counts.
+#[test]
+fn console_summary_warns_about_failed_frequencies() {
+    let (m, r) = aalc();
+    let text = report(m, r, UnitSystem::Us).summary_text();
+    assert!(!text.contains("could not be solved"), "{text}");
+    let mut bad = r.clone();
+    bad.conditions[3].moments.failed_abs_freq.extend([0.5, 0.7]);
+    bad.conditions[9].moments.failed_abs_freq.push(1.1);
+    let text = report(m, &bad, UnitSystem::Us).summary_text();
+    assert!(
+        text.contains("warning: the model could not be solved at 3 frequencies in 2 conditions"),
+        "{text}"
+    );
+}
+
+/// A craft with a slam law but no `hull_beam` silently had no structural-dynamic slam. The
+/// summary now notes that the dynamic slam part is omitted and why.
+#[test]
+fn console_summary_notes_omitted_dynamic_slam() {
+    let (m, r) = aalc();
+    let needle = "no `hull_beam`: the structural-dynamic slam part is omitted";
+    assert!(!report(m, r, UnitSystem::Us).summary_text().contains(needle));
+    let mut bare = m.clone();
+    bare.craft.hull_beam = None;
+    let rep = report(&bare, r, UnitSystem::Us);
+    let text = rep.summary_text();
+    assert!(text.contains(needle), "{text}");
+    assert!(rep.limits.sd.is_none());
+    // No slam law: nothing to omit, no note.
+    let mut none = bare.clone();
+    none.craft.slam = None;
+    assert!(!report(&none, r, UnitSystem::Us)
+        .summary_text()
+        .contains(needle));
+}
+
+/// compare printed "NaN" as the ratio when the second mission's value was 0 (a mission
+/// without slam). The text now prints "∞" for x/0 (x ≠ 0) and "—" for 0/0, and compare.csv
+/// leaves the ratio cell empty.
+#[test]
+fn compare_ratio_against_zero_is_not_nan() {
+    let (m, r) = aalc();
+    let mut calm = m.clone();
+    calm.name = "noslam".into();
+    calm.craft.slam = None;
+    let with = report(m, r, UnitSystem::Us);
+    let without = report(&calm, r, UnitSystem::Us);
+    let row = |text: &str, label: &str| {
+        text.lines()
+            .find(|l| l.contains(label))
+            .unwrap_or_else(|| panic!("no {label} in\n{text}"))
+            .to_string()
+    };
+    let text = Comparison::new(&with, &without).table();
+    assert!(!text.contains("NaN"), "{text}");
+    for label in [
+        "mid bending: quasi-static slam",
+        "mid bending: dynamic slam",
+    ] {
+        assert!(
+            row(&text, label).trim_end().ends_with(" ∞"),
+            "{}",
+            row(&text, label)
+        );
+    }
+    assert!(row(&text, "mid bending: seaway")
+        .trim_end()
+        .ends_with(" 1.00"));
+    let same = Comparison::new(&without, &without).table();
+    assert!(!same.contains("NaN"), "{same}");
+    assert!(row(&same, "mid bending: quasi-static slam")
+        .trim_end()
+        .ends_with(" —"));
+    assert_eq!(Comparison::ratio_text(-2.0, 0.0), "−∞");
+    assert_eq!(Comparison::ratio_text(3.0, 2.0), "1.50");
+    // compare.csv: the ratio cell is empty, the others parse.
+    let files = Comparison::new(&with, &without).files();
+    let csv = String::from_utf8(
+        files
+            .iter()
+            .find(|f| f.0 == "compare.csv")
+            .unwrap()
+            .1
+            .clone(),
+    )
+    .unwrap();
+    let (header, rows) = table(&csv);
+    assert_eq!(
+        header,
+        [
+            "quantity",
+            "first_aalc_lbft",
+            "second_noslam_lbft",
+            "ratio_first_over_second"
+        ]
+    );
+    let cell = |key: &str| rows.iter().find(|r| r[0] == key).unwrap()[3].clone();
+    assert_eq!(cell("mid_bending_quasi_static_slam"), "");
+    assert_eq!(cell("mid_bending_dynamic_slam"), "");
+    assert_eq!(cell("mid_bending_seaway"), "1");
+    assert!(rows.iter().all(|r| r[1].parse::<f64>().is_ok()));
+}
+
+/// SVG axis ticks fell at non-round values (9.958e6, −4.505e6: the data range in quarters)
+/// and 0 was not labelled; the legend said upper/lower and no line gave the sign
+/// convention. Ticks are now nice (1, 2, 2.5, 5 × 10^k steps) and include 0, the legend says
+/// hog/sag or positive/negative as the CSVs do, and a caption states the convention.
+#[test]
+fn svg_ticks_are_nice_and_include_zero() {
+    use acv_loads::report::plot::{nice_step, nice_ticks, tick_label};
+    for target in [5, 6] {
+        assert_eq!(
+            nice_ticks(-1.174e7, 9.958e6, target),
+            vec![-1.0e7, -5.0e6, 0.0, 5.0e6]
+        );
+    }
+    assert_eq!(nice_ticks(0.0, 82.2, 6), vec![0.0, 20.0, 40.0, 60.0, 80.0]);
+    assert_eq!(nice_step(1.0, 6), 0.2);
+    assert_eq!(nice_step(14.0, 6), 2.5);
+    assert_eq!(nice_step(-3.0e-3, 3), 1.0e-3);
+    let labels: Vec<String> = nice_ticks(0.0, 1.0, 6)
+        .iter()
+        .map(|v| tick_label(*v, 0.2))
+        .collect();
+    assert_eq!(labels, ["0", "0.2", "0.4", "0.6", "0.8", "1"]);
+    assert_eq!(tick_label(-1.5e7, 2.5e6), "-1.5e7");
+    assert_eq!(tick_label(7.5e6, 2.5e6), "7.5e6");
+    assert_eq!(tick_label(0.25, 0.25), "0.25");
+    assert_eq!(nice_step(f64::NAN, 6), 1.0);
+    assert!(nice_ticks(0.0, f64::NAN, 6).is_empty());
+
+    let (m, r) = aalc();
+    let rep = report(m, r, UnitSystem::Us);
+    for (name, a, b) in [
+        ("envelope_bending.svg", "hog", "sag"),
+        ("envelope_torsion.svg", "positive", "negative"),
+    ] {
+        let svg = file(&rep, name);
+        assert_eq!(svg, file(&rep, name), "deterministic");
+        // Load-axis labels: every one a whole multiple of one nice step, 0 among them.
+        let ys: Vec<f64> = svg
+            .lines()
+            .filter(|l| l.contains(r#"text-anchor="end""#))
+            .map(|l| {
+                let t = &l[l.find('>').unwrap() + 1..l.rfind("</text>").unwrap()];
+                t.parse::<f64>().unwrap_or_else(|_| panic!("{t}"))
+            })
+            .collect();
+        assert!(ys.len() >= 3 && ys.contains(&0.0), "{name}: {ys:?}");
+        let step = ys[1] - ys[0];
+        let mant = step / 10f64.powi(step.log10().floor() as i32);
+        assert!(
+            [1.0, 2.0, 2.5, 5.0].iter().any(|m| (m - mant).abs() < 1e-9),
+            "{name}: step {step}"
+        );
+        for y in &ys {
+            assert!(
+                ((y / step) - (y / step).round()).abs() < 1e-9,
+                "{name}: {y}"
+            );
+        }
+        assert!(svg.contains(&format!(">{a} envelope<")), "{name}");
+        assert!(svg.contains(&format!(">{b} envelope<")), "{name}");
+        assert!(svg.contains(&format!(">static, {a} side<")), "{name}");
+        assert!(!svg.contains(">upper<") && !svg.contains(">lower<"));
+        assert!(svg.contains("sign convention: "), "{name}");
+    }
+    assert!(file(&rep, "envelope_bending.svg").contains("bending positive = hogging"));
+    let other = report(m, r, UnitSystem::Us);
+    let cmp = Comparison::new(&rep, &other).files();
+    let svg = String::from_utf8(
+        cmp.iter()
+            .find(|f| f.0 == "compare_bending.svg")
+            .unwrap()
+            .1
+            .clone(),
+    )
+    .unwrap();
+    assert!(svg.contains(">aalc hog<") && svg.contains(">aalc sag<") && svg.contains(">0.6<"));
+}
