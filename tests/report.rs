@@ -124,6 +124,7 @@ fn summary_json_keys_carry_units_and_peak_stations() {
         "mode",
         "tau_over_period",
         "amplification",
+        "modal_damping_ratio",
     ];
     for (u, suffixes) in [
         (
@@ -153,7 +154,8 @@ fn summary_json_keys_carry_units_and_peak_stations() {
     }
     let rep = report(m, r, UnitSystem::Us);
     let v = rep.summary_json();
-    // The torsion of a slam at the starboard bow point is F × 17 ft (c.g. on the centreline).
+    // The design torsion of slams at the starboard bow point is F × 17 ft: the c.g. is on
+    // the centreline in every weight condition, so the arm is the same in every term.
     let stbd = v["slam"]
         .as_array()
         .unwrap()
@@ -161,7 +163,7 @@ fn summary_json_keys_carry_units_and_peak_stations() {
         .find(|p| p["point"] == "bow stbd")
         .unwrap();
     let f = stbd["design_slam_force_lb"].as_f64().unwrap();
-    let t = stbd["torsion_from_design_slam_lbft"].as_f64().unwrap();
+    let t = stbd["design_torsion_from_slam_lbft"].as_f64().unwrap();
     assert!(
         f > 0.0 && (t - 17.0 * f).abs() < 1e-6 * t,
         "{t} vs 17 ft × {f}"

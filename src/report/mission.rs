@@ -600,13 +600,11 @@ impl<'a> MissionReport<'a> {
     pub fn summary_json(&self) -> serde_json::Value {
         let (m, r, u, lim) = (self.mission, self.result, self.units, &self.limits);
         let mut v = seaway_summary(m, r, u);
-        let design = m.craft.configuration(0);
         let (f, mo) = (Dim::Force, Dim::Moment);
         let points: Vec<serde_json::Value> = lim
             .points
             .iter()
             .map(|p| {
-                let arm = (p.y_m - design.cg_y_m).abs();
                 let mut o = serde_json::Map::new();
                 o.insert("point".into(), json!(p.name));
                 o.insert(
@@ -614,13 +612,14 @@ impl<'a> MissionReport<'a> {
                     json!(out(p.design_force_n, f, u)),
                 );
                 o.insert("reached".into(), json!(p.design_force_n > 0.0));
+                // Long-term levels over the weight conditions (each its own c.g. and I_φ).
                 o.insert(
-                    col("torsion_from_design_slam", mo, u),
-                    json!(out(p.design_force_n * arm, mo, u)),
+                    col("design_torsion_from_slam", mo, u),
+                    json!(out(p.design_torsion_nm, mo, u)),
                 );
                 o.insert(
-                    "roll_acceleration_from_design_slam_rad_s2".into(),
-                    json!(p.design_force_n * arm / design.roll_inertia_kgm2()),
+                    "design_roll_acceleration_from_slam_rad_s2".into(),
+                    json!(p.design_roll_acceleration_rad_s2),
                 );
                 let mut fp = serde_json::Map::new();
                 fp.insert(
@@ -645,6 +644,7 @@ impl<'a> MissionReport<'a> {
         let sd = lim.sd.as_ref().map(|s| {
             json!({
                 "pulse_duration_s": s.pulse_s,
+                "modal_damping_ratio": s.modal_damping_ratio,
                 "bending_modes": s.bending_modes.iter().map(|m| json!({"mode": m.index, "period_s": m.period_s, "tau_over_period": m.tau_over_period, "amplification": m.amplification})).collect::<Vec<_>>(),
                 "torsion_modes": s.torsion_modes.iter().map(|m| json!({"mode": m.index, "period_s": m.period_s, "tau_over_period": m.tau_over_period, "amplification": m.amplification})).collect::<Vec<_>>(),
             })
@@ -760,7 +760,7 @@ impl<'a> MissionReport<'a> {
                 if failed.len() == 1 { "" } else { "s" }
             );
         }
-        if m.craft.slam.is_some() && m.craft.hull_beam.is_none() {
+        if lim.sd_status == crate::mission::limit::SdStatus::NoHullBeam {
             let _ = writeln!(s, "  note: the craft has a slam force law but no `hull_beam`: the structural-dynamic slam part is omitted (its modes need EI and GJ), so the envelopes hold static, quasi-static slam and seaway only and the dynamic_slam columns are 0");
         }
         for p in &lim.points {
