@@ -76,6 +76,7 @@ fn rel(a: f64, b: f64) -> f64 {
 const ONE: &str = r#"name: one
 craft: ../data/craft/aalc-150.yaml
 units: us
+headings_from_both_sides: false
 fractions: { water: 1.0, terrain: 0.0, on_cushion: 1.0, off_cushion: 0.0 }
 regimes:
   on_cushion_water:
@@ -233,7 +234,8 @@ fn one_condition_mission_matches_independent_moments_and_closed_form_level() {
 #[test]
 fn probabilities_sum_to_one_and_regimes_get_their_fractions() {
     // (mission, [(regime, fraction)], conditions) — fractions and counts from the YAML:
-    // AALC 12 + 6 non-zero cells × 4 headings × 2 weights; ASEV 12 cells × 4 × 1 + 1 × 2 × 2.
+    // AALC 12 + 6 non-zero cells × 4 headings × 2 weights; ASEV 12 cells × 4 × 1 + 1 × 2 × 2,
+    // each oblique heading (90°, 135°) counted from both sides.
     let cases = [
         (
             "aalc.yaml",
@@ -241,7 +243,7 @@ fn probabilities_sum_to_one_and_regimes_get_their_fractions() {
                 (Regime::OnCushionWater, 0.8),
                 (Regime::OffCushionWater, 0.2),
             ],
-            12 * 4 * 2 + 6 * 4 * 2,
+            12 * 6 * 2 + 6 * 6 * 2,
         ),
         (
             "asev.yaml",
@@ -249,7 +251,7 @@ fn probabilities_sum_to_one_and_regimes_get_their_fractions() {
                 (Regime::OnCushionWater, 0.2),
                 (Regime::OnCushionTerrain, 0.8),
             ],
-            12 * 4 + 2 * 2,
+            12 * 6 + 3 * 2,
         ),
     ];
     for (file, shares, n) in cases {
@@ -269,14 +271,15 @@ fn probabilities_sum_to_one_and_regimes_get_their_fractions() {
             assert!((spec.fraction - frac).abs() < 1e-15);
         }
     }
-    // Marginals of the AALC on-cushion regime: heading 90 carries 0.8 × 0.15, light 0.8 × 0.4.
+    // Marginals of the AALC on-cushion regime: heading 90 (±90, both sides) carries
+    // 0.8 × 0.15, light 0.8 × 0.4.
     let m = parse("aalc.yaml", &shipped_text("aalc.yaml")).unwrap();
     let conds = m.conditions();
     let on = |c: &&acv_loads::mission::run::Condition| c.regime == Regime::OnCushionWater;
     let h90: f64 = conds
         .iter()
         .filter(on)
-        .filter(|c| (c.heading_deg - 90.0).abs() < 1e-9)
+        .filter(|c| (c.heading_deg.abs() - 90.0).abs() < 1e-9)
         .map(|c| c.probability)
         .sum();
     assert!((h90 - 0.8 * 0.15).abs() < 1e-9, "{h90}");
@@ -849,7 +852,8 @@ fn cells_above_the_speed_limit_run_at_the_limit() {
     );
 
     // Shipped AALC: only the on-cushion 20–30 kn cell of the 4.10–8.20 ft band exceeds the
-    // 25 kn limit at 8.2 ft (4 headings × 2 weights); its neighbours sit at or below theirs.
+    // 25 kn limit at 8.2 ft (6 headings, the oblique from both sides, × 2 weights); its
+    // neighbours sit at or below theirs.
     let (_, ar) = aalc();
     let limited: Vec<_> = ar
         .conditions
@@ -857,7 +861,7 @@ fn cells_above_the_speed_limit_run_at_the_limit() {
         .map(|c| &c.condition)
         .filter(|c| c.speed_limited)
         .collect();
-    assert_eq!(limited.len(), 8);
+    assert_eq!(limited.len(), 12);
     for c in limited {
         assert_eq!(c.regime, Regime::OnCushionWater);
         assert!(
@@ -874,13 +878,22 @@ fn asev_terrain_regime_runs() {
     let terrain: Vec<usize> = (0..r.conditions.len())
         .filter(|&i| r.conditions[i].condition.regime == Regime::OnCushionTerrain)
         .collect();
-    assert_eq!(terrain.len(), 4, "2 headings × 2 weights");
+    assert_eq!(
+        terrain.len(),
+        6,
+        "2 headings, 135° from both sides, × 2 weights"
+    );
     for &i in &terrain {
         let c = &r.conditions[i];
-        // 0.8 terrain × 0.5 heading × 0.5 weight; one speed, 25 kn.
-        assert!(rel(c.condition.probability, 0.2) < 1e-12);
+        // 0.8 terrain × 0.5 heading (× ½ for each side of 135°) × 0.5 weight; 25 kn.
+        let side = if c.condition.heading_deg.abs() == 180.0 {
+            1.0
+        } else {
+            0.5
+        };
+        assert!(rel(c.condition.probability, 0.2 * side) < 1e-12);
         assert!(rel(c.condition.speed_mps, 25.0 * KN) < 1e-12);
-        assert!(c.condition.heading_deg > 90.0);
+        assert!(c.condition.heading_deg.abs() > 90.0);
         assert!(c.condition.hs_m > 0.0 && c.condition.hs_m.is_finite());
         assert!(c.moments.failed_abs_freq.is_empty());
         for kind in [LoadKind::Shear, LoadKind::Bending] {
@@ -1060,4 +1073,68 @@ fn quoted_return_period_is_hours() {
             m.return_period_h
         );
     }
+}
+
+/// Regression (was: headings 0–180° meant waves from port only, so the symmetric AALC's
+/// bow port slam was 591k lb and bow stbd 575k lb): an oblique heading stands for waves
+/// from either side, half its probability each, and a symmetric craft's loads come out
+/// mirror-symmetric.
+#[test]
+fn oblique_headings_count_from_both_sides() {
+    let both = ONE.replacen("headings_from_both_sides: false\n", "", 1);
+    let m = parse("one.yaml", &both).unwrap();
+    assert!(m.headings_from_both_sides, "the default");
+    let r = m.run(&|_, _| {}).unwrap();
+    let c: Vec<_> = r.conditions.iter().collect();
+    assert_eq!(c.len(), 2);
+    assert_eq!(
+        (c[0].condition.heading_deg, c[1].condition.heading_deg),
+        (135.0, -135.0)
+    );
+    for ci in &c {
+        assert!(rel(ci.condition.probability, 0.5) < 1e-15);
+    }
+    // Along the hull the two sides give the same rms; torsion flips sign only.
+    for kind in [LoadKind::Shear, LoadKind::Bending, LoadKind::Torsion] {
+        let peak = c[0]
+            .moments
+            .load(kind)
+            .iter()
+            .map(|x| x.rms())
+            .fold(0.0, f64::max);
+        for (a, b) in c[0].moments.load(kind).iter().zip(c[1].moments.load(kind)) {
+            assert!((a.rms() - b.rms()).abs() <= 1e-9 * peak, "{kind:?}");
+        }
+    }
+    // Across it, station y from one side is station −y from the other (away from y = 0,
+    // where a point load's one-sided shear V(0⁻) mirrors into V(0⁺)).
+    let ys = &r.stations_y_m;
+    for kind in [LoadKind::TransverseShear, LoadKind::TransverseBending] {
+        let (a, b) = (c[0].moments.load(kind), c[1].moments.load(kind));
+        let peak = a.iter().map(|x| x.rms()).fold(0.0, f64::max);
+        for (i, y) in ys.iter().enumerate() {
+            if y.abs() < 1e-9 {
+                continue;
+            }
+            let j = ys.iter().position(|z| (z + y).abs() < 1e-9).unwrap();
+            assert!(
+                (a[i].rms() - b[j].rms()).abs() <= 1e-9 * peak,
+                "{kind:?} at y = {y}"
+            );
+        }
+    }
+    // And the mirrored bow corners slam alike.
+    let lim = acv_loads::mission::limit::LimitLoads::compute(&m, &r).unwrap();
+    let force = |n: &str| {
+        lim.points
+            .iter()
+            .find(|p| p.name == n)
+            .unwrap()
+            .design_force_n
+    };
+    let (port, stbd) = (force("bow port"), force("bow stbd"));
+    assert!(
+        port > 0.0 && rel(port, stbd) < 1e-9,
+        "port {port} vs stbd {stbd}"
+    );
 }

@@ -19,6 +19,12 @@ fn mission_text(table: bool) -> String {
         .replace(
             "    heave_damping_ratio: 0.2\n",
             "    heave_damping_ratio: 0.2\n    TABLE\n",
+        )
+        // A table regime runs its headings as tabulated; the plain twin must do the same
+        // for the conditions to pair up.
+        .replace(
+            "return_period: 50 h\n",
+            "return_period: 50 h\nheadings_from_both_sides: false\n",
         );
     // One weight condition off cushion: a user table describes one loading.
     let off = m.find("  off_cushion_water:").unwrap();

@@ -51,7 +51,7 @@ pub enum SpectrumError {
     #[error("heading must be finite, got {heading_rad} rad")]
     InvalidHeading { heading_rad: f64 },
     #[error(
-        "terrain needs speed > 0 and a heading in (pi/2, pi] (no encounter otherwise), \
+        "terrain needs speed > 0 and a heading with pi/2 < |heading| <= pi (no encounter otherwise), \
          got {speed_mps} m/s at {heading_rad} rad"
     )]
     NoTerrainEncounter { speed_mps: f64, heading_rad: f64 },
@@ -129,9 +129,10 @@ impl Environment {
                 })
                 .collect()),
             Self::Terrain(t) => {
+                // Terrain is met head-on or obliquely from either side: π/2 < |χ| ≤ π.
                 let ok = speed_mps > 0.0
-                    && heading_rad > std::f64::consts::FRAC_PI_2
-                    && heading_rad <= std::f64::consts::PI;
+                    && heading_rad.abs() > std::f64::consts::FRAC_PI_2
+                    && heading_rad.abs() <= std::f64::consts::PI;
                 if !ok {
                     return Err(SpectrumError::NoTerrainEncounter {
                         speed_mps,
@@ -344,7 +345,16 @@ mod tests {
     fn terrain_rejects_headings_without_encounter() {
         let env = Environment::Terrain(terrains().remove(0));
         let g = GridSpec::default();
-        for chi in [0.0, 1.0, FRAC_PI_2, PI + 1e-9, -PI, 4.0] {
+        for chi in [
+            0.0,
+            1.0,
+            FRAC_PI_2,
+            -FRAC_PI_2,
+            -1.0,
+            PI + 1e-9,
+            -PI - 1e-9,
+            4.0,
+        ] {
             assert!(matches!(
                 env.components(10.0, chi, &g),
                 Err(SpectrumError::NoTerrainEncounter { .. })
@@ -353,6 +363,9 @@ mod tests {
         assert!(env.components(0.0, PI, &g).is_err());
         assert!(env.components(10.0, PI, &g).is_ok());
         assert!(env.components(10.0, FRAC_PI_2 + 1e-6, &g).is_ok());
+        // From the other side (starboard): −χ.
+        assert!(env.components(10.0, -0.75 * PI, &g).is_ok());
+        assert!(env.components(10.0, -PI, &g).is_ok());
     }
 
     #[test]

@@ -34,6 +34,10 @@ pub struct MissionFile {
     /// Landing deceleration a (default 2 g): contact load factor n = 1 + a/g.
     #[serde(default)]
     pub landing_deceleration: Option<Q>,
+    /// Whether an oblique heading χ (0° < χ < 180°) stands for waves from either side, its
+    /// probability split between χ and −χ (default true).
+    #[serde(default)]
+    pub headings_from_both_sides: Option<bool>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -130,6 +130,9 @@ pub struct Mission {
     pub combination: crate::combine::Rule,
     pub modal_combination: crate::slam::modes::ModalCombination,
     pub landing_deceleration_mps2: f64,
+    /// Each oblique heading's probability is split between waves from port (χ) and from
+    /// starboard (−χ): a symmetric craft then gets symmetric loads and bow-corner slams.
+    pub headings_from_both_sides: bool,
 }
 
 pub use crate::validate::PROBABILITY_TOLERANCE;
@@ -460,6 +463,7 @@ impl Mission {
             combination,
             modal_combination,
             landing_deceleration_mps2,
+            headings_from_both_sides: raw.headings_from_both_sides.unwrap_or(true),
         })
     }
 

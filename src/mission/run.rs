@@ -161,8 +161,24 @@ impl Mission {
                     )]
                 }
             };
+            // χ and −χ (from port and from starboard) share an oblique heading's probability.
+            // A user transfer-function table describes the headings it lists, as tabulated:
+            // its one-sided transverse shear at a point load does not mirror (V(0⁻) ↔ V(0⁺)).
+            let both_sides = self.headings_from_both_sides && r.table.is_none();
+            let headings: Vec<(f64, f64)> = r
+                .headings
+                .iter()
+                .flat_map(|&(chi, p)| {
+                    let oblique = chi > 0.0 && chi < std::f64::consts::PI;
+                    if both_sides && oblique {
+                        vec![(chi, 0.5 * p), (-chi, 0.5 * p)]
+                    } else {
+                        vec![(chi, p)]
+                    }
+                })
+                .collect();
             for &(cell, pc, speed, hs, limited) in &corners {
-                for &(heading, ph) in &r.headings {
+                for &(heading, ph) in &headings {
                     for &(weight, pw) in &r.weights {
                         out.push(Condition {
                             regime: r.regime,
