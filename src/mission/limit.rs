@@ -124,6 +124,61 @@ pub struct LimitLoads {
     pub envelopes: Vec<Envelope>,
     /// Landing cases: (contact, loads per kind).
     pub landing: Vec<(Contact, [Vec<f64>; 5])>,
+    /// Per kind: the envelope to size to, seaway-and-slam envelope and landing together.
+    pub design: Vec<DesignEnvelope>,
+}
+
+/// What governs one side of the design envelope at a station.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DesignCase {
+    /// The seaway-and-slam envelope of the combination rule.
+    SeawayAndSlam,
+    Landing(Contact),
+}
+
+impl DesignCase {
+    pub fn name(self) -> String {
+        match self {
+            DesignCase::SeawayAndSlam => "seaway_and_slam".into(),
+            DesignCase::Landing(c) => format!("landing_{}", c.name()),
+        }
+    }
+}
+
+/// The limit-load envelope of one load kind: at every station the larger of the
+/// seaway-and-slam envelope and each deterministic landing case, on each side (landing is
+/// a separate load case, not combined with the seaway: seed 003 Figs. 13–14).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DesignEnvelope {
+    pub upper: Vec<f64>,
+    pub lower: Vec<f64>,
+    pub upper_case: Vec<DesignCase>,
+    pub lower_case: Vec<DesignCase>,
+}
+
+impl DesignEnvelope {
+    fn new(e: &Envelope, landing: &[(Contact, [Vec<f64>; 5])], k: usize) -> DesignEnvelope {
+        let n = e.upper.len();
+        let mut d = DesignEnvelope {
+            upper: e.upper.clone(),
+            lower: e.lower.clone(),
+            upper_case: vec![DesignCase::SeawayAndSlam; n],
+            lower_case: vec![DesignCase::SeawayAndSlam; n],
+        };
+        for (contact, loads) in landing {
+            for (i, &v) in loads[k].iter().enumerate().take(n) {
+                if v > d.upper[i] {
+                    d.upper[i] = v;
+                    d.upper_case[i] = DesignCase::Landing(*contact);
+                }
+                if v < d.lower[i] {
+                    d.lower[i] = v;
+                    d.lower_case[i] = DesignCase::Landing(*contact);
+                }
+            }
+        }
+        d
+    }
 }
 
 fn kind_values(s: &crate::loads::Sectional) -> [Vec<f64>; 5] {
@@ -360,17 +415,18 @@ impl LimitLoads {
         }
 
         let mut landing_cases = Vec::new();
-        for contact in [
-            Contact::BowAndStern,
-            Contact::MidSection,
-            Contact::DiagonalCorners,
-        ] {
+        for contact in Contact::ALL {
             let f = landing(&design, m.landing_deceleration_mps2, contact)?;
             landing_cases.push((contact, kind_values(&integrate(&f, &design.planform, &st))));
         }
         if envelopes.len() != 5 {
             return Err(Error::Model("envelope count".into()));
         }
+        let design = envelopes
+            .iter()
+            .enumerate()
+            .map(|(k, e)| DesignEnvelope::new(e, &landing_cases, k))
+            .collect();
         Ok(LimitLoads {
             points,
             bending_point,
@@ -383,6 +439,7 @@ impl LimitLoads {
             sd_status,
             envelopes,
             landing: landing_cases,
+            design,
         })
     }
 }

@@ -462,13 +462,18 @@ impl<'a> MissionReport<'a> {
             header_l.push(col(&format!("{n}_landing_max"), kind.dim(), u));
             header_l.push(col(&format!("{n}_landing_min"), kind.dim(), u));
             header_l.push(format!("{n}_governing"));
+            header_l.push(col(&format!("{n}_design_{a}"), kind.dim(), u));
+            header_l.push(col(&format!("{n}_design_{b}"), kind.dim(), u));
+            header_l.push(format!("{n}_design_{a}_case"));
+            header_l.push(format!("{n}_design_{b}_case"));
         }
         let mut lon = Csv::new(header_l);
         header(m, &mut lon);
         lon.comment(format!("combination rule: {}", rule.describe()));
         lon.comment("seaway = 1/return-period peak level; root-sum-square of two peak values is the paper's engineering rule, not a variance identity");
         lon.comment("dynamic_slam: the structural-dynamic slam part the rule combines (dynamic_slam_total, the modal shock-spectrum peaks, for `paper`; dynamic_slam_increment = sum (A_n - 1) static_n, which leaves out the quasi-static part the modes already contain, for `consistent`)");
-        lon.comment("static_upper_side / static_lower_side: static load of the weight condition that is worst for that side; landing: deterministic cases (bow+stern, mid-section, diagonal corners), reported beside the envelopes, not in them");
+        lon.comment("static_upper_side / static_lower_side: static load of the weight condition that is worst for that side; landing: deterministic cases (bow+stern, mid-section, either diagonal pair of corners)");
+        lon.comment("design_*: the limit-load envelope to size to: per side the larger of the seaway-and-slam envelope and every landing case, *_case naming which governs (landing is a separate load case, never added to the seaway)");
         for l in sign_convention_lines() {
             lon.comment(l);
         }
@@ -519,6 +524,11 @@ impl<'a> MissionReport<'a> {
                         .map(|g| g.component.name().to_string())
                         .unwrap_or_default(),
                 );
+                let de = &lim.design[k];
+                row.push(num(out(de.upper[i], d, u)));
+                row.push(num(out(de.lower[i], d, u)));
+                row.push(de.upper_case[i].name());
+                row.push(de.lower_case[i].name());
             }
             lon.push(row);
         }
@@ -531,30 +541,39 @@ impl<'a> MissionReport<'a> {
             for part in ["static_upper_side", "static_lower_side", "seaway", a, b] {
                 header_t.push(col(&format!("{n}_{part}"), kind.dim(), u));
             }
+            header_t.push(col(&format!("{n}_design_{a}"), kind.dim(), u));
+            header_t.push(col(&format!("{n}_design_{b}"), kind.dim(), u));
+            header_t.push(format!("{n}_design_{a}_case"));
+            header_t.push(format!("{n}_design_{b}_case"));
         }
         let mut tra = Csv::new(header_t);
         header(m, &mut tra);
         tra.comment("transverse loads: static +/- seaway (no slam)");
         tra.comment("static_upper_side / static_lower_side: static load of the weight condition that is worst for that side");
+        tra.comment("design_*: per side the larger of the static-and-seaway envelope and every landing case, *_case naming which governs");
         for l in transverse_sign_convention_lines() {
             tra.comment(l);
         }
         for (j, y) in r.stations_y_m.iter().enumerate() {
-            let mut row = vec![out(*y, Dim::Length, u)];
+            let mut row = vec![num(out(*y, Dim::Length, u))];
             for kind in TRA {
                 let k = kind_index(kind);
-                let e = &lim.envelopes[k];
+                let (e, de) = (&lim.envelopes[k], &lim.design[k]);
                 for v in [
                     lim.static_upper[k][j],
                     lim.static_lower[k][j],
                     r.level(kind)[j],
                     e.upper[j],
                     e.lower[j],
+                    de.upper[j],
+                    de.lower[j],
                 ] {
-                    row.push(out(v, kind.dim(), u));
+                    row.push(num(out(v, kind.dim(), u)));
                 }
+                row.push(de.upper_case[j].name());
+                row.push(de.lower_case[j].name());
             }
-            tra.push_numbers(&row);
+            tra.push(row);
         }
         files.push(("envelopes_transverse.csv".into(), tra.to_bytes()));
 
@@ -679,6 +698,22 @@ impl<'a> MissionReport<'a> {
                 "governing_at_mid".into(),
                 json!(e.governing.get(i).map(|g| g.component.name())),
             );
+            // The envelope to size to, landing included.
+            let de = &lim.design[k];
+            let (du, pu) = extreme(&de.upper, 1.0);
+            let (dl, pl) = extreme(&de.lower, -1.0);
+            o.insert(col("design_upper_peak", d, u), json!(out(pu, d, u)));
+            o.insert(
+                station_key("design_upper_peak", kind, u),
+                json!(station_value(r, kind, du, u)),
+            );
+            o.insert("design_upper_peak_case".into(), json!(de.upper_case[du].name()));
+            o.insert(col("design_lower_peak", d, u), json!(out(pl, d, u)));
+            o.insert(
+                station_key("design_lower_peak", kind, u),
+                json!(station_value(r, kind, dl, u)),
+            );
+            o.insert("design_lower_peak_case".into(), json!(de.lower_case[dl].name()));
             env.insert(kind.name().into(), serde_json::Value::Object(o));
         }
         let landing: Vec<serde_json::Value> = lim
@@ -833,6 +868,29 @@ impl<'a> MissionReport<'a> {
                 q(pl),
                 station(il),
             );
+            // Landing is a separate load case; say where it exceeds the envelope.
+            let de = &lim.design[k];
+            let landing = |cases: &[crate::mission::limit::DesignCase]| {
+                cases
+                    .iter()
+                    .filter(|c| **c != crate::mission::limit::DesignCase::SeawayAndSlam)
+                    .count()
+            };
+            let (nu, nl) = (landing(&de.upper_case), landing(&de.lower_case));
+            if nu + nl > 0 {
+                let (du, dpu) = extreme(&de.upper, 1.0);
+                let (dl, dpl) = extreme(&de.lower, -1.0);
+                let _ = writeln!(
+                    s,
+                    "      landing exceeds the envelope at {nu} stations ({a}) and {nl} ({b}); design envelope (design_* columns): {a} {} at {} ({}), {b} {} at {} ({})",
+                    q(dpu),
+                    station(du),
+                    de.upper_case[du].name(),
+                    q(dpl),
+                    station(dl),
+                    de.lower_case[dl].name(),
+                );
+            }
         }
         s
     }

@@ -140,19 +140,23 @@ pub enum Contact {
     MidSection,
     /// Bow-starboard and stern-port corners (torsion).
     DiagonalCorners,
+    /// Bow-port and stern-starboard corners: the other diagonal, torsion of the other sign.
+    OtherDiagonalCorners,
 }
 
 impl Contact {
-    pub const ALL: [Contact; 3] = [
+    pub const ALL: [Contact; 4] = [
         Contact::BowAndStern,
         Contact::MidSection,
         Contact::DiagonalCorners,
+        Contact::OtherDiagonalCorners,
     ];
     pub fn name(self) -> &'static str {
         match self {
             Contact::BowAndStern => "bow_and_stern",
             Contact::MidSection => "mid_section",
             Contact::DiagonalCorners => "diagonal_corners",
+            Contact::OtherDiagonalCorners => "other_diagonal_corners",
         }
     }
 }
@@ -166,7 +170,8 @@ impl Contact {
 ///   balances).
 /// - Mid-section: one reaction at the c.g. (x = 0, y = 0): pure heave deceleration a. The
 ///   longitudinal loads equal those of a line contact across the beam at the c.g. station.
-/// - Diagonal corners: bow-starboard (l_b, y_stbd) and stern-port (−l_s, y_port) corners with
+/// - Diagonal corners: bow-starboard (l_b, y_stbd) and stern-port (−l_s, y_port) corners (or
+///   the other diagonal, bow-port and stern-starboard) with
 ///   the same fore–aft split; the unbalanced roll moment R·(l_s y_stbd + l_b y_port)/L (zero
 ///   only for m = ½ on a centred c.g.) gives the roll acceleration, and the couple twists the
 ///   hull between the corners.
@@ -203,6 +208,7 @@ pub fn landing_reactions(
         Contact::BowAndStern => pair(centre_y, centre_y),
         Contact::MidSection => vec![up(total, (0.0, 0.0))],
         Contact::DiagonalCorners => pair(pf.y_stbd_m, pf.y_port_m),
+        Contact::OtherDiagonalCorners => pair(pf.y_port_m, pf.y_stbd_m),
     })
 }
 
