@@ -1061,3 +1061,289 @@ fn quoted_return_period_is_hours() {
         );
     }
 }
+
+/// Two on-cushion cells (10–20 kn at Hs 4 ft, P 0.6; 20–30 kn at Hs 8 ft, P 0.4), beam,
+/// bow and head seas, both weights: 12 conditions whose σ distributions differ in shape,
+/// run under each `seaway_levels` choice (the per-condition moments are the same in all).
+fn k_sigma_text(option: Option<&str>) -> String {
+    let t = ONE
+        .replace(r#"["20 kn", "30 kn"]"#, r#"["10 kn", "20 kn", "30 kn"]"#)
+        .replace("[2, 4]", "[2, 4, 8]")
+        .replace("[[1.0]]", "[[0.6, 0.0], [0.0, 0.4]]")
+        .replace("{ 135: 1.0 }", "{ 90: 0.2, 135: 0.3, 180: 0.5 }")
+        .replace("{ heavy: 1.0 }", "{ heavy: 0.6, light: 0.4 }");
+    match option {
+        None => t,
+        Some(o) => t.replacen(
+            "units: us\n",
+            &format!("units: us\nseaway_levels: {o}\n"),
+            1,
+        ),
+    }
+}
+
+/// (full, k_sigma_most_severe, k_sigma_most_frequent), each run once.
+fn k_sigma_runs() -> &'static [MissionResult; 3] {
+    static R: OnceLock<[MissionResult; 3]> = OnceLock::new();
+    R.get_or_init(|| {
+        [
+            None,
+            Some("k_sigma_most_severe"),
+            Some("k_sigma_most_frequent"),
+        ]
+        .map(|o| {
+            parse("ks.yaml", &k_sigma_text(o))
+                .unwrap()
+                .run(&|_, _| {})
+                .unwrap()
+        })
+    })
+}
+
+/// `seaway_levels: k_sigma_most_severe | k_sigma_most_frequent` (the paper's shortcut):
+/// the level at every station is Kσ × σ_c(x) of one condition c, Kσ = L/σ_c at mid-section
+/// (centreline for the transverse loads) from the full long-term sum. Checked against the
+/// same figures rebuilt here from the per-condition moments: the condition choice, the
+/// long-term level at the reference station, Kσ and every station's level; the reference
+/// station keeps the full level exactly, other stations differ from the full sum, and the
+/// result records the choice and the scaling.
+#[test]
+fn k_sigma_shortcut_scales_one_condition_by_the_mid_section_k_sigma() {
+    use acv_loads::mission::run::SeawayLevels;
+    let [full, severe, frequent] = k_sigma_runs();
+    assert_eq!(full.conditions.len(), 12);
+    assert_eq!(full.seaway_levels, SeawayLevels::Full);
+    assert_eq!(full.k_sigma_scaling, [None; 5]);
+    let mut applied = 0;
+    for (r, most_severe) in [(severe, true), (frequent, false)] {
+        let option = r.seaway_levels;
+        assert_eq!(
+            option,
+            if most_severe {
+                SeawayLevels::KSigmaMostSevere
+            } else {
+                SeawayLevels::KSigmaMostFrequent
+            }
+        );
+        assert_eq!(r.conditions, full.conditions, "same conditions and moments");
+        assert_eq!(r.stations_x_m, full.stations_x_m);
+        for (k, kind) in LoadKind::ALL.into_iter().enumerate() {
+            let at = if kind.is_transverse() {
+                r.centreline_index
+            } else {
+                r.mid_index
+            };
+            let sigma = |c: usize| -> Vec<f64> {
+                r.conditions[c]
+                    .moments
+                    .load(kind)
+                    .iter()
+                    .map(|m| m.rms())
+                    .collect()
+            };
+            // The condition, by hand: largest σ at the reference station, or largest P.
+            let mut c = 0;
+            for i in 0..r.conditions.len() {
+                let better = if most_severe {
+                    sigma(i)[at] >= sigma(c)[at]
+                } else {
+                    r.conditions[i].condition.probability >= r.conditions[c].condition.probability
+                };
+                if better {
+                    c = i;
+                }
+            }
+            // The long-term level at the reference station from the raw moments.
+            let terms: Vec<RateTerm> = r
+                .conditions
+                .iter()
+                .map(|cr| {
+                    let m = cr.moments.load(kind)[at];
+                    RateTerm {
+                        probability: cr.condition.probability,
+                        mean_frequency_hz: m.mean_frequency_hz(),
+                        sigma: m.rms(),
+                    }
+                })
+                .collect();
+            let level = level_at_rate(&terms, 1.0 / 50.0);
+            assert!(level > 0.0, "{option:?} {kind:?}");
+            let s = sigma(c);
+            if s[at] <= 1e-9 * level {
+                // Undefined here: the full sum (see the fallback test).
+                assert_eq!(r.k_sigma_scaling[k], None, "{option:?} {kind:?}");
+                assert_eq!(r.level(kind), full.level(kind), "{option:?} {kind:?}");
+                continue;
+            }
+            applied += 1;
+            let k_sigma = level / s[at];
+            let scaling = r.k_sigma_scaling[k].unwrap_or_else(|| panic!("{option:?} {kind:?}"));
+            assert_eq!(scaling.condition, c, "{option:?} {kind:?}");
+            assert!(rel(scaling.k_sigma, k_sigma) < 1e-12, "{option:?} {kind:?}");
+            let (kf, ks) = r.k_sigma(kind);
+            assert!(rel(if most_severe { ks } else { kf }, k_sigma) < 1e-12);
+            let got = r.level(kind);
+            assert_eq!(got.len(), s.len());
+            // Exactly the full level at the reference station.
+            assert_eq!(
+                got[at].to_bits(),
+                full.level(kind)[at].to_bits(),
+                "{kind:?}"
+            );
+            assert!(rel(got[at], level) < 1e-12);
+            // Largest departure from the full sum, relative to the reference level.
+            let mut differs: f64 = 0.0;
+            for (i, (g, si)) in got.iter().zip(&s).enumerate() {
+                let want = k_sigma * si;
+                assert!(
+                    (g - want).abs() <= 1e-12 * level,
+                    "{option:?} {kind:?}[{i}]: {g} vs Kσ·σ {want}"
+                );
+                differs = differs.max((g - full.level(kind)[i]).abs() / level);
+            }
+            // Far above round-off for every load (the transverse shapes differ least,
+            // ~3e-4 here), and by more than 1 % for bending.
+            let floor = if kind == LoadKind::Bending {
+                1e-2
+            } else {
+                1e-6
+            };
+            let differs = differs > floor;
+            assert!(
+                differs,
+                "{option:?} {kind:?}: the shortcut equals the full sum"
+            );
+        }
+    }
+    assert!(applied >= 8, "the shortcut applied to only {applied} loads");
+}
+
+/// Under `k_sigma_most_frequent` the most probable condition here is in head seas, where
+/// torsion vanishes by symmetry (σ is round-off): Kσ cannot scale it, so the torsion levels
+/// are the full long-term sum and `k_sigma_scaling` says so with `None`.
+#[test]
+fn k_sigma_shortcut_falls_back_to_the_full_sum_where_sigma_is_round_off() {
+    let [full, _, frequent] = k_sigma_runs();
+    let t = 2; // LoadKind::ALL[2]
+    assert_eq!(LoadKind::ALL[t], LoadKind::Torsion);
+    let c = frequent
+        .conditions
+        .iter()
+        .max_by(|a, b| a.condition.probability.total_cmp(&b.condition.probability))
+        .unwrap();
+    assert_eq!(c.condition.heading_deg, 180.0);
+    let level = full.level(LoadKind::Torsion)[full.mid_index];
+    assert!(c.moments.load(LoadKind::Torsion)[full.mid_index].rms() <= 1e-9 * level);
+    assert_eq!(frequent.k_sigma_scaling[t], None);
+    assert_eq!(frequent.limit_levels[t], full.limit_levels[t]);
+    assert!(frequent.k_sigma_scaling[1].is_some(), "bending is scaled");
+}
+
+/// `stations: { at_x: […], at_y: […] }` (lengths in the file's units, unit strings allowed)
+/// gives the stations and levels of `{ along: 11, across: 5 }` when the lists hold the same
+/// positions: here only the interior ones, so the ends, mid-section and c.g.s are the added
+/// ones. A list can be combined with a count in the other direction.
+#[test]
+fn station_lists_equal_counts_when_they_coincide() {
+    let counts = parse("one.yaml", ONE).unwrap();
+    let lists = parse(
+        "one.yaml",
+        &edit(
+            "stations: { along: 11, across: 5 }",
+            r#"stations: { at_x: [73.98, 8.22, 16.44, 24.66, 32.88, "41.1 ft", 49.32, 57.54, "20.043648 m"], at_y: ["-10.5 ft", 10.5] }"#,
+        ),
+    )
+    .unwrap();
+    let mixed = parse(
+        "one.yaml",
+        &edit(
+            "stations: { along: 11, across: 5 }",
+            "stations: { along: 11, at_y: [0, 10.5, -10.5] }",
+        ),
+    )
+    .unwrap();
+    let l = counts.craft.length_m;
+    let (cx, cy) = counts.station_lists();
+    for m in [&lists, &mixed] {
+        let (x, y) = m.station_lists();
+        assert_eq!(x.len(), cx.len(), "{x:?} vs {cx:?}");
+        assert_eq!(y.len(), cy.len(), "{y:?} vs {cy:?}");
+        for (a, b) in x.iter().zip(&cx).chain(y.iter().zip(&cy)) {
+            assert!((a - b).abs() < 1e-12 * l, "{a} vs {b}");
+        }
+    }
+    let (a, b) = (
+        counts.run(&|_, _| {}).unwrap(),
+        lists.run(&|_, _| {}).unwrap(),
+    );
+    assert_eq!(
+        (a.mid_index, a.centreline_index),
+        (b.mid_index, b.centreline_index)
+    );
+    for kind in LoadKind::ALL {
+        let (la, lb) = (a.level(kind), b.level(kind));
+        let top = la.iter().cloned().fold(0.0, f64::max);
+        assert!(top > 0.0);
+        for (i, (p, q)) in la.iter().zip(lb).enumerate() {
+            assert!((p - q).abs() <= 1e-9 * top, "{kind:?}[{i}]: {p} vs {q}");
+        }
+    }
+}
+
+/// Station lists and `seaway_levels` give errors at the offending value: a station outside
+/// the hull (naming the list index and the bounds in the file's units), a wrong unit, an
+/// empty list, a count and a list in the same direction, an unknown `seaway_levels`.
+#[test]
+fn bad_station_lists_and_seaway_levels_are_clear_errors() {
+    let f = "one.yaml";
+    let stations = "stations: { along: 11, across: 5 }";
+    let with = |s: &str| edit(stations, s);
+    let cases: Vec<(String, &str, Vec<&str>)> = vec![
+        (
+            with("stations: { at_x: [10, 90], across: 5 }"),
+            "90]",
+            vec!["`stations.at_x[1]`", "x = 90.00 ft", "outside the hull", "0 to 82.20 ft from the aft edge"],
+        ),
+        (
+            with(r#"stations: { along: 11, at_y: [0, "-7 m"] }"#),
+            r#""-7 m""#,
+            vec!["`stations.at_y[1]`", "y = -22.97 ft", "-21.00 to 21.00 ft from the centreline"],
+        ),
+        (
+            with(r#"stations: { at_x: ["10 kn"] }"#),
+            r#""10 kn""#,
+            vec!["`stations.at_x[0]`", "not a unit of length"],
+        ),
+        (
+            with("stations: { at_x: [], across: 5 }"),
+            "[]",
+            vec!["`stations.at_x`", "at least one station"],
+        ),
+        (
+            with("stations: { along: 11, at_x: [10], across: 5 }"),
+            "[10]",
+            vec!["`stations.at_x`", "either `stations.along`", "not both"],
+        ),
+        (
+            with("stations: { across: 5, at_y: [1] }"),
+            "[1]",
+            vec!["`stations.at_y`", "either `stations.across`", "not both"],
+        ),
+        (
+            edit("units: us\n", "units: us\nseaway_levels: k_sigma\n"),
+            "k_sigma\n",
+            vec![
+                "`seaway_levels`",
+                "`k_sigma` is not one of full (default), k_sigma_most_severe, k_sigma_most_frequent",
+            ],
+        ),
+    ];
+    for (text, needle, needles) in &cases {
+        let e = error_of(f, text);
+        let place = at(f, text, needle);
+        assert!(e.starts_with(&place), "`{e}` should start with `{place}`");
+        for n in needles {
+            assert!(e.contains(n), "`{e}` should mention `{n}`");
+        }
+    }
+}

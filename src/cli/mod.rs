@@ -138,22 +138,104 @@ pub struct ResponseArgs {
     pub output: Option<PathBuf>,
 }
 
-/// Stations along and across the hull: evenly spaced, both ends, the c.g. and the
-/// mid-section always included.
+/// Stations along and across the hull: evenly spaced (a count) or at listed positions;
+/// both ends, the c.g. and the mid-section (centreline across) are always included.
 #[derive(Args)]
 pub struct StationArgs {
-    #[arg(long, default_value_t = 41)]
-    pub stations: usize,
-    #[arg(long, default_value_t = 21)]
-    pub transverse_stations: usize,
+    /// Number of evenly spaced stations along the hull, both ends included [default: 41].
+    #[arg(long, conflicts_with = "stations_at")]
+    pub stations: Option<usize>,
+    /// Number of evenly spaced stations across the hull, both sides included [default: 21].
+    #[arg(long, conflicts_with = "transverse_stations_at")]
+    pub transverse_stations: Option<usize>,
+    /// Stations along the hull at these x from the aft edge, comma-separated: `10ft,20.5ft,30`
+    /// (a plain number is in the craft file's units).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub stations_at: Option<Vec<String>>,
+    /// Stations across the hull at these y from the centreline (starboard positive),
+    /// comma-separated: `-10ft,5ft` (a plain number is in the craft file's units).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub transverse_stations_at: Option<Vec<String>>,
 }
 
 impl StationArgs {
-    fn spec(&self) -> StationSpec {
-        StationSpec::Count {
-            along: self.stations,
-            across: self.transverse_stations,
+    /// Whether any station option was given.
+    fn given(&self) -> bool {
+        self.stations.is_some()
+            || self.transverse_stations.is_some()
+            || self.stations_at.is_some()
+            || self.transverse_stations_at.is_some()
+    }
+
+    fn spec(&self, s: &Setup) -> Result<StationSpec> {
+        let (along, across) = (
+            self.stations.unwrap_or(41),
+            self.transverse_stations.unwrap_or(21),
+        );
+        if self.stations_at.is_none() && self.transverse_stations_at.is_none() {
+            return Ok(StationSpec::Count { along, across });
         }
+        let (l, b) = (s.craft.length_m, s.craft.beam_m);
+        let u = s.units;
+        let show = |v: f64| report::num(Dim::Length.from_si(v, u));
+        let lu = Dim::Length.label(u);
+        // Listed positions in metres, each inside [lo, hi] (round-off at the ends clamped).
+        let listed = |given: &[String], flag: &str, axis: &str, lo: f64, hi: f64| {
+            let tol = 1e-9 * (hi - lo);
+            given
+                .iter()
+                .map(|t| {
+                    let v = units::RawQuantity::WithUnit(t.clone())
+                        .to_si(Dim::Length, s.craft.units)
+                        .map_err(|e| anyhow::anyhow!("{flag} `{t}`: {e}"))?;
+                    if !(lo - tol..=hi + tol).contains(&v) {
+                        let bounds = if axis == "x" {
+                            format!("0 to {} {lu} from the aft edge", show(hi))
+                        } else {
+                            format!("{} to {} {lu} from the centreline", show(lo), show(hi))
+                        };
+                        bail!(
+                            "{flag} `{t}`: {axis} = {} {lu} lies outside the hull ({bounds})",
+                            show(v)
+                        );
+                    }
+                    Ok(v.clamp(lo, hi))
+                })
+                .collect::<Result<Vec<f64>>>()
+        };
+        let even = |n: usize, flag: &str, lo: f64, span: f64| -> Result<Vec<f64>> {
+            if !loads::STATION_COUNTS.contains(&n) {
+                bail!(
+                    "{flag} {n}: a count of stations is from 2 (both ends) to {}",
+                    loads::STATION_COUNTS.end()
+                );
+            }
+            Ok((0..n)
+                .map(|i| lo + span * i as f64 / (n - 1) as f64)
+                .collect())
+        };
+        let mut xs = match &self.stations_at {
+            Some(v) => {
+                let mut xs = listed(v, "--stations-at", "x", 0.0, l)?;
+                xs.extend([0.0, l]);
+                xs
+            }
+            None => even(along, "--stations", 0.0, l)?,
+        };
+        xs.extend([l / 2.0, s.cfg.cg_from_aft_m]);
+        let mut ys = match &self.transverse_stations_at {
+            Some(v) => {
+                let mut ys = listed(v, "--transverse-stations-at", "y", -b / 2.0, b / 2.0)?;
+                ys.extend([-b / 2.0, b / 2.0]);
+                ys
+            }
+            None => even(across, "--transverse-stations", -b / 2.0, b)?,
+        };
+        ys.extend([0.0, s.cfg.cg_y_m]);
+        Ok(StationSpec::List {
+            x_from_aft_m: xs,
+            y_m: ys,
+        })
     }
 }
 
@@ -182,6 +264,9 @@ pub struct TfArgs {
     /// Every station, long format (omega, load, station, amplitude, phase).
     #[arg(long)]
     pub all_stations: bool,
+    /// The stations of --all-stations.
+    #[command(flatten)]
+    pub stations: StationArgs,
     #[arg(long, default_value_t = 0.05)]
     pub omega_min: f64,
     #[arg(long, default_value_t = 4.0)]
@@ -391,7 +476,7 @@ pub fn response(a: ResponseArgs) -> Result<()> {
     let s = setup(&a.cond.craft, &a.cond.weight, a.cond.units)?;
     let heading = check_heading(a.cond.heading)?;
     let env = Environment::Sea(a.sea.spectrum()?);
-    let st = Stations::new(&s.cfg, &a.stations.spec())?;
+    let st = Stations::new(&s.cfg, &a.stations.spec(&s)?)?;
     let channels = motion_channels(&s.craft, &s.cfg);
     let (res, conv) = stats::converged_condition_moments(
         &s.model,
@@ -504,7 +589,7 @@ pub fn response(a: ResponseArgs) -> Result<()> {
 
 pub fn static_loads(a: StaticArgs) -> Result<()> {
     let s = setup(&a.craft, &a.weight, a.units)?;
-    let st = Stations::new(&s.cfg, &a.stations.spec())?;
+    let st = Stations::new(&s.cfg, &a.stations.spec(&s)?)?;
     let sec = loads::static_loads(&s.model, &st)?;
     let (lon, tra) = tables::distribution_csv(
         &s.cfg,
@@ -536,7 +621,7 @@ pub fn tf(a: TfArgs) -> Result<()> {
     let omegas = omega_grid(a.omega_min, a.omega_max, a.count)?;
     let lines = condition_lines(&s, a.cond.speed, a.cond.heading);
     if a.all_stations {
-        let st = Stations::new(&s.cfg, &StationSpec::default())?;
+        let st = Stations::new(&s.cfg, &a.stations.spec(&s)?)?;
         let mut rows = Vec::new();
         for omega in omegas {
             let e = Encounter::deep_water(omega, a.cond.speed, heading);
@@ -551,6 +636,9 @@ pub fn tf(a: TfArgs) -> Result<()> {
             &a.output,
             &tables::tf_long_csv(&s.cfg, &st, &rows, s.units, &lines),
         );
+    }
+    if a.stations.given() {
+        bail!("--stations, --transverse-stations, --stations-at and --transverse-stations-at choose the stations of --all-stations; for one station use --station");
     }
     let x_from_aft = match a.station.as_str() {
         "mid" => s.craft.length_m / 2.0,

@@ -25,6 +25,10 @@ pub struct MissionFile {
     pub regimes: RegimesIn,
     #[serde(default)]
     pub stations: Option<StationsIn>,
+    /// How the seaway level is spread along the hull: full (default, the long-term sum at
+    /// every station), k_sigma_most_severe or k_sigma_most_frequent (the paper's shortcut).
+    #[serde(default)]
+    pub seaway_levels: Option<Spanned<String>>,
     /// Combination rule for the envelopes: consistent (default) or paper.
     #[serde(default)]
     pub combination: Option<Spanned<String>>,
@@ -58,10 +62,18 @@ pub struct SpeedLimitIn {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StationsIn {
+    /// Count of evenly spaced stations from x = 0 to L.
     #[serde(default)]
     pub along: Option<Spanned<usize>>,
+    /// Count of evenly spaced stations from y = −B/2 to B/2.
     #[serde(default)]
     pub across: Option<Spanned<usize>>,
+    /// Or a list of x (from the aft edge), lengths; excludes `along`.
+    #[serde(default)]
+    pub at_x: Option<Spanned<Vec<Q>>>,
+    /// Or a list of y (from the centreline), lengths; excludes `across`.
+    #[serde(default)]
+    pub at_y: Option<Spanned<Vec<Q>>>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -125,11 +125,25 @@ pub struct Mission {
     pub regimes: Vec<RegimeSpec>,
     /// (Hs m, max speed m/s), increasing Hs.
     pub speed_limit: Vec<(f64, f64)>,
-    pub stations_along: usize,
-    pub stations_across: usize,
+    /// Longitudinal stations asked for (x from the aft edge); both ends, the mid-section and
+    /// the c.g. of every weight condition are added (`run::Mission::station_lists`).
+    pub stations_along: StationChoice,
+    /// Transverse stations asked for (y from the centreline); both sides and y = 0 are added.
+    pub stations_across: StationChoice,
+    /// How the seaway levels at the stations are found (`seaway_levels`, default full).
+    pub seaway_levels: run::SeawayLevels,
     pub combination: crate::combine::Rule,
     pub modal_combination: crate::slam::modes::ModalCombination,
     pub landing_deceleration_mps2: f64,
+}
+
+/// The stations of one direction as the mission file gives them.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StationChoice {
+    /// Evenly spaced, both ends included (`stations.along` / `stations.across`).
+    Count(usize),
+    /// At these positions, m, user axes (`stations.at_x` / `stations.at_y`), as written.
+    At(Vec<f64>),
 }
 
 pub use crate::validate::PROBABILITY_TOLERANCE;
@@ -408,12 +422,92 @@ impl Mission {
                 ),
             )),
         };
+        // A list in the file's lengths, each inside the hull (the bounds in the file's units).
+        let list = |given: &Spanned<Vec<Q>>, field: &str, axis: &str, lo: f64, hi: f64| {
+            if given.value.is_empty() {
+                return Err(src.invalid(
+                    given,
+                    field,
+                    "give at least one station (both ends, the mid-section and each c.g. are added anyway)",
+                ));
+            }
+            let u = v.units;
+            let show = |x: f64| crate::report::tables::fmt_sig(Dim::Length.from_si(x, u));
+            let l = Dim::Length.label(u);
+            let tol = 1e-9 * (hi - lo);
+            let mut out = Vec::with_capacity(given.value.len());
+            for (i, q) in given.value.iter().enumerate() {
+                let f = format!("{field}[{i}]");
+                let x = v.q(q, Dim::Length, &f)?;
+                if !(lo - tol..=hi + tol).contains(&x) {
+                    let bounds = if axis == "x" {
+                        format!("0 to {} {l} from the aft edge", show(hi))
+                    } else {
+                        format!("{} to {} {l} from the centreline", show(lo), show(hi))
+                    };
+                    return Err(src.invalid(
+                        q,
+                        &f,
+                        format!(
+                            "station {axis} = {} {l} lies outside the hull ({bounds})",
+                            show(x)
+                        ),
+                    ));
+                }
+                out.push(x.clamp(lo, hi));
+            }
+            Ok(out)
+        };
+        // Per direction a count or a list, not both.
+        let choose = |n: &Option<Spanned<usize>>,
+                      at: &Option<Spanned<Vec<Q>>>,
+                      (count_field, list_field): (&str, &str),
+                      default: usize,
+                      (axis, lo, hi): (&str, f64, f64)| {
+            match (n, at) {
+            (Some(_), Some(a)) => Err(src.invalid(
+                a,
+                list_field,
+                format!("give either `{count_field}` (a count of evenly spaced stations) or `{list_field}` (a list of positions), not both"),
+            )),
+            (_, Some(a)) => Ok(StationChoice::At(list(a, list_field, axis, lo, hi)?)),
+            (n, None) => Ok(StationChoice::Count(count(n, default, count_field)?)),
+        }
+        };
+        let (l, half_b) = (craft.length_m, craft.beam_m / 2.0);
         let (stations_along, stations_across) = match &raw.stations {
             Some(s) => (
-                count(&s.along, 41, "stations.along")?,
-                count(&s.across, 21, "stations.across")?,
+                choose(
+                    &s.along,
+                    &s.at_x,
+                    ("stations.along", "stations.at_x"),
+                    41,
+                    ("x", 0.0, l),
+                )?,
+                choose(
+                    &s.across,
+                    &s.at_y,
+                    ("stations.across", "stations.at_y"),
+                    21,
+                    ("y", -half_b, half_b),
+                )?,
             ),
-            None => (41, 21),
+            None => (StationChoice::Count(41), StationChoice::Count(21)),
+        };
+        let seaway_levels = match &raw.seaway_levels {
+            None => run::SeawayLevels::Full,
+            Some(s) => match s.value.as_str() {
+                "full" => run::SeawayLevels::Full,
+                "k_sigma_most_severe" => run::SeawayLevels::KSigmaMostSevere,
+                "k_sigma_most_frequent" => run::SeawayLevels::KSigmaMostFrequent,
+                other => {
+                    return Err(src.invalid(
+                        s,
+                        "seaway_levels",
+                        format!("`{other}` is not one of full (default), k_sigma_most_severe, k_sigma_most_frequent"),
+                    ))
+                }
+            },
         };
         let combination = match &raw.combination {
             None => crate::combine::Rule::Consistent,
@@ -457,6 +551,7 @@ impl Mission {
             speed_limit,
             stations_along,
             stations_across,
+            seaway_levels,
             combination,
             modal_combination,
             landing_deceleration_mps2,

@@ -42,6 +42,54 @@ pub struct ConditionResult {
     pub moments: ConditionMoments,
 }
 
+/// How the 1/return-period seaway level is found at each station (`seaway_levels`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SeawayLevels {
+    /// The long-term sum over every condition at every station (seed 003 Eq. 16).
+    #[default]
+    Full,
+    /// The paper's shortcut: Kσ = L / σ at mid-section (centreline for the transverse
+    /// loads) of the condition with the largest σ there, times that condition's σ at
+    /// every station.
+    KSigmaMostSevere,
+    /// The same with the most probable condition.
+    KSigmaMostFrequent,
+}
+
+impl SeawayLevels {
+    /// The mission-file spelling.
+    pub fn name(self) -> &'static str {
+        match self {
+            SeawayLevels::Full => "full",
+            SeawayLevels::KSigmaMostSevere => "k_sigma_most_severe",
+            SeawayLevels::KSigmaMostFrequent => "k_sigma_most_frequent",
+        }
+    }
+}
+
+/// Which condition a Kσ belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum KSigmaCondition {
+    /// The most probable condition (the last of equals, in enumeration order).
+    MostFrequent,
+    /// The condition with the largest σ at the reference station (the last of equals).
+    MostSevere,
+}
+
+/// A σ below this fraction of the design level is round-off (the load vanishes in that
+/// condition, as torsion does by symmetry in head seas): no Kσ scales it into a level.
+pub const K_SIGMA_ROUND_OFF: f64 = 1e-9;
+
+/// The shortcut as applied to one load: level(x) = `k_sigma` × σ of `condition` at x.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KSigmaScaling {
+    /// Index into `MissionResult::conditions`.
+    pub condition: usize,
+    /// L / σ at the reference station (mid-section, or centreline for transverse loads).
+    pub k_sigma: f64,
+}
+
 /// Everything the mission yields before slam and combination.
 #[derive(Debug, Clone)]
 pub struct MissionResult {
@@ -54,6 +102,13 @@ pub struct MissionResult {
     pub centreline_index: usize,
     /// The 1/return-period seaway level per load kind (index as LoadKind::ALL) per station.
     pub limit_levels: [Vec<f64>; 5],
+    /// How `limit_levels` were found (the mission's `seaway_levels`).
+    pub seaway_levels: SeawayLevels,
+    /// Per load kind (index as LoadKind::ALL): the Kσ scaling behind its levels under a
+    /// shortcut; `None` under `full`, and under a shortcut where it is undefined for that
+    /// load (the condition's σ at the reference station is 0 or below K_SIGMA_ROUND_OFF ×
+    /// the level), whose levels are then the full long-term sum.
+    pub k_sigma_scaling: [Option<KSigmaScaling>; 5],
     /// Which condition dominates the exceedance at the design level, per kind, at mid-section.
     pub dominant_condition: [Option<usize>; 5],
     /// Target rate, exceedances per hour.
@@ -103,24 +158,93 @@ impl MissionResult {
             .collect()
     }
 
-    /// Kσ = L_1/50 / σ at mid-section for the most frequent and the most severe condition.
-    pub fn k_sigma(&self, kind: LoadKind) -> (f64, f64) {
-        let i = if kind.is_transverse() {
+    /// The reference station of a load: mid-section, or the centreline for transverse loads.
+    pub fn reference_index(&self, kind: LoadKind) -> usize {
+        if kind.is_transverse() {
             self.centreline_index
         } else {
             self.mid_index
+        }
+    }
+
+    /// The condition a Kσ of `kind` belongs to (None without conditions).
+    pub fn k_sigma_condition(&self, kind: LoadKind, which: KSigmaCondition) -> Option<usize> {
+        let i = self.reference_index(kind);
+        let n = self.conditions.len();
+        let key = |c: usize| match which {
+            KSigmaCondition::MostFrequent => self.conditions[c].condition.probability,
+            KSigmaCondition::MostSevere => self.conditions[c].moments.load(kind)[i].rms(),
         };
+        (0..n).max_by(|a, b| key(*a).total_cmp(&key(*b)))
+    }
+
+    /// Kσ = L_1/50 / σ at mid-section for the most frequent and the most severe condition
+    /// (0 where that σ is 0). The level at mid-section is the full long-term one under
+    /// every `seaway_levels` choice, so Kσ does not depend on it.
+    pub fn k_sigma(&self, kind: LoadKind) -> (f64, f64) {
+        let i = self.reference_index(kind);
         let level = self.level(kind)[i];
-        let sig = |c: &ConditionResult| c.moments.load(kind)[i].rms();
-        let frequent = self
-            .conditions
-            .iter()
-            .max_by(|a, b| a.condition.probability.total_cmp(&b.condition.probability))
-            .map(sig)
-            .unwrap_or(0.0);
-        let severe = self.conditions.iter().map(sig).fold(0.0, f64::max);
-        let k = |s: f64| if s > 0.0 { level / s } else { 0.0 };
-        (k(frequent), k(severe))
+        let k = |which| {
+            let s = self
+                .k_sigma_condition(kind, which)
+                .map(|c| self.conditions[c].moments.load(kind)[i].rms())
+                .unwrap_or(0.0);
+            if s > 0.0 {
+                level / s
+            } else {
+                0.0
+            }
+        };
+        (
+            k(KSigmaCondition::MostFrequent),
+            k(KSigmaCondition::MostSevere),
+        )
+    }
+
+    /// The 1/return-period level of one load at every station, as `how` asks, and the Kσ
+    /// scaling used (None: the full long-term sum at every station).
+    fn levels_at_stations(
+        &self,
+        kind: LoadKind,
+        target: f64,
+        how: SeawayLevels,
+    ) -> (Vec<f64>, Option<KSigmaScaling>) {
+        let n = if kind.is_transverse() {
+            self.stations_y_m.len()
+        } else {
+            self.stations_x_m.len()
+        };
+        let full = || {
+            (0..n)
+                .map(|i| level_at_rate(&self.terms(kind, i), target))
+                .collect()
+        };
+        let which = match how {
+            SeawayLevels::Full => return (full(), None),
+            SeawayLevels::KSigmaMostSevere => KSigmaCondition::MostSevere,
+            SeawayLevels::KSigmaMostFrequent => KSigmaCondition::MostFrequent,
+        };
+        let at = self.reference_index(kind);
+        let level = level_at_rate(&self.terms(kind, at), target);
+        let Some(c) = self.k_sigma_condition(kind, which) else {
+            return (full(), None);
+        };
+        let sigma = self.conditions[c].moments.load(kind);
+        let s_at = sigma[at].rms();
+        if !(s_at > 0.0 && s_at > K_SIGMA_ROUND_OFF * level) {
+            return (full(), None);
+        }
+        let k_sigma = level / s_at;
+        let mut levels: Vec<f64> = sigma.iter().map(|m| k_sigma * m.rms()).collect();
+        // Exactly the long-term level at the reference station, not (L/σ)·σ.
+        levels[at] = level;
+        (
+            levels,
+            Some(KSigmaScaling {
+                condition: c,
+                k_sigma,
+            }),
+        )
     }
 }
 
@@ -192,18 +316,30 @@ impl Mission {
         }
     }
 
-    /// The stations every condition shares (user axes): evenly spaced, plus the mid-section
-    /// and the c.g. of every weight condition.
+    /// The stations every condition shares (user axes): evenly spaced or as listed, plus
+    /// both ends, the mid-section and the c.g. of every weight condition along, and both
+    /// sides and the centreline across.
     pub fn station_lists(&self) -> (Vec<f64>, Vec<f64>) {
         let l = self.craft.length_m;
         let b = self.craft.beam_m;
-        let n = self.stations_along.max(2);
-        let mut xs: Vec<f64> = (0..n).map(|i| l * i as f64 / (n - 1) as f64).collect();
+        let spread = |c: &super::StationChoice, lo: f64, span: f64| -> Vec<f64> {
+            match c {
+                super::StationChoice::Count(n) => {
+                    let n = (*n).max(2);
+                    (0..n)
+                        .map(|i| lo + span * i as f64 / (n - 1) as f64)
+                        .collect()
+                }
+                super::StationChoice::At(v) => {
+                    let mut v = v.clone();
+                    v.extend([lo, lo + span]);
+                    v
+                }
+            }
+        };
+        let mut xs = spread(&self.stations_along, 0.0, l);
         xs.push(l / 2.0);
-        let m = self.stations_across.max(2);
-        let mut ys: Vec<f64> = (0..m)
-            .map(|i| -b / 2.0 + b * i as f64 / (m - 1) as f64)
-            .collect();
+        let mut ys = spread(&self.stations_across, -b / 2.0, b);
         ys.push(0.0);
         for cfg in self.craft.configurations() {
             xs.push(cfg.cg_from_aft_m);
@@ -248,6 +384,8 @@ impl Mission {
             mid_index,
             centreline_index,
             limit_levels: Default::default(),
+            seaway_levels: self.seaway_levels,
+            k_sigma_scaling: [None; 5],
             dominant_condition: [None; 5],
             target_rate_per_h: target,
             hard_points: self
@@ -259,22 +397,12 @@ impl Mission {
             grid_check: None,
         };
         for kind in LoadKind::ALL {
-            let n = if kind.is_transverse() {
-                result.stations_y_m.len()
-            } else {
-                result.stations_x_m.len()
-            };
-            let levels: Vec<f64> = (0..n)
-                .map(|i| level_at_rate(&result.terms(kind, i), target))
-                .collect();
-            let at = if kind.is_transverse() {
-                centreline_index
-            } else {
-                mid_index
-            };
+            let (levels, scaling) = result.levels_at_stations(kind, target, self.seaway_levels);
+            let at = result.reference_index(kind);
             result.dominant_condition[kind_index(kind)] =
                 dominant_term(&result.terms(kind, at), levels[at]);
             result.limit_levels[kind_index(kind)] = levels;
+            result.k_sigma_scaling[kind_index(kind)] = scaling;
         }
         if let Some(d) = result.dominant_condition[kind_index(LoadKind::Bending)] {
             let c = &result.conditions[d].condition;
