@@ -707,13 +707,19 @@ impl<'a> MissionReport<'a> {
                 station_key("design_upper_peak", kind, u),
                 json!(station_value(r, kind, du, u)),
             );
-            o.insert("design_upper_peak_case".into(), json!(de.upper_case[du].name()));
+            o.insert(
+                "design_upper_peak_case".into(),
+                json!(de.upper_case[du].name()),
+            );
             o.insert(col("design_lower_peak", d, u), json!(out(pl, d, u)));
             o.insert(
                 station_key("design_lower_peak", kind, u),
                 json!(station_value(r, kind, dl, u)),
             );
-            o.insert("design_lower_peak_case".into(), json!(de.lower_case[dl].name()));
+            o.insert(
+                "design_lower_peak_case".into(),
+                json!(de.lower_case[dl].name()),
+            );
             env.insert(kind.name().into(), serde_json::Value::Object(o));
         }
         let landing: Vec<serde_json::Value> = lim
