@@ -668,3 +668,40 @@ fn svg_ticks_are_nice_and_include_zero() {
     .unwrap();
     assert!(svg.contains(">aalc hog<") && svg.contains(">aalc sag<") && svg.contains(">0.6<"));
 }
+
+/// The `seaway_levels` choice is named wherever its levels appear: summary.json (with the
+/// condition and Kσ behind each load), the CSV headers and the console summary.
+#[test]
+fn the_seaway_level_option_is_named_in_the_outputs() {
+    let (m, r) = aalc();
+    let full = report(m, r, UnitSystem::Us);
+    assert_eq!(full.summary_json()["seaway_levels"], "full");
+    assert!(full.summary_json()["k_sigma_scaling"]["bending"].is_null());
+    assert!(file(&full, "envelopes_longitudinal.csv").contains("seaway levels: full long-term sum"));
+    assert!(!full.summary_text().contains("Kσ shortcut"));
+
+    let mut ms = m.clone();
+    ms.seaway_levels = acv_loads::mission::run::SeawayLevels::KSigmaMostSevere;
+    let rs = ms.run(&|_, _| {}).unwrap();
+    let short = report(&ms, &rs, UnitSystem::Us);
+    let v = short.summary_json();
+    assert_eq!(v["seaway_levels"], "k_sigma_most_severe");
+    let s = &v["k_sigma_scaling"]["bending"];
+    let (c, k) = (
+        s["condition"].as_u64().unwrap() as usize,
+        s["k_sigma"].as_f64().unwrap(),
+    );
+    // Kσ × σ of the named condition at mid-section is the mid-section level.
+    let sigma = rs.conditions[c].moments.load(LoadKind::Bending)[rs.mid_index].rms();
+    let level = rs.level(LoadKind::Bending)[rs.mid_index];
+    assert!(
+        (k * sigma - level).abs() <= 1e-12 * level,
+        "{k} × {sigma} vs {level}"
+    );
+    assert!(
+        file(&short, "envelopes_longitudinal.csv").contains("seaway levels: k_sigma_most_severe")
+    );
+    assert!(short
+        .summary_text()
+        .contains("Kσ shortcut `k_sigma_most_severe`"));
+}

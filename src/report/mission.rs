@@ -20,8 +20,12 @@ fn header(m: &Mission, c: &mut Csv) {
         m.craft_file
     ));
     c.comment(format!(
-        "design level: exceeded once per {} operating hours (seed 003 Eq. 16)",
-        num(m.return_period_h)
+        "design level: exceeded once per {} operating hours (seed 003 Eq. 16); seaway levels: {}",
+        num(m.return_period_h),
+        match m.seaway_levels {
+            crate::mission::run::SeawayLevels::Full => "full long-term sum at every station".to_string(),
+            other => format!("{} (the paper's shortcut: K sigma at mid-section times one condition's sigma along the hull)", other.name()),
+        }
     ));
 }
 
@@ -740,6 +744,17 @@ impl<'a> MissionReport<'a> {
             })
             .collect();
         v["combination_rule"] = json!(m.combination.name());
+        v["seaway_levels"] = json!(r.seaway_levels.name());
+        v["k_sigma_scaling"] = json!(LoadKind::ALL
+            .iter()
+            .map(|k| (
+                k.name().to_string(),
+                json!(r.k_sigma_scaling[kind_index(*k)].map(|s| json!({
+                    "condition": s.condition,
+                    "k_sigma": s.k_sigma,
+                })))
+            ))
+            .collect::<serde_json::Map<_, _>>());
         v["slam_force_law"] = json!(m.craft.slam.as_ref().map(|s| describe_slam_law(
             &s.law,
             m.craft.water_density_kg_m3,
@@ -771,6 +786,13 @@ impl<'a> MissionReport<'a> {
             .iter()
             .filter(|c| c.condition.speed_limited)
             .count();
+        if r.seaway_levels != crate::mission::run::SeawayLevels::Full {
+            let _ = writeln!(
+                s,
+                "  note: seaway levels by the Kσ shortcut `{}` (Kσ at mid-section × that condition's σ along the hull); loads where Kσ is undefined keep the full sum",
+                r.seaway_levels.name()
+            );
+        }
         if limited > 0 {
             let _ = writeln!(s, "  note: {limited} conditions had their cell speed above the craft's speed-in-waves limit and were evaluated at the limit");
         }
