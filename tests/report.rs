@@ -120,6 +120,7 @@ fn summary_json_keys_carry_units_and_peak_stations() {
         "k_sigma_most_frequent_condition",
         "k_sigma_most_severe_condition",
         "conditions_with_rms_relative_motion_above_quarter_skirt_depth",
+        "hull_borne_conditions_with_rms_relative_motion_above_quarter_draft",
         "landing_load_factor",
         "mode",
         "tau_over_period",
@@ -704,4 +705,40 @@ fn the_seaway_level_option_is_named_in_the_outputs() {
     assert!(short
         .summary_text()
         .contains("Kσ shortcut `k_sigma_most_severe`"));
+}
+
+/// The hull-borne linear-validity warning counts the off-cushion conditions whose rms
+/// relative motion at the point exceeds a quarter of the mean draft W/(ρ_w g A), the draft
+/// worked out here from the craft's particulars.
+#[test]
+fn hull_borne_conditions_beyond_the_draft_are_counted_and_warned() {
+    use acv_loads::mission::run::hard_point_channel_index;
+    use acv_loads::mission::Regime;
+    let (m, r) = aalc();
+    let rep = report(m, r, UnitSystem::Us);
+    let (is, _) = hard_point_channel_index(0, 0);
+    let area = m.craft.length_m * m.craft.beam_m;
+    let expect: Vec<usize> = (0..r.conditions.len())
+        .filter(|&i| {
+            let c = &r.conditions[i];
+            let draft =
+                m.craft.total_mass_kg(c.condition.weight) / (m.craft.water_density_kg_m3 * area);
+            c.condition.regime == Regime::OffCushionWater
+                && c.condition.probability > 0.0
+                && 4.0 * c.moments.motions[is].rms() > draft
+        })
+        .collect();
+    assert!(!expect.is_empty());
+    assert_eq!(rep.limits.points[0].hull_borne_doubtful_conditions, expect);
+    let off = r
+        .conditions
+        .iter()
+        .filter(|c| c.condition.regime == Regime::OffCushionWater)
+        .count();
+    let line = format!(
+        "hull-borne, at {} the rms relative motion exceeds a quarter of the mean draft in {} of {off} off-cushion conditions",
+        m.craft.hard_points[0].name,
+        expect.len()
+    );
+    assert!(rep.summary_text().contains(&line), "{}", rep.summary_text());
 }

@@ -49,6 +49,9 @@ pub struct PointSlam {
     /// Conditions whose rms relative submergence exceeds a quarter of the skirt depth
     /// (significant relative motion above the skirt depth: the linear model is doubtful).
     pub doubtful_conditions: Vec<usize>,
+    /// Hull-borne conditions whose rms relative motion here exceeds a quarter of the mean
+    /// draft: the hull emerges there, which the linear floating-box model does not follow.
+    pub hull_borne_doubtful_conditions: Vec<usize>,
     /// Roll acceleration (magnitude) exceeded once per return period, from slams at this point
     /// over all on-cushion conditions, each with its own weight condition's c.g. and inertia
     /// (module notes), rad/s². 0 when not reached or for a point on the c.g.'s line in every
@@ -272,8 +275,22 @@ impl LimitLoads {
                 .filter(|(_, c)| 4.0 * c.moments.motions[is].rms() > craft.skirt_depth_m)
                 .map(|(ci, _)| ci)
                 .collect();
+            let hull_borne_doubtful = r
+                .conditions
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| !on_cushion(c) && c.condition.probability > 0.0)
+                .filter(|(_, c)| {
+                    // Mean draft of the floating box, W / (ρ_w g A).
+                    let draft_m = craft.total_mass_kg(c.condition.weight)
+                        / (craft.water_density_kg_m3 * craft.length_m * craft.beam_m);
+                    4.0 * c.moments.motions[is].rms() > draft_m
+                })
+                .map(|(ci, _)| ci)
+                .collect();
             points.push(PointSlam {
                 name: h.name.clone(),
+                hull_borne_doubtful_conditions: hull_borne_doubtful,
                 x_from_aft_m: h.x_from_aft_m,
                 y_m: h.y_m,
                 design_force_n: force(&terms),

@@ -661,6 +661,10 @@ impl<'a> MissionReport<'a> {
                     "conditions_with_rms_relative_motion_above_quarter_skirt_depth".into(),
                     json!(p.doubtful_conditions.len()),
                 );
+                o.insert(
+                    "hull_borne_conditions_with_rms_relative_motion_above_quarter_draft".into(),
+                    json!(p.hull_borne_doubtful_conditions.len()),
+                );
                 serde_json::Value::Object(o)
             })
             .collect();
@@ -846,6 +850,14 @@ impl<'a> MissionReport<'a> {
                     num(m.return_period_h)
                 );
             }
+            if !p.hull_borne_doubtful_conditions.is_empty() {
+                let hull_borne = r
+                    .conditions
+                    .iter()
+                    .filter(|c| c.condition.regime == crate::mission::Regime::OffCushionWater)
+                    .count();
+                let _ = writeln!(s, "  warning: hull-borne, at {} the rms relative motion exceeds a quarter of the mean draft in {} of {hull_borne} off-cushion conditions: the hull emerges there and the linear floating-box model is doubtful; it matters where an off-cushion condition dominates a seaway level (listed below)", p.name, p.hull_borne_doubtful_conditions.len());
+            }
             if !p.doubtful_conditions.is_empty() {
                 let _ = writeln!(s, "  warning: at {} the rms relative motion exceeds a quarter of the skirt depth in {} conditions: the linear model is doubtful there (seed 002)", p.name, p.doubtful_conditions.len());
             }
@@ -896,6 +908,19 @@ impl<'a> MissionReport<'a> {
                 q(pl),
                 station(il),
             );
+            if let Some(d) = r.dominant_condition[k] {
+                let c = &r.conditions[d].condition;
+                let _ = writeln!(
+                    s,
+                    "      seaway level at {at} dominated by condition {d}: {} at {} kn, Hs {} {}, heading {}°, weight `{}`",
+                    c.regime.name(),
+                    super::tables::fmt_sig(c.speed_mps / crate::units::KNOT_MPS),
+                    super::tables::fmt_sig(out(c.hs_m, Dim::Length, u)),
+                    Dim::Length.label(u),
+                    c.heading_deg,
+                    m.craft.conditions[c.weight],
+                );
+            }
             // Landing is a separate load case; say where it exceeds the envelope.
             let de = &lim.design[k];
             let landing = |cases: &[crate::mission::limit::DesignCase]| {
