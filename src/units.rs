@@ -332,7 +332,7 @@ impl Dim {
         let split = text
             .find(|c: char| !(c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E')))
             .unwrap_or(text.len());
-        // An exponent marker with nothing numeric after it belongs to the unit ("5 e" is no number).
+        // A dangling exponent marker ("5e ft") stays with the number, which then fails to parse.
         let (num, unit) = text.split_at(split);
         let value: f64 = num
             .trim()

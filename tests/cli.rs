@@ -1,6 +1,5 @@
 //! End-to-end runs of the binary on the shipped files.
 
-use std::path::Path;
 use std::process::Command;
 
 fn bin() -> Command {
@@ -139,7 +138,43 @@ fn bad_inputs_get_clear_errors() {
         .unwrap();
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("heavy, light"));
-    assert!(Path::new("missions/asev.yaml").exists());
+}
+
+/// The shipped arctic mission runs end to end through the binary: terrain and water,
+/// summary naming both regimes, envelopes closing at both free ends.
+#[test]
+fn asev_mission_runs_end_to_end() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("asev");
+    let o = bin()
+        .args(["mission", "missions/asev.yaml", "-o"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["mission"], "asev");
+    let conds = std::fs::read_to_string(out.join("conditions.csv")).unwrap();
+    assert!(conds.contains("on_cushion_terrain") && conds.contains("on_cushion_water"));
+    let env = std::fs::read_to_string(out.join("envelopes_longitudinal.csv")).unwrap();
+    let rows: Vec<Vec<f64>> = env
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .skip(1)
+        .map(|l| l.split(',').filter_map(|v| v.parse().ok()).collect())
+        .collect();
+    let peak = rows
+        .iter()
+        .flatten()
+        .skip(1)
+        .fold(0.0f64, |a, v| a.max(v.abs()));
+    assert!(peak > 1e5, "lb·ft-sized loads, {peak}");
+    for end in [&rows[0], &rows[rows.len() - 1]] {
+        for v in &end[1..] {
+            assert!(v.abs() <= 1e-9 * peak, "free-end value {v} (peak {peak})");
+        }
+    }
 }
 
 #[test]

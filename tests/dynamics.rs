@@ -364,8 +364,8 @@ fn uniform_craft_pitch_frequency_match() {
 /// SVD with no iteration limit (max_niter = 0); for this all-uniform craft with the skirt
 /// values `match_pitch_mode`'s Newton iteration reaches (after the mis-identified mode of
 /// the test above), the complex SVD never converges and `mode_of` spins forever — so
-/// `Craft::from_yaml` hangs on such a craft file. `try_svd` with a cap, returning no mode,
-/// would turn the hang into the error message.
+/// `Craft::from_yaml` hangs on such a craft file. Mode shapes now come from inverse
+/// iteration (three LU solves per start), which always terminates.
 #[test]
 fn mode_identification_terminates() {
     let l = 34.59198031683198;

@@ -674,7 +674,8 @@ fn bad_missions_are_clear_errors() {
         vec!["`regimes.on_cushion_terrain`", "0.5", "no terrain regime"],
     ));
 
-    // Envelope cells summing to 0.9 (line checked in the ignored test below).
+    // Envelope cells summing to 0.9 (the exact line is checked in
+    // `envelope_sum_error_points_into_the_file`).
     let t = edit("probability: [[1.0]]", "probability: [[0.9]]");
     cases.push((
         t,

@@ -11,7 +11,9 @@
 //! height h and side slope α (half-base a = h/tan α) whose centres form a Poisson process of
 //! rate ν per metre. Campbell's theorem gives the one-sided PSD S(μ) = 2ν E_h|F(μ;h)|² with
 //! F = h a sinc²(aμ), sinc u = sin(πu)/(πu), and variance ν E_h[∫f² dx] = ν E_h[(2/3) h² a].
-//! Ridges may overlap; they then add, as shot noise does.
+//! Ridges may overlap; they then add, as shot noise does. (Missions refuse a mean spacing
+//! below a mean ridge's base width, where overlap would be the rule rather than the
+//! exception and the field no longer isolated ridges on level ice.)
 
 use serde::{Deserialize, Serialize};
 
