@@ -218,3 +218,46 @@ fn a_table_on_cushion_or_missing_a_heading_is_refused() {
         .to_string();
     assert!(e.contains("no `shear` rows at heading"), "{e}");
 }
+
+/// Regression (was: the nearest tabulated speed stood in silently, a 5 kn table for a 10 kn
+/// condition): a condition whose speed the table does not hold (within 0.5 kn) stops the run
+/// with the condition and the nearest tabulated speed named.
+#[test]
+fn a_table_without_the_condition_speed_is_refused() {
+    let mut csv =
+        String::from("heading_deg,speed_kn,omega_rad_s,load,station_ft,amplitude,amplitude_unit\n");
+    for h in [0, 90, 135, 180] {
+        for load in [
+            "shear",
+            "bending",
+            "torsion",
+            "transverse_shear",
+            "transverse_bending",
+        ] {
+            let unit = if load.ends_with("shear") {
+                "lb_ft"
+            } else {
+                "lbft_ft"
+            };
+            let stations: [f64; 2] = if load.starts_with("transverse") {
+                [-21.0, 21.0]
+            } else {
+                [0.0, 82.2]
+            };
+            for omega in [1.0, 2.0] {
+                for s in stations {
+                    csv.push_str(&format!("{h},5,{omega},{load},{s},0,{unit}\n"));
+                }
+            }
+        }
+    }
+    let m = load(&mission_text(true), &csv);
+    let e = m.run(&|_, _| {}).unwrap_err().to_string();
+    for n in [
+        "off_cushion_water at 10.00 kn",
+        "has no speed within 0.5 kn",
+        "nearest: 5.000 kn",
+    ] {
+        assert!(e.contains(n), "`{e}` should mention `{n}`");
+    }
+}

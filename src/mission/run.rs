@@ -478,7 +478,22 @@ impl Mission {
         let channels = hard_point_channels(self, &cfg);
         let moments = match &self.regimes[c.regime_index].table {
             None => condition_moments(&model, &comps, &channels, Some(&st)),
-            Some(t) => table_moments(t, c, &cfg, &st, &comps, channels.len()),
+            Some(t) => {
+                // The table is not interpolated in speed: a condition needs its own speed
+                // tabulated (regression `a_table_without_the_condition_speed_is_refused`).
+                let near = t.nearest_speed_mps(c.heading_deg, c.speed_mps);
+                if near.is_none_or(|s| (s - c.speed_mps).abs() > 0.5 * KNOT_MPS) {
+                    return Err(Error::Request(format!(
+                        "{} at {} kn, heading {}°: the transfer-function table {} has no speed within 0.5 kn of it (nearest: {}); tabulate this speed",
+                        c.regime.name(),
+                        crate::report::tables::fmt_sig(c.speed_mps / KNOT_MPS),
+                        c.heading_deg,
+                        t.source,
+                        near.map_or("none".into(), |s| format!("{} kn", crate::report::tables::fmt_sig(s / KNOT_MPS))),
+                    )));
+                }
+                table_moments(t, c, &cfg, &st, &comps, channels.len())
+            }
         };
         // Capytaine records a failed frequency and goes on; a non-finite sum is no such
         // frequency but an input outside the model's range (a ridge spacing of 1e-300 ft, a

@@ -17,7 +17,7 @@
 //! frequencies and stations |H| is interpolated linearly; below the lowest frequency it falls
 //! linearly to 0 at ω = 0 (long waves carry no load), above the highest it is 0; outside the
 //! tabulated stations it is held at the nearest. Each mission heading must be tabulated; the
-//! nearest tabulated speed is used.
+//! nearest tabulated speed is used, and the run refuses a condition with none within 0.5 kn.
 
 use crate::error::Result;
 use crate::loads::LoadKind;
@@ -237,6 +237,15 @@ impl TransferTable {
             }
         }
         Ok(())
+    }
+
+    /// The tabulated speed nearest `speed_mps` at this heading (any load), if any.
+    pub fn nearest_speed_mps(&self, heading_deg: f64, speed_mps: f64) -> Option<f64> {
+        self.blocks
+            .iter()
+            .filter(|b| (b.heading_deg - heading_deg).abs() < 1e-6)
+            .map(|b| b.speed_mps)
+            .min_by(|a, b| (a - speed_mps).abs().total_cmp(&(b - speed_mps).abs()))
     }
 
     /// |H| of one load at absolute frequency ω for the nearest tabulated speed, at stations.
