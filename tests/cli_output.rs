@@ -1,5 +1,7 @@
 //! Where `acv-loads mission` writes, and what it refuses to overwrite.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -10,24 +12,7 @@ fn bin() -> Command {
 /// A one-cell mission named `name` in `dir`, on the shipped AALC craft.
 fn one_cell(dir: &Path, name: &str) -> PathBuf {
     let craft = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/craft/aalc-150.yaml");
-    let text = format!(
-        r#"name: {name}
-craft: {craft}
-units: us
-fractions: {{ water: 1.0, terrain: 0.0, on_cushion: 1.0, off_cushion: 0.0 }}
-regimes:
-  on_cushion_water:
-    spectrum: {{ pierson_moskowitz: {{}} }}
-    envelope:
-      speed_edges: ["20 kn", "30 kn"]
-      wave_height_edges: [2, 4]
-      probability: [[1.0]]
-    headings: {{ 180: 1.0 }}
-    weights: {{ heavy: 1.0 }}
-stations: {{ along: 11, across: 5 }}
-"#,
-        craft = craft.display()
-    );
+    let text = common::one_cell_mission_text(name, &craft.display().to_string(), "{ heavy: 1.0 }");
     let p = dir.join("one.yaml");
     std::fs::write(&p, text).unwrap();
     p

@@ -45,13 +45,7 @@ fn shipped_text(file: &str) -> String {
     std::fs::read_to_string(root().join("missions").join(file)).unwrap()
 }
 
-/// A shipped mission with 11 × 5 stations instead of 41 × 21 (same conditions, cheaper).
-fn small_text(file: &str) -> String {
-    let t = shipped_text(file);
-    let from = "stations: { along: 41, across: 21 }";
-    assert!(t.contains(from), "{file} no longer holds `{from}`");
-    t.replace(from, "stations: { along: 11, across: 5 }")
-}
+use common::small_mission_text as small_text;
 
 fn aalc_craft() -> Craft {
     let p = root().join("data/craft/aalc-150.yaml");

@@ -147,23 +147,9 @@ fn exercise_mission(mission: &Mission) {
 
 /// One cell, head seas, of the craft file given as text (named `craft.yaml`).
 fn one_cell_mission(craft_text: String) -> acv_loads::Result<Mission> {
-    const ONE: &str = r#"name: one
-craft: craft.yaml
-units: us
-fractions: { water: 1.0, terrain: 0.0, on_cushion: 1.0, off_cushion: 0.0 }
-regimes:
-  on_cushion_water:
-    spectrum: { pierson_moskowitz: {} }
-    envelope:
-      speed_edges: ["20 kn", "30 kn"]
-      wave_height_edges: [2, 4]
-      probability: [[1.0]]
-    headings: { 180: 1.0 }
-    weights: { heavy: 1.0 }
-stations: { along: 11, across: 5 }
-"#;
+    let one = common::one_cell_mission_text("one", "craft.yaml", "{ heavy: 1.0 }");
     let mut resolve = |_: &str| Ok(("craft.yaml".to_string(), craft_text.clone()));
-    Mission::from_yaml("one.yaml", ONE, &mut resolve)
+    Mission::from_yaml("one.yaml", &one, &mut resolve)
 }
 
 /// Runs `f` on its own thread: `Err` with the panic message if it panics, or a note if it
@@ -214,14 +200,6 @@ proptest! {
     }
 }
 
-/// The shipped mission with 11 × 5 stations (same conditions, cheaper to run).
-fn small_mission(file: &str) -> String {
-    let t = read(&format!("missions/{file}"));
-    let from = "stations: { along: 41, across: 21 }";
-    assert!(t.contains(from), "{file} no longer holds `{from}`");
-    t.replace(from, "stations: { along: 11, across: 5 }")
-}
-
 proptest! {
     #![proptest_config(proptest_config(48))]
 
@@ -232,7 +210,7 @@ proptest! {
         value in 0usize..HOSTILE.len(),
     ) {
         let file = ["aalc.yaml", "asev.yaml"][which];
-        let (text, was) = mutate(&small_mission(file), token, value);
+        let (text, was) = mutate(&common::small_mission_text(file), token, value);
         let ctx = format!("{file}: `{was}` → `{}`", HOSTILE[value]);
         guarded(120, move || {
             let base = root().join("missions");

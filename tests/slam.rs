@@ -707,23 +707,7 @@ fn shipped_text(file: &str) -> String {
 /// One on-cushion cell (20–30 kn, Hs 2–4 ft, head seas) of the craft given as text, with the
 /// given `weights:` line of the regime.
 fn one_cell_mission(craft_text: &str, weights: &str) -> Mission {
-    let text = format!(
-        r#"name: one
-craft: craft.yaml
-units: us
-fractions: {{ water: 1.0, terrain: 0.0, on_cushion: 1.0, off_cushion: 0.0 }}
-regimes:
-  on_cushion_water:
-    spectrum: {{ pierson_moskowitz: {{}} }}
-    envelope:
-      speed_edges: ["20 kn", "30 kn"]
-      wave_height_edges: [2, 4]
-      probability: [[1.0]]
-    headings: {{ 180: 1.0 }}
-    weights: {weights}
-stations: {{ along: 11, across: 5 }}
-"#
-    );
+    let text = common::one_cell_mission_text("one", "craft.yaml", weights);
     let craft = craft_text.to_string();
     let mut resolve = |_: &str| Ok(("craft.yaml".to_string(), craft.clone()));
     Mission::from_yaml("one.yaml", &text, &mut resolve).unwrap_or_else(|e| panic!("{e}"))

@@ -687,46 +687,36 @@ impl<'a> MissionReport<'a> {
                 mid
             };
             let d = kind.dim();
-            let (iu, peak_up) = extreme(&e.upper, 1.0);
-            let (il, peak_lo) = extreme(&e.lower, -1.0);
             let mut o = serde_json::Map::new();
             o.insert(col("upper_at_mid", d, u), json!(out(e.upper[i], d, u)));
             o.insert(col("lower_at_mid", d, u), json!(out(e.lower[i], d, u)));
-            o.insert(col("upper_peak", d, u), json!(out(peak_up, d, u)));
-            o.insert(
-                station_key("upper_peak", kind, u),
-                json!(station_value(r, kind, iu, u)),
-            );
-            o.insert(col("lower_peak", d, u), json!(out(peak_lo, d, u)));
-            o.insert(
-                station_key("lower_peak", kind, u),
-                json!(station_value(r, kind, il, u)),
-            );
-            o.insert(
-                "governing_at_mid".into(),
-                json!(e.governing.get(i).map(|g| g.component.name())),
-            );
-            // The envelope to size to, landing included.
+            // A peak of one side (sign +1 upper, −1 lower), its value and its station.
+            let mut peak = |name: &str, values: &[f64], sign: f64| -> usize {
+                let (at, v) = extreme(values, sign);
+                o.insert(col(name, d, u), json!(out(v, d, u)));
+                o.insert(
+                    station_key(name, kind, u),
+                    json!(station_value(r, kind, at, u)),
+                );
+                at
+            };
+            peak("upper_peak", &e.upper, 1.0);
+            peak("lower_peak", &e.lower, -1.0);
+            // The envelope to size to, landing included, and the case governing its peaks.
             let de = &lim.design[k];
-            let (du, pu) = extreme(&de.upper, 1.0);
-            let (dl, pl) = extreme(&de.lower, -1.0);
-            o.insert(col("design_upper_peak", d, u), json!(out(pu, d, u)));
-            o.insert(
-                station_key("design_upper_peak", kind, u),
-                json!(station_value(r, kind, du, u)),
-            );
+            let du = peak("design_upper_peak", &de.upper, 1.0);
+            let dl = peak("design_lower_peak", &de.lower, -1.0);
             o.insert(
                 "design_upper_peak_case".into(),
                 json!(de.upper_case[du].name()),
             );
-            o.insert(col("design_lower_peak", d, u), json!(out(pl, d, u)));
-            o.insert(
-                station_key("design_lower_peak", kind, u),
-                json!(station_value(r, kind, dl, u)),
-            );
             o.insert(
                 "design_lower_peak_case".into(),
                 json!(de.lower_case[dl].name()),
+            );
+            o.insert(
+                "governing_at_mid".into(),
+                json!(e.governing.get(i).map(|g| g.component.name())),
             );
             env.insert(kind.name().into(), serde_json::Value::Object(o));
         }

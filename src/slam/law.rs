@@ -61,33 +61,6 @@ impl SlamLaw {
             } => table_velocity(velocity_mps, force_n, f_n),
         }
     }
-
-    /// One line naming the law and its parameters (SI), for reports.
-    pub fn describe(&self) -> String {
-        match self {
-            SlamLaw::PressureCoefficient {
-                coefficient,
-                area_m2,
-            } => format!(
-                "pressure-coefficient law F = ½ ρ_w C A v², C = {coefficient}, A = {area_m2} m²"
-            ),
-            SlamLaw::Table {
-                velocity_mps,
-                force_n,
-            } => {
-                let rows: Vec<String> = velocity_mps
-                    .iter()
-                    .zip(force_n)
-                    .map(|(v, f)| format!("({v} m/s, {f} N)"))
-                    .collect();
-                format!(
-                    "tabulated law F(v), {} rows {}, linear between rows, F ∝ v² beyond the last and below the first",
-                    rows.len(),
-                    rows.join(", ")
-                )
-            }
-        }
-    }
 }
 
 /// Table lookup for v > 0 (see the module notes). Degenerate tables (empty, mismatched) give 0.
@@ -163,7 +136,6 @@ mod tests {
         assert!((law.velocity_for_force_mps(f, 1025.0) - 3.0).abs() < 1e-12);
         assert_eq!(law.force_n(-1.0, 1025.0), 0.0);
         assert_eq!(law.velocity_for_force_mps(0.0, 1025.0), 0.0);
-        assert!(law.describe().contains("C = 4"));
     }
 
     #[test]
@@ -187,6 +159,5 @@ mod tests {
             force_n: vec![0.0, 0.0],
         };
         assert_eq!(zero.velocity_for_force_mps(1.0, 1.0), f64::INFINITY);
-        assert!(law.describe().contains("4 rows"));
     }
 }

@@ -435,3 +435,36 @@ impl SplitMix {
         (z >> 11) as f64 / (1u64 << 53) as f64
     }
 }
+
+/// A mission of one on-cushion cell (20–30 kn, Hs 2–4 ft, US units), head seas, 11 × 5
+/// stations: the cheapest full mission, on `craft` (a path as the mission would name it)
+/// with the regime's `weights` line (e.g. `{ heavy: 1.0 }`).
+pub fn one_cell_mission_text(name: &str, craft: &str, weights: &str) -> String {
+    format!(
+        r#"name: {name}
+craft: {craft}
+units: us
+fractions: {{ water: 1.0, terrain: 0.0, on_cushion: 1.0, off_cushion: 0.0 }}
+regimes:
+  on_cushion_water:
+    spectrum: {{ pierson_moskowitz: {{}} }}
+    envelope:
+      speed_edges: ["20 kn", "30 kn"]
+      wave_height_edges: [2, 4]
+      probability: [[1.0]]
+    headings: {{ 180: 1.0 }}
+    weights: {weights}
+stations: {{ along: 11, across: 5 }}
+"#
+    )
+}
+
+/// A shipped mission's text with 11 × 5 stations instead of 41 × 21 (same conditions,
+/// cheaper to run).
+pub fn small_mission_text(file: &str) -> String {
+    let p = format!("{}/missions/{file}", env!("CARGO_MANIFEST_DIR"));
+    let t = std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{p}: {e}"));
+    let from = "stations: { along: 41, across: 21 }";
+    assert!(t.contains(from), "{file} no longer holds `{from}`");
+    t.replace(from, "stations: { along: 11, across: 5 }")
+}
