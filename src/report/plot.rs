@@ -15,13 +15,15 @@ const TOP: f64 = 40.0;
 const BOTTOM: f64 = 75.0;
 /// About this many tick intervals per axis.
 const TICK_TARGET: usize = 6;
-const COLOURS: [&str; 6] = [
+const COLOURS: [&str; 8] = [
     "steelblue",
     "firebrick",
     "forestgreen",
     "purple",
     "darkorange",
     "grey",
+    "black",
+    "dimgrey",
 ];
 
 struct Series<'a> {
@@ -248,7 +250,7 @@ fn caption(kind: LoadKind) -> String {
     match kind {
         LoadKind::Shear => "sign convention: shear = net downward force on the hull aft of the station; positive up the axis",
         LoadKind::Bending => "sign convention: bending positive = hogging (upper fibres in tension), negative = sagging",
-        LoadKind::Torsion => "sign convention: torsion = moment about +x (forward) of the forces aft of the station, positive starboard-down",
+        LoadKind::Torsion => "sign convention: torsion = moment about +x of the forces aft of the station, starboard-down positive",
         LoadKind::TransverseShear => "sign convention: transverse shear = net downward force on the hull to port of the station",
         LoadKind::TransverseBending => "sign convention: transverse bending positive = hogging across the beam (upper fibres in tension)",
     }
@@ -303,6 +305,17 @@ pub fn envelope_svg(rep: &MissionReport, kind: LoadKind) -> String {
             name: format!("seaway 1/{} h", super::num(rep.mission.return_period_h)),
             x: &xs,
             y: conv(rep.result.level(kind)),
+        },
+        // The envelope to size to: where a landing case exceeds the one above.
+        Series {
+            name: format!("design {a}"),
+            x: &xs,
+            y: conv(&lim.design[k].upper),
+        },
+        Series {
+            name: format!("design {b}"),
+            x: &xs,
+            y: conv(&lim.design[k].lower),
         },
     ];
     svg(
