@@ -710,3 +710,56 @@ fn nearly_equal_pitch_and_roll_roots_are_told_apart() {
     assert!(roll.energy_share[2] > 1.0 - 1e-9, "{roll:?}");
     assert!(pitch.eigenvalue != roll.eigenvalue);
 }
+
+/// Hull-borne, the water under the hull moves with its orbital velocity at the absolute
+/// frequency ω = √(gk); in the hull's frame D/Dt = iω_e, so the wave's added-mass force is
+/// a ω_e ω η and its damping force i c ω η (Gerritsma–Beukelman relative motion).
+/// Regression: the model used ω_e for both, which in head seas at 10 kn overstated the
+/// hull-borne wave force by up to (ω_e/ω)² and set the AALC's seaway bending 2.4× too high.
+/// The forcing at speed U over the forcing at rest (same wave) isolates the factor.
+#[test]
+fn hull_borne_wave_force_uses_the_orbital_frequency() {
+    let craft = shipped("aalc-150.yaml");
+    let zeta = 0.2;
+    let cfg = craft.floating_configuration(0, zeta);
+    let m = Model::new(&cfg);
+    let (rho_g, a, c) = (
+        cfg.bedspring.stiffness_n_per_m3,
+        cfg.added_mass_kg_per_m2,
+        cfg.bedspring.damping_ns_per_m3,
+    );
+    for (omega, chi_deg, u) in [
+        (0.8, 180.0, 5.0),
+        (1.2, 180.0, 10.0),
+        (1.5, 135.0, 8.0),
+        (1.0, 0.0, 3.0),
+    ] {
+        let at_rest = Encounter::deep_water(omega, 0.0, deg(chi_deg));
+        let moving = Encounter::deep_water(omega, u, deg(chi_deg));
+        let w = m.integrals(moving.kx_rad_per_m, moving.ky_rad_per_m);
+        let (f0, f1) = (m.forcing(&w, &at_rest), m.forcing(&w, &moving));
+        let we = moving.omega_e_rad_s;
+        let expect = Complex64::new(rho_g - a * we * omega, c * omega)
+            / Complex64::new(rho_g - a * omega * omega, c * omega);
+        for i in 0..3 {
+            if f0[i].norm() > 1e-9 * f0[0].norm() {
+                let got = f1[i] / f0[i];
+                assert!(
+                    (got - expect).norm() <= 1e-12 * expect.norm(),
+                    "dof {i}: {got} vs {expect}"
+                );
+            }
+        }
+    }
+    // On the cushion the skirt meets the surface geometrically: ω_e throughout, and with
+    // hull-velocity damping and no added mass the surface force does not change with speed.
+    let on = craft.configuration(0);
+    let m = Model::new(&on);
+    let e0 = Encounter::deep_water(1.2, 0.0, deg(180.0));
+    let e1 = Encounter::deep_water(1.2, 10.0, deg(180.0));
+    let w = m.integrals(e1.kx_rad_per_m, e1.ky_rad_per_m);
+    let (f0, f1) = (m.forcing(&w, &e0), m.forcing(&w, &e1));
+    for i in 0..3 {
+        assert!((f1[i] - f0[i]).norm() <= 1e-12 * f0[0].norm());
+    }
+}

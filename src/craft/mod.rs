@@ -978,7 +978,8 @@ impl Craft {
     /// high-frequency limit of Lewis forms for B/T ≫ 1) and a damping that gives the
     /// uncoupled heave mode the damping ratio `heave_damping_ratio`; all three act on the
     /// relative motion of hull and water, the water motion attenuated as e^{−kT} at the draft
-    /// T = M/(ρ_w A). Relative-motion strip theory (Korvin-Kroukovsky family); roll and
+    /// T = M/(ρ_w A). Relative-motion strip theory (Korvin-Kroukovsky family; the water's
+    /// orbital motion at the absolute frequency, see `dynamics::surface_spring`); roll and
     /// pitch restoring omit the c.g.-height term −Mg·(KG − KB), small for B/T ≫ 1.
     pub fn floating_configuration(
         &self,

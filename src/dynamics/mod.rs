@@ -187,11 +187,11 @@ impl Model {
 
     /// The forcing D per unit η0 (DESIGN §4; the relative-velocity damping option adds
     /// −iω_e c_a ∫∫ η ψ dA).
-    pub fn forcing(&self, w: &WaveIntegrals, omega_e: f64) -> Vector4<Complex64> {
+    pub fn forcing(&self, w: &WaveIntegrals, e: &Encounter) -> Vector4<Complex64> {
         let cfg = &self.cfg;
         let cb = cfg.cb_pa_per_m3;
         let j = [w.i1, -w.i2, w.i3];
-        let spring = surface_spring(cfg, omega_e) * w.attenuation;
+        let spring = surface_spring(cfg, e) * w.attenuation;
         let mut d = Vector4::zeros();
         for i in 0..3 {
             d[i] = -spring * j[i] - w.i1 * cb * self.shape[i];
@@ -217,7 +217,7 @@ impl Model {
     /// Solves for the motion in one surface component.
     pub fn solve(&self, e: Encounter) -> Result<Motion> {
         let w = self.integrals(e.kx_rad_per_m, e.ky_rad_per_m);
-        let d = self.forcing(&w, e.omega_e_rad_s);
+        let d = self.forcing(&w, &e);
         let z = self.impedance(e.omega_e_rad_s);
         let x = z.lu().solve(&d).ok_or_else(|| {
             Error::Model(format!(
@@ -510,15 +510,28 @@ fn newton_2d(
 }
 
 /// The complex spring per unit area through which the surface acts on the hull:
-/// k_a, plus iω_e c_a when the damping acts on the relative velocity, minus ω_e² times the
-/// added mass per area (hull-borne only).
-pub fn surface_spring(cfg: &Configuration, omega_e: f64) -> Complex64 {
+/// k_a, plus iω_s c_a when the damping acts on the relative velocity, minus ω_e ω_s times
+/// the added mass per area (hull-borne only), ω_s the frequency of the surface's own
+/// vertical velocity.
+///
+/// On the cushion the skirt hem meets the surface geometrically, so its relative velocity is
+/// at the encounter frequency: ω_s = ω_e. Under a floating hull the water moves with its
+/// orbital velocity, at the absolute frequency ω = √(g k) (deep water); with D/Dt = iω_e in
+/// the hull's frame the added-mass force of that motion is a ω_e ω η and its damping
+/// i c ω η (Gerritsma–Beukelman relative motion). At zero speed the two coincide.
+pub fn surface_spring(cfg: &Configuration, e: &Encounter) -> Complex64 {
+    let omega_e = e.omega_e_rad_s;
+    let omega_s = if cfg.on_cushion {
+        omega_e
+    } else {
+        (cfg.gravity_mps2 * e.kx_rad_per_m.hypot(e.ky_rad_per_m)).sqrt()
+    };
     let damping = match cfg.bedspring.damping_acts_on {
         SkirtDamping::HullVelocity => 0.0,
-        SkirtDamping::RelativeVelocity => cfg.bedspring.damping_ns_per_m3 * omega_e,
+        SkirtDamping::RelativeVelocity => cfg.bedspring.damping_ns_per_m3 * omega_s,
     };
     Complex64::new(
-        cfg.bedspring.stiffness_n_per_m3 - omega_e * omega_e * cfg.added_mass_kg_per_m2,
+        cfg.bedspring.stiffness_n_per_m3 - omega_e * omega_s * cfg.added_mass_kg_per_m2,
         damping,
     )
 }

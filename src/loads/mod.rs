@@ -396,7 +396,7 @@ pub fn seaway_field(model: &Model, motion: &Motion) -> LoadField {
     let acc = x.map(|v| -v * we * we);
     add_rigid_inertia(&mut field, cfg, acc);
     field.waves.push(WaveTerm {
-        amplitude_pa: -surface_spring(cfg, we) * motion.integrals.attenuation,
+        amplitude_pa: -surface_spring(cfg, &motion.encounter) * motion.integrals.attenuation,
         kx_rad_per_m: motion.encounter.kx_rad_per_m,
         ky_rad_per_m: motion.encounter.ky_rad_per_m,
     });
