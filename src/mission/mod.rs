@@ -107,12 +107,19 @@ pub struct RegimeSpec {
     pub fraction: f64,
     pub surface: Surface,
     /// (heading rad, probability).
-    pub headings: Vec<(f64, f64)>,
+    pub headings_rad: Vec<(f64, f64)>,
     /// (weight condition index, probability).
     pub weights: Vec<(usize, f64)>,
     pub heave_damping_ratio: f64,
     /// User transfer functions replacing the model (hull-borne regime only).
     pub table: Option<tftable::TransferTable>,
+}
+
+/// One point of the speed-in-waves limit: the highest speed at a significant wave height.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpeedLimitPoint {
+    pub hs_m: f64,
+    pub max_speed_mps: f64,
 }
 
 /// The validated mission.
@@ -123,8 +130,8 @@ pub struct Mission {
     pub craft_file: String,
     pub return_period_h: f64,
     pub regimes: Vec<RegimeSpec>,
-    /// (Hs m, max speed m/s), increasing Hs.
-    pub speed_limit: Vec<(f64, f64)>,
+    /// The speed-in-waves limit, by increasing Hs (empty: none).
+    pub speed_limit: Vec<SpeedLimitPoint>,
     /// Longitudinal stations asked for (x from the aft edge); both ends, the mid-section and
     /// the c.g. of every weight condition are added (`run::Mission::station_lists`).
     pub stations_along: StationChoice,
@@ -202,7 +209,7 @@ impl Mission {
                 let hv =
                     v.non_negative(h, Dim::Length, &format!("speed_limit.wave_height[{i}]"))?;
                 let sv = v.non_negative(s, Dim::Speed, &format!("speed_limit.max_speed[{i}]"))?;
-                if let Some(&(hp, _)) = speed_limit.last() {
+                if let Some(&SpeedLimitPoint { hs_m: hp, .. }) = speed_limit.last() {
                     if hv <= hp {
                         return Err(src.invalid(
                             h,
@@ -211,7 +218,10 @@ impl Mission {
                         ));
                     }
                 }
-                speed_limit.push((hv, sv));
+                speed_limit.push(SpeedLimitPoint {
+                    hs_m: hv,
+                    max_speed_mps: sv,
+                });
             }
         }
 
@@ -271,7 +281,7 @@ impl Mission {
                         regime,
                         fraction,
                         surface: Surface::Sea { rule, cells },
-                        headings,
+                        headings_rad: headings,
                         weights: weights(&v, &craft, &w.weights, name)?,
                         heave_damping_ratio,
                         table,
@@ -403,7 +413,7 @@ impl Mission {
                         spectrum,
                         speed_mps: speed,
                     },
-                    headings: headings(&v, &t.headings, name, true)?,
+                    headings_rad: headings(&v, &t.headings, name, true)?,
                     weights: weights(&v, &craft, &t.weights, name)?,
                     heave_damping_ratio: 0.2,
                     table: None,
@@ -569,16 +579,16 @@ impl Mission {
         if t.is_empty() {
             return None;
         }
-        if hs_m <= t[0].0 {
-            return Some(t[0].1);
+        if hs_m <= t[0].hs_m {
+            return Some(t[0].max_speed_mps);
         }
         for w in t.windows(2) {
-            if hs_m <= w[1].0 {
-                let f = (hs_m - w[0].0) / (w[1].0 - w[0].0);
-                return Some(w[0].1 + f * (w[1].1 - w[0].1));
+            if hs_m <= w[1].hs_m {
+                let f = (hs_m - w[0].hs_m) / (w[1].hs_m - w[0].hs_m);
+                return Some(w[0].max_speed_mps + f * (w[1].max_speed_mps - w[0].max_speed_mps));
             }
         }
-        t.last().map(|r| r.1)
+        t.last().map(|r| r.max_speed_mps)
     }
 }
 

@@ -290,7 +290,7 @@ impl Mission {
             // its one-sided transverse shear at a point load does not mirror (V(0⁻) ↔ V(0⁺)).
             let both_sides = self.headings_from_both_sides && r.table.is_none();
             let headings: Vec<(f64, f64)> = r
-                .headings
+                .headings_rad
                 .iter()
                 .flat_map(|&(chi, p)| {
                     let oblique = chi > 0.0 && chi < std::f64::consts::PI;
