@@ -742,3 +742,61 @@ fn hull_borne_conditions_beyond_the_draft_are_counted_and_warned() {
     );
     assert!(rep.summary_text().contains(&line), "{}", rep.summary_text());
 }
+
+/// The design envelope is, per side and station, the larger of the seaway-and-slam envelope
+/// and every landing case (recomputed here), names the case that governs, and is what the
+/// `design_*` columns hold. Landing torsion has both signs (either diagonal).
+#[test]
+fn design_envelope_is_the_larger_of_envelope_and_landing() {
+    use acv_loads::mission::limit::DesignCase;
+    let (m, r) = aalc();
+    let rep = report(m, r, UnitSystem::Si);
+    let lim = &rep.limits;
+    let mut landing_governs = 0;
+    for (k, kind) in LoadKind::ALL.iter().enumerate() {
+        let (e, d) = (&lim.envelopes[k], &lim.design[k]);
+        for i in 0..e.upper.len() {
+            let land = lim.landing.iter().map(|(_, v)| v[k][i]);
+            let hi = land.clone().fold(e.upper[i], f64::max);
+            let lo = land.fold(e.lower[i], f64::min);
+            assert_eq!((d.upper[i], d.lower[i]), (hi, lo), "{kind:?} station {i}");
+            assert_eq!(
+                d.upper_case[i] == DesignCase::SeawayAndSlam,
+                hi == e.upper[i]
+            );
+            assert_eq!(
+                d.lower_case[i] == DesignCase::SeawayAndSlam,
+                lo == e.lower[i]
+            );
+            landing_governs += (d.upper_case[i] != DesignCase::SeawayAndSlam) as usize;
+        }
+    }
+    assert!(
+        landing_governs > 0,
+        "the AALC's landing governs somewhere (aft sag, torsion)"
+    );
+    let t = LoadKind::ALL
+        .iter()
+        .position(|k| *k == LoadKind::Torsion)
+        .unwrap();
+    let peak = |sign: f64| {
+        lim.landing
+            .iter()
+            .flat_map(|(_, v)| v[t].iter().map(move |x| sign * x))
+            .fold(0.0, f64::max)
+    };
+    assert!(peak(1.0) > 0.0 && (peak(1.0) - peak(-1.0)).abs() <= 1e-9 * peak(1.0));
+    let (h, rows) = table(&file(&rep, "envelopes_longitudinal.csv"));
+    let c = h
+        .iter()
+        .position(|c| c == "bending_moment_design_sag_nm")
+        .unwrap();
+    let b = LoadKind::ALL
+        .iter()
+        .position(|k| *k == LoadKind::Bending)
+        .unwrap();
+    for (i, row) in rows.iter().enumerate() {
+        let v: f64 = row[c].parse().unwrap();
+        assert!((v - lim.design[b].lower[i]).abs() <= 1e-8 * lim.design[b].lower[i].abs().max(1.0));
+    }
+}
