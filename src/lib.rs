@@ -17,6 +17,8 @@ mod proptest_config;
 pub mod report;
 pub mod slam;
 pub mod stats;
+#[cfg(test)]
+mod test_rng;
 pub mod units;
 mod validate;
 

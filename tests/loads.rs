@@ -73,6 +73,31 @@ fn arm(cfg: &Configuration, kind: LoadKind) -> f64 {
 // ---------------------------------------------------------------------------------------
 
 proptest! {
+    #![proptest_config(proptest_config(48))]
+
+    /// The hull-borne (floating-box) seaway field closes too, at speed and in following
+    /// seas, with its added mass and the water's orbital frequency in the forcing
+    /// (`dynamics::surface_spring`): the load field uses the same surface spring as the
+    /// equations of motion, so equilibrium holds to round-off.
+    #[test]
+    fn hull_borne_seaway_fields_close_at_the_free_ends(
+        spec in any_craft(),
+        zeta in 0.05f64..0.5,
+        k in 1e-3f64..1.5,
+        chi in 0.0f64..=180.0,
+        u in 0.0f64..10.0,
+    ) {
+        let craft = spec.craft();
+        let cfg = craft.floating_configuration(0, zeta);
+        let model = Model::new(&cfg);
+        let motion = solve(&model, wave(k, deg(chi), u));
+        let field = loads::seaway_field(&model, &motion);
+        let r = loads::closure_residual(&field, &cfg.planform);
+        prop_assert!(r <= 1e-9, "hull-borne closure residual {r}");
+    }
+}
+
+proptest! {
     #![proptest_config(proptest_config(64))]
 
     #[test]

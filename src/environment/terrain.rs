@@ -448,18 +448,7 @@ mod tests {
     use approx::assert_relative_eq;
     use num_complex::Complex64;
 
-    /// SplitMix64 → uniform [0, 1) from the top 53 bits.
-    struct SplitMix64(u64);
-    impl SplitMix64 {
-        fn next_f64(&mut self) -> f64 {
-            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            z ^= z >> 31;
-            (z >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
+    use crate::test_rng::SplitMix;
 
     fn wide_field() -> RidgeField {
         RidgeField::new(RidgeParams {
@@ -697,9 +686,9 @@ mod tests {
     /// 200 km of the default field sampled every 0.25 m.
     fn long_profile() -> (RidgeField, Vec<f64>, f64) {
         let r = RidgeField::asev_default();
-        let mut rng = SplitMix64(0x5EED_0F1C_E5EE_D000);
+        let mut rng = SplitMix(0x5EED_0F1C_E5EE_D000);
         let dx = 0.25;
-        let z = r.simulate_profile_m(200_000.0, dx, &mut || rng.next_f64());
+        let z = r.simulate_profile_m(200_000.0, dx, &mut || rng.uniform());
         assert_eq!(z.len(), 800_000);
         (r, z, dx)
     }

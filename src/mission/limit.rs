@@ -204,8 +204,12 @@ impl LimitLoads {
         // of upward slam force there (rad/s² per N), for the off-centre levels.
         let mut arms_m = vec![Vec::new(); craft.hard_points.len()];
         let mut roll_per_n = vec![Vec::new(); craft.hard_points.len()];
+        // Per condition: the depth of the surface under the hull (the floating box's mean
+        // draft W/(ρ_w g A) hull-borne), for the hull-borne validity warning.
+        let mut surface_depth_m = Vec::with_capacity(r.conditions.len());
         for c in &r.conditions {
             let cfg = m.configuration(&c.condition);
+            surface_depth_m.push(cfg.surface_depth_m);
             let st = Model::new(&cfg).static_state()?;
             for (hi, h) in craft.hard_points.iter().enumerate() {
                 let (x, y) = cfg.to_cg_axes(h.x_from_aft_m, h.y_m);
@@ -280,12 +284,7 @@ impl LimitLoads {
                 .iter()
                 .enumerate()
                 .filter(|(_, c)| !on_cushion(c) && c.condition.probability > 0.0)
-                .filter(|(_, c)| {
-                    // Mean draft of the floating box, W / (ρ_w g A).
-                    let draft_m = craft.total_mass_kg(c.condition.weight)
-                        / (craft.water_density_kg_m3 * craft.length_m * craft.beam_m);
-                    4.0 * c.moments.motions[is].rms() > draft_m
-                })
+                .filter(|(ci, c)| 4.0 * c.moments.motions[is].rms() > surface_depth_m[*ci])
                 .map(|(ci, _)| ci)
                 .collect();
             points.push(PointSlam {

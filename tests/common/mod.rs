@@ -422,19 +422,10 @@ pub fn any_encounter() -> impl Strategy<Value = Encounter> {
         })
 }
 
-/// SplitMix64: a tiny deterministic generator, uniform in [0, 1), for simulated histories.
-pub struct SplitMix(pub u64);
-
-impl SplitMix {
-    pub fn uniform(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+#[path = "../../src/test_rng.rs"]
+mod test_rng;
+#[allow(unused_imports)] // not every test file simulates histories
+pub use test_rng::SplitMix;
 
 /// A mission of one on-cushion cell (20–30 kn, Hs 2–4 ft, US units), head seas, 11 × 5
 /// stations: the cheapest full mission, on `craft` (a path as the mission would name it)
