@@ -10,6 +10,7 @@ pub mod craft;
 pub mod dynamics;
 pub mod environment;
 pub mod error;
+pub mod fmt;
 pub mod loads;
 pub mod mission;
 #[cfg(test)]

@@ -412,7 +412,7 @@ impl Craft {
                 Ok(value)
             } else {
                 let u = raw.units;
-                let show = |x: f64| crate::report::tables::fmt_sig(Dim::Density.from_si(x, u));
+                let show = |x: f64| crate::fmt::fmt_sig(Dim::Density.from_si(x, u));
                 Err(src.invalid(
                     q,
                     field,
@@ -476,7 +476,7 @@ impl Craft {
                 let show = |x: f64| {
                     format!(
                         "{} {}",
-                        crate::report::tables::fmt_sig(Dim::Length.from_si(x, u)),
+                        crate::fmt::fmt_sig(Dim::Length.from_si(x, u)),
                         Dim::Length.label(u)
                     )
                 };
@@ -756,9 +756,9 @@ impl Craft {
                     "mass",
                     format!(
                         "weight condition `{c}` has (almost) no rotational inertia: I_θ = {} {l}, I_φ = {} {l}, I_xy = {} {l} (every weight on one line?); give the hull's uniform weight or spread the items",
-                        crate::report::tables::fmt_sig(Dim::MassMomentOfInertia.from_si(it, u)),
-                        crate::report::tables::fmt_sig(Dim::MassMomentOfInertia.from_si(ip, u)),
-                        crate::report::tables::fmt_sig(Dim::MassMomentOfInertia.from_si(ixy, u)),
+                        crate::fmt::fmt_sig(Dim::MassMomentOfInertia.from_si(it, u)),
+                        crate::fmt::fmt_sig(Dim::MassMomentOfInertia.from_si(ip, u)),
+                        crate::fmt::fmt_sig(Dim::MassMomentOfInertia.from_si(ixy, u)),
                         l = Dim::MassMomentOfInertia.label(u),
                     ),
                 ));
@@ -814,7 +814,7 @@ impl Craft {
             let u = craft.units;
             let r1 = format!(
                 "R1 = {} {}",
-                crate::report::tables::fmt_sig(Dim::FlowPerPressure.from_si(cfg.r1_m5_per_ns, u)),
+                crate::fmt::fmt_sig(Dim::FlowPerPressure.from_si(cfg.r1_m5_per_ns, u)),
                 Dim::FlowPerPressure.label(u)
             );
             match worst {

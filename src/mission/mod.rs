@@ -350,8 +350,8 @@ impl Mission {
                                 "regimes.on_cushion_terrain.terrain.ridges.mean_spacing",
                                 format!(
                                     "a mean spacing of {} {l} is less than the base width of a mean-height ridge, 2 h̄ / tan(side_slope) = {} {l}: the ridges would overlap, which the isolated-ridge model does not describe",
-                                    crate::report::tables::fmt_sig(Dim::Length.from_si(spacing, u)),
-                                    crate::report::tables::fmt_sig(Dim::Length.from_si(base_m, u)),
+                                    crate::fmt::fmt_sig(Dim::Length.from_si(spacing, u)),
+                                    crate::fmt::fmt_sig(Dim::Length.from_si(base_m, u)),
                                     l = Dim::Length.label(u),
                                 ),
                             ));
@@ -445,7 +445,7 @@ impl Mission {
                 ));
             }
             let u = v.units;
-            let show = |x: f64| crate::report::tables::fmt_sig(Dim::Length.from_si(x, u));
+            let show = |x: f64| crate::fmt::fmt_sig(Dim::Length.from_si(x, u));
             let l = Dim::Length.label(u);
             let tol = 1e-9 * (hi - lo);
             let mut out = Vec::with_capacity(given.value.len());

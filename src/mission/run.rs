@@ -486,10 +486,10 @@ impl Mission {
                     return Err(Error::Request(format!(
                         "{} at {} kn, heading {}°: the transfer-function table {} has no speed within 0.5 kn of it (nearest: {}); tabulate this speed",
                         c.regime.name(),
-                        crate::report::tables::fmt_sig(c.speed_mps / KNOT_MPS),
+                        crate::fmt::fmt_sig(c.speed_mps / KNOT_MPS),
                         c.heading_deg,
                         t.source,
-                        near.map_or("none".into(), |s| format!("{} kn", crate::report::tables::fmt_sig(s / KNOT_MPS))),
+                        near.map_or("none".into(), |s| format!("{} kn", crate::fmt::fmt_sig(s / KNOT_MPS))),
                     )));
                 }
                 table_moments(t, c, &cfg, &st, &comps, channels.len())
@@ -505,7 +505,7 @@ impl Mission {
                 "{} at {:.1} kn, Hs {} {}, heading {}°, weight `{}`: the responses are not finite; check the surface inputs of this regime (spectrum, terrain heights and spacing) for values outside their physical range",
                 c.regime.name(),
                 c.speed_mps / KNOT_MPS,
-                crate::report::tables::fmt_sig(Dim::Length.from_si(c.hs_m, u)),
+                crate::fmt::fmt_sig(Dim::Length.from_si(c.hs_m, u)),
                 Dim::Length.label(u),
                 c.heading_deg,
                 self.craft.conditions[c.weight],

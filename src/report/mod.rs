@@ -52,27 +52,7 @@ impl Csv {
     }
 }
 
-/// A number for a CSV cell: 10 significant digits, exponent form when very large or small.
-pub fn num(v: f64) -> String {
-    if v == 0.0 {
-        return "0".into();
-    }
-    if !v.is_finite() {
-        return format!("{v}");
-    }
-    let a = v.abs();
-    if (1e-4..1e10).contains(&a) {
-        let digits = (9 - a.log10().floor() as i32).max(0) as usize;
-        let s = format!("{v:.digits$}");
-        if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            s
-        }
-    } else {
-        format!("{v:.9e}")
-    }
-}
+pub use crate::fmt::num;
 
 /// A column name with its unit suffix: `bending_moment` + Moment → `bending_moment_lbft`.
 pub fn col(name: &str, dim: Dim, units: UnitSystem) -> String {

@@ -4,6 +4,7 @@
 use super::{col, num, out, sign_convention_lines, Csv};
 use crate::craft::{Configuration, Craft};
 use crate::dynamics::Model;
+pub use crate::fmt::fmt_sig;
 use crate::loads::{LoadKind, Sectional, Stations};
 use crate::stats::Moments;
 use crate::units::{Dim, UnitSystem};
@@ -39,24 +40,6 @@ impl Rows {
             let _ = writeln!(s, "  {a:<w0$}  {b:>w1$}  {c}");
         }
         s
-    }
-}
-
-/// Four significant digits, for printed tables.
-pub fn fmt_sig(v: f64) -> String {
-    if v == 0.0 {
-        // Not "-0": a zero by symmetry (I_xy of a symmetric craft) may come out as −0.0.
-        return "0".into();
-    }
-    if !v.is_finite() {
-        return format!("{v}");
-    }
-    let a = v.abs();
-    if (1e-3..1e6).contains(&a) {
-        let digits = (3 - a.log10().floor() as i32).max(0) as usize;
-        format!("{v:.digits$}")
-    } else {
-        format!("{v:.3e}")
     }
 }
 
