@@ -30,7 +30,8 @@ use crate::loads::LoadKind;
 use crate::slam::cases::SdLoads;
 
 /// How slam loads are combined with the seaway loads.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Rule {
     /// Seed 003 §F as published: SD total with QS added on both sides (double counts QS).
     Paper,
@@ -84,7 +85,8 @@ impl Rule {
 }
 
 /// A contribution to an envelope.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Component {
     Static,
     QuasiStaticSlam,
@@ -104,7 +106,8 @@ impl Component {
 }
 
 /// Which envelope.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Side {
     /// Hogging (bending), positive (shear, torsion).
     Upper,
@@ -114,7 +117,7 @@ pub enum Side {
 
 /// What governs at a station: the side of larger magnitude and the component that contributes
 /// most in that side's direction (R is shared between D and W in proportion to D² and W²).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 pub struct Governing {
     pub side: Side,
     pub component: Component,
@@ -132,7 +135,7 @@ pub struct Parts<'a> {
 }
 
 /// Upper and lower limit-load envelopes at the stations.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Envelope {
     pub rule: Rule,
     pub kind: LoadKind,

@@ -1119,7 +1119,7 @@ fn oblique_headings_count_from_both_sides() {
         }
     }
     // And the mirrored bow corners slam alike.
-    let lim = acv_loads::mission::limit::LimitLoads::compute(&m, &r).unwrap();
+    let lim = acv_loads::mission::design::DesignLoads::compute(&m, &r).unwrap();
     let force = |n: &str| {
         lim.points
             .iter()
@@ -1418,4 +1418,29 @@ fn bad_station_lists_and_seaway_levels_are_clear_errors() {
             assert!(e.contains(n), "`{e}` should mention `{n}`");
         }
     }
+}
+
+/// Regression (issue 9): two heading keys that are the same angle (`180` and `180.0`) were
+/// both run, the heading counted twice. They are refused, naming the field and the line;
+/// -180 is outside 0–180 and refused too.
+#[test]
+fn headings_that_are_the_same_angle_are_refused() {
+    let f = "one.yaml";
+    let t = edit("{ 135: 1.0 }", "{ 180: 0.5, 180.0: 0.5 }");
+    let e = error_of(f, &t);
+    for needle in [
+        "regimes.on_cushion_water.headings",
+        "`180`",
+        "`180.0`",
+        "same angle",
+    ] {
+        assert!(e.contains(needle), "`{needle}` not in: {e}");
+    }
+    assert!(e.contains(&line_of(f, &t, "180: 0.5")), "{e}");
+    let t = edit("{ 135: 1.0 }", "{ 180: 0.5, -180: 0.5 }");
+    let e = error_of(f, &t);
+    assert!(
+        e.contains("regimes.on_cushion_water.headings") && e.contains("outside 0–180"),
+        "{e}"
+    );
 }

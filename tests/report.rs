@@ -3,9 +3,11 @@
 //! regression test per defect found in a review of the AALC and ASEV outputs.
 
 use acv_loads::loads::LoadKind;
+use acv_loads::mission::design::DesignLoads;
 use acv_loads::mission::run::MissionResult;
 use acv_loads::mission::Mission;
-use acv_loads::report::mission::{Comparison, MissionReport};
+use acv_loads::report::compare::Comparison;
+use acv_loads::report::mission::MissionReport;
 use acv_loads::units::UnitSystem;
 use serde_json::Value;
 use std::path::PathBuf;
@@ -43,8 +45,11 @@ fn aalc() -> &'static (Mission, MissionResult) {
     })
 }
 
+/// The report of `m` as `acv-loads mission` builds it: design loads, then formatting. The
+/// design loads live as long as the test (leaked: each test builds a handful).
 fn report<'a>(m: &'a Mission, r: &'a MissionResult, u: UnitSystem) -> MissionReport<'a> {
-    MissionReport::new(m, r, u).unwrap()
+    let d: &'a DesignLoads = Box::leak(Box::new(DesignLoads::compute(m, r).unwrap()));
+    MissionReport::new(m, r, d, u)
 }
 
 fn file(rep: &MissionReport, name: &str) -> String {
@@ -798,5 +803,78 @@ fn design_envelope_is_the_larger_of_envelope_and_landing() {
     for (i, row) in rows.iter().enumerate() {
         let v: f64 = row[c].parse().unwrap();
         assert!((v - lim.design[b].lower[i]).abs() <= 1e-8 * lim.design[b].lower[i].abs().max(1.0));
+    }
+}
+
+/// The design envelopes are reachable from the library without `report` (issue 8): the
+/// `DesignLoads` stage alone gives them, serialises them as SI data keyed by load, and they
+/// are the numbers (and governing cases) the envelope CSVs write.
+#[test]
+fn design_loads_from_the_library_are_what_the_report_writes() {
+    let (m, r) = aalc();
+    let d = DesignLoads::compute(m, r).unwrap();
+    let v = serde_json::to_value(&d).unwrap();
+    let bending_sag = v["design"]["bending"]["lower"].as_array().unwrap();
+    assert_eq!(bending_sag.len(), r.stations_x_m.len());
+    assert_eq!(
+        bending_sag[r.mid_index].as_f64().unwrap(),
+        d.design[LoadKind::Bending].lower[r.mid_index]
+    );
+    let rep = MissionReport::new(m, r, &d, UnitSystem::Si);
+    let close = |cell: &str, want: f64| {
+        let got: f64 = cell.parse().unwrap();
+        assert!(
+            (got - want).abs() <= 1e-8 * want.abs().max(1.0),
+            "{got} vs {want}"
+        );
+    };
+    for (name, kinds) in [
+        (
+            "envelopes_longitudinal.csv",
+            &[LoadKind::Shear, LoadKind::Bending, LoadKind::Torsion][..],
+        ),
+        (
+            "envelopes_transverse.csv",
+            &[LoadKind::TransverseShear, LoadKind::TransverseBending][..],
+        ),
+    ] {
+        let (h, rows) = table(&file(&rep, name));
+        let n = if kinds[0].is_transverse() {
+            r.stations_y_m.len()
+        } else {
+            r.stations_x_m.len()
+        };
+        assert_eq!(rows.len(), n, "{name}");
+        for &kind in kinds {
+            let (a, b) = acv_loads::report::side_names(kind);
+            let column = |what: &str, dim: bool| {
+                let c = format!("{}_{what}", kind.column_name());
+                let c = if dim {
+                    acv_loads::report::col(&c, kind.dim(), UnitSystem::Si)
+                } else {
+                    c
+                };
+                h.iter()
+                    .position(|x| *x == c)
+                    .unwrap_or_else(|| panic!("no {c} in {name}"))
+            };
+            let (e, de) = (&d.envelopes[kind], &d.design[kind]);
+            let cols = (
+                column(a, true),
+                column(b, true),
+                column(&format!("design_{a}"), true),
+                column(&format!("design_{b}"), true),
+                column(&format!("design_{a}_case"), false),
+                column(&format!("design_{b}_case"), false),
+            );
+            for (i, row) in rows.iter().enumerate() {
+                close(&row[cols.0], e.upper[i]);
+                close(&row[cols.1], e.lower[i]);
+                close(&row[cols.2], de.upper[i]);
+                close(&row[cols.3], de.lower[i]);
+                assert_eq!(row[cols.4], de.upper_case[i].name());
+                assert_eq!(row[cols.5], de.lower_case[i].name());
+            }
+        }
     }
 }

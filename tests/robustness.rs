@@ -10,6 +10,7 @@ mod common;
 use acv_loads::craft::Craft;
 use acv_loads::dynamics::Model;
 use acv_loads::loads::LoadKind;
+use acv_loads::mission::design::DesignLoads;
 use acv_loads::mission::Mission;
 use acv_loads::report::mission::MissionReport;
 use acv_loads::units::UnitSystem;
@@ -132,9 +133,10 @@ fn exercise_mission(mission: &Mission) {
     for kind in LoadKind::ALL {
         assert!(r.level(kind).iter().all(|v| v.is_finite()), "{kind:?}");
     }
-    let Ok(report) = MissionReport::new(mission, &r, UnitSystem::Us) else {
+    let Ok(design) = DesignLoads::compute(mission, &r) else {
         return;
     };
+    let report = MissionReport::new(mission, &r, &design, UnitSystem::Us);
     for kind in LoadKind::ALL {
         let (hog, sag) = report.envelope(kind);
         assert!(

@@ -15,7 +15,8 @@ mod common;
 use acv_loads::combine::{combine, Component, Parts, Rule, Side};
 use acv_loads::craft::{Configuration, Craft, SlamLaw};
 use acv_loads::loads::{closure_residual, integrate, LoadKind, Sectional, StationSpec, Stations};
-use acv_loads::mission::limit::{LimitLoads, SdStatus};
+use acv_loads::mission::design::DesignLoads;
+use acv_loads::mission::limit::SdStatus;
 use acv_loads::mission::run::MissionResult;
 use acv_loads::mission::Mission;
 use acv_loads::slam::cases::{
@@ -713,9 +714,9 @@ fn one_cell_mission(craft_text: &str, weights: &str) -> Mission {
     Mission::from_yaml("one.yaml", &text, &mut resolve).unwrap_or_else(|e| panic!("{e}"))
 }
 
-fn limit_loads(m: &Mission) -> (MissionResult, LimitLoads) {
+fn limit_loads(m: &Mission) -> (MissionResult, DesignLoads) {
     let r = m.run(&|_, _| {}).unwrap();
-    let lim = LimitLoads::compute(m, &r).unwrap();
+    let lim = DesignLoads::compute(m, &r).unwrap();
     (r, lim)
 }
 

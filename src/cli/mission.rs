@@ -1,8 +1,10 @@
 //! `acv-loads mission` and `acv-loads compare`.
 
 use super::Units;
+use acv_loads::mission::design::DesignLoads;
 use acv_loads::mission::Mission;
-use acv_loads::report::mission as mreport;
+use acv_loads::report::compare::Comparison;
+use acv_loads::report::mission::MissionReport;
 use acv_loads::units::UnitSystem;
 use anyhow::{Context, Result};
 use clap::Args;
@@ -160,7 +162,8 @@ pub fn mission(a: MissionArgs) -> Result<()> {
         None => PathBuf::from("out").join(plain_name(&m.name)?),
     };
     let result = m.run(&progress_observer())?;
-    let report = mreport::MissionReport::new(&m, &result, u)?;
+    let design = DesignLoads::compute(&m, &result)?;
+    let report = MissionReport::new(&m, &result, &design, u);
     write_dir_atomic(&out, &report.files())?;
     say!("{}", report.summary_text());
     sayln!("wrote {}/", out.display());
@@ -178,9 +181,11 @@ pub fn compare(a: CompareArgs) -> Result<()> {
     let obs = progress_observer();
     let r1 = m1.run(&obs)?;
     let r2 = m2.run(&obs)?;
-    let rep1 = mreport::MissionReport::new(&m1, &r1, u)?;
-    let rep2 = mreport::MissionReport::new(&m2, &r2, u)?;
-    let cmp = mreport::Comparison::new(&rep1, &rep2);
+    let d1 = DesignLoads::compute(&m1, &r1)?;
+    let d2 = DesignLoads::compute(&m2, &r2)?;
+    let rep1 = MissionReport::new(&m1, &r1, &d1, u);
+    let rep2 = MissionReport::new(&m2, &r2, &d2, u);
+    let cmp = Comparison::new(&rep1, &rep2);
     write_dir_atomic(&out, &cmp.files())?;
     say!("{}", cmp.table());
     sayln!("wrote {}/", out.display());

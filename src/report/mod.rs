@@ -2,8 +2,10 @@
 //! Every column name carries its unit suffix in the chosen unit system; every CSV starts with
 //! `#` comment lines stating the sign conventions and what amplitudes are per.
 
+pub mod compare;
 pub mod mission;
 pub mod plot;
+pub mod summary;
 pub mod tables;
 
 use crate::units::{Dim, UnitSystem};
@@ -67,6 +69,16 @@ pub fn col(name: &str, dim: Dim, units: UnitSystem) -> String {
 /// Converts an SI value to the report's unit.
 pub fn out(v_si: f64, dim: Dim, units: UnitSystem) -> f64 {
     dim.from_si(v_si, units)
+}
+
+/// The envelope sides as the CSVs name them: hog/sag for bending, positive/negative else.
+pub fn side_names(kind: crate::loads::LoadKind) -> (&'static str, &'static str) {
+    use crate::loads::LoadKind;
+    if matches!(kind, LoadKind::Bending | LoadKind::TransverseBending) {
+        ("hog", "sag")
+    } else {
+        ("positive", "negative")
+    }
 }
 
 /// The sign conventions every load file states.

@@ -1,9 +1,11 @@
 //! Minimal SVG line plots of envelopes (deterministic text, so snapshot-testable).
 
-use super::mission::{Comparison, MissionReport};
+use super::side_names as sides;
 use crate::loads::LoadKind;
-use crate::mission::run::kind_index;
-use crate::units::Dim;
+use crate::mission::design::DesignLoads;
+use crate::mission::run::MissionResult;
+use crate::mission::Mission;
+use crate::units::{Dim, UnitSystem};
 use std::fmt::Write;
 
 const W: f64 = 860.0;
@@ -236,15 +238,6 @@ fn svg(title: &str, caption: &str, x_label: &str, y_label: &str, series: &[Serie
     s
 }
 
-/// The envelope sides as the CSVs name them: hog/sag for bending, positive/negative else.
-fn sides(kind: LoadKind) -> (&'static str, &'static str) {
-    if matches!(kind, LoadKind::Bending | LoadKind::TransverseBending) {
-        ("hog", "sag")
-    } else {
-        ("positive", "negative")
-    }
-}
-
 /// The sign convention of `kind`, one caption line.
 fn caption(kind: LoadKind) -> String {
     match kind {
@@ -258,22 +251,24 @@ fn caption(kind: LoadKind) -> String {
 }
 
 /// One mission's envelope of `kind` with each component visible.
-pub fn envelope_svg(rep: &MissionReport, kind: LoadKind) -> String {
-    let u = rep.units;
-    let k = kind_index(kind);
-    let lim = &rep.limits;
+pub fn envelope_svg(
+    m: &Mission,
+    r: &MissionResult,
+    lim: &DesignLoads,
+    u: UnitSystem,
+    kind: LoadKind,
+) -> String {
     let conv = |v: &[f64]| {
         v.iter()
             .map(|x| kind.dim().from_si(*x, u))
             .collect::<Vec<_>>()
     };
-    let xs: Vec<f64> = rep
-        .result
+    let xs: Vec<f64> = r
         .stations_x_m
         .iter()
         .map(|x| Dim::Length.from_si(*x, u))
         .collect();
-    let e = &lim.envelopes[k];
+    let e = &lim.envelopes[kind];
     let (a, b) = sides(kind);
     let series = vec![
         Series {
@@ -289,41 +284,41 @@ pub fn envelope_svg(rep: &MissionReport, kind: LoadKind) -> String {
         Series {
             name: format!("static, {a} side"),
             x: &xs,
-            y: conv(&lim.static_upper[k]),
+            y: conv(&lim.static_upper[kind]),
         },
         Series {
             name: "quasi-static slam".into(),
             x: &xs,
-            y: conv(&lim.quasi_static[k]),
+            y: conv(&lim.quasi_static[kind]),
         },
         Series {
             name: "dynamic slam".into(),
             x: &xs,
-            y: conv(&lim.dynamic[k]),
+            y: conv(&lim.dynamic[kind]),
         },
         Series {
-            name: format!("seaway 1/{} h", super::num(rep.mission.return_period_h)),
+            name: format!("seaway 1/{} h", super::num(m.return_period_h)),
             x: &xs,
-            y: conv(rep.result.level(kind)),
+            y: conv(r.level(kind)),
         },
         // The envelope to size to: where a landing case exceeds the one above.
         Series {
             name: format!("design {a}"),
             x: &xs,
-            y: conv(&lim.design[k].upper),
+            y: conv(&lim.design[kind].upper),
         },
         Series {
             name: format!("design {b}"),
             x: &xs,
-            y: conv(&lim.design[k].lower),
+            y: conv(&lim.design[kind].lower),
         },
     ];
     svg(
         &format!(
             "{}: {} envelope (rule {})",
-            rep.mission.name,
+            m.name,
             kind.name(),
-            rep.mission.combination.name()
+            m.combination.name()
         ),
         &caption(kind),
         &format!("x from aft edge ({})", Dim::Length.label(u)),
@@ -333,23 +328,20 @@ pub fn envelope_svg(rep: &MissionReport, kind: LoadKind) -> String {
 }
 
 /// Two missions' envelopes of `kind` overlaid, on fractions of the length.
-pub fn compare_svg(c: &Comparison, kind: LoadKind) -> String {
-    let u = c.a.units;
+pub fn compare_svg(
+    missions: [(&Mission, &MissionResult, &DesignLoads); 2],
+    u: UnitSystem,
+    kind: LoadKind,
+) -> String {
     let mut series = Vec::new();
-    let xa: Vec<f64> =
-        c.a.result
-            .stations_x_m
+    let xs = missions.map(|(m, r, _)| {
+        r.stations_x_m
             .iter()
-            .map(|x| x / c.a.mission.craft.length_m)
-            .collect();
-    let xb: Vec<f64> =
-        c.b.result
-            .stations_x_m
-            .iter()
-            .map(|x| x / c.b.mission.craft.length_m)
-            .collect();
-    for (rep, xs) in [(c.a, &xa), (c.b, &xb)] {
-        let (up, lo) = rep.envelope(kind);
+            .map(|x| x / m.craft.length_m)
+            .collect::<Vec<f64>>()
+    });
+    for ((m, _, d), xs) in missions.iter().zip(&xs) {
+        let (up, lo) = d.envelope(kind);
         let conv = |v: &[f64]| {
             v.iter()
                 .map(|x| kind.dim().from_si(*x, u))
@@ -357,12 +349,12 @@ pub fn compare_svg(c: &Comparison, kind: LoadKind) -> String {
         };
         let (a, b) = sides(kind);
         series.push(Series {
-            name: format!("{} {a}", rep.mission.name),
+            name: format!("{} {a}", m.name),
             x: xs,
             y: conv(up),
         });
         series.push(Series {
-            name: format!("{} {b}", rep.mission.name),
+            name: format!("{} {b}", m.name),
             x: xs,
             y: conv(lo),
         });
@@ -371,8 +363,8 @@ pub fn compare_svg(c: &Comparison, kind: LoadKind) -> String {
         &format!(
             "{} envelopes: {} vs {}",
             kind.name(),
-            c.a.mission.name,
-            c.b.mission.name
+            missions[0].0.name,
+            missions[1].0.name
         ),
         &caption(kind),
         "x / L from aft edge",

@@ -132,7 +132,8 @@ pub fn quasi_static_slam(
 }
 
 /// Where the hull meets the ground or water in the deterministic landing case.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Contact {
     /// Bow and stern ends on the centreline (sagging).
     BowAndStern,
@@ -249,7 +250,7 @@ pub fn landing(cfg: &Configuration, accel_mps2: f64, contact: Contact) -> Result
 }
 
 /// One mode's entry in the structural-dynamic summary.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct ModeSummary {
     pub index: usize,
     pub period_s: f64,
@@ -259,7 +260,7 @@ pub struct ModeSummary {
 }
 
 /// One distribution of the structural-dynamic slam at the stations.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SdLoads {
     /// SD total: modes amplified and combined (`combine_modes`); what rule `paper` uses.
     pub total: Vec<f64>,
@@ -270,7 +271,7 @@ pub struct SdLoads {
 }
 
 /// The structural-dynamic slam at the stations.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SdResult {
     pub stations_x_from_aft_m: Vec<f64>,
     pub combination: ModalCombination,

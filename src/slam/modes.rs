@@ -469,7 +469,8 @@ impl TorsionMode {
 }
 
 /// How amplified modal loads are superposed at each station.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum ModalCombination {
     /// Σ Aₙ·xₙ with signs kept: all modal peaks taken in phase (the paper's "maximax").
     Signed,

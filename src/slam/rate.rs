@@ -65,7 +65,7 @@ pub fn velocity_exceedance_per_immersion(sigma_dot_mps: f64, v_mps: f64) -> f64 
 }
 
 /// One operating condition's share of the long-term slam rate at one hard-structure point.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct SlamTerm {
     /// Fraction of operating time spent in the condition (product of mission probabilities).
     pub probability: f64,

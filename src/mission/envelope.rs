@@ -1,0 +1,248 @@
+//! A water regime's `envelope`: the joint speed–significant-height probabilities, as a
+//! matrix of cells in the mission file or a CSV beside it (Lavis & Bartholomew 1975,
+//! seed 003 §II.D). Each cell's probability is placed at its upper-right corner (highest
+//! speed, highest wave height) for conservatism; the probabilities sum to one.
+
+use super::input::Q;
+use super::{Resolver, PROBABILITY_TOLERANCE};
+use crate::error::Result;
+use crate::units::Dim;
+use crate::validate::Fields;
+use serde::Deserialize;
+use serde_saphyr::Spanned;
+
+/// `envelope` as written: edges and a probability matrix, or a CSV.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EnvelopeIn {
+    /// Cell edges in speed, increasing.
+    #[serde(default)]
+    pub speed_edges: Vec<Q>,
+    /// Cell edges in significant wave height, increasing.
+    #[serde(default)]
+    pub wave_height_edges: Vec<Q>,
+    /// Joint probabilities: one row per wave-height band (lowest first), one column per speed band.
+    #[serde(default)]
+    pub probability: Vec<Vec<Q>>,
+    /// Or a CSV beside the mission: columns speed_lo, speed_hi, hs_lo, hs_hi, probability
+    /// (in the mission's units, or with unit suffixes in the header, e.g. speed_lo_kn, hs_lo_ft).
+    #[serde(default)]
+    pub csv: Option<Spanned<String>>,
+}
+
+/// One envelope cell, evaluated at its upper-right corner.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cell {
+    pub probability: f64,
+    pub speed_lo_mps: f64,
+    pub speed_hi_mps: f64,
+    pub hs_lo_m: f64,
+    pub hs_hi_m: f64,
+}
+
+/// The cells of non-zero probability of regime `regime`'s envelope.
+pub(crate) fn envelope(
+    v: &Fields,
+    e: &EnvelopeIn,
+    regime: &str,
+    resolve: &mut Resolver<'_>,
+) -> Result<Vec<Cell>> {
+    let field = format!("regimes.{regime}.envelope");
+    let cells = match &e.csv {
+        Some(path) => envelope_csv(v, path, &field, resolve)?,
+        None => {
+            let edges = |qs: &[Q], dim: Dim, what: &str| -> Result<Vec<f64>> {
+                let mut out: Vec<f64> = Vec::new();
+                for (i, q) in qs.iter().enumerate() {
+                    let x = v.non_negative(q, dim, &format!("{field}.{what}[{i}]"))?;
+                    if let Some(&p) = out.last() {
+                        if x <= p {
+                            return Err(v.src.invalid(
+                                q,
+                                &format!("{field}.{what}"),
+                                "cell edges must increase",
+                            ));
+                        }
+                    }
+                    out.push(x);
+                }
+                if out.len() < 2 {
+                    return Err(v.src.invalid_file(
+                        &format!("{field}.{what}"),
+                        "give at least two edges (one band)",
+                    ));
+                }
+                Ok(out)
+            };
+            let se = edges(&e.speed_edges, Dim::Speed, "speed_edges")?;
+            let he = edges(&e.wave_height_edges, Dim::Length, "wave_height_edges")?;
+            if e.probability.len() != he.len() - 1 {
+                return Err(v.src.invalid_file(
+                    &format!("{field}.probability"),
+                    format!(
+                        "needs one row per wave-height band ({}), got {}",
+                        he.len() - 1,
+                        e.probability.len()
+                    ),
+                ));
+            }
+            let mut cells = Vec::new();
+            for (i, row) in e.probability.iter().enumerate() {
+                if row.len() != se.len() - 1 {
+                    return Err(v.src.invalid_file(
+                        &format!("{field}.probability[{i}]"),
+                        format!(
+                            "needs one value per speed band ({}), got {}",
+                            se.len() - 1,
+                            row.len()
+                        ),
+                    ));
+                }
+                for (j, q) in row.iter().enumerate() {
+                    let p = v.probability(q, &format!("{field}.probability[{i}][{j}]"))?;
+                    if p > 0.0 {
+                        cells.push(Cell {
+                            probability: p,
+                            speed_lo_mps: se[j],
+                            speed_hi_mps: se[j + 1],
+                            hs_lo_m: he[i],
+                            hs_hi_m: he[i + 1],
+                        });
+                    }
+                }
+            }
+            cells
+        }
+    };
+    let sum: f64 = cells.iter().map(|c| c.probability).sum();
+    if (sum - 1.0).abs() > PROBABILITY_TOLERANCE {
+        let message = format!("the cell probabilities sum to {sum:.9}, not 1");
+        return Err(match e.probability.first().and_then(|row| row.first()) {
+            // Point at the matrix where the file holds it; a CSV envelope names its file.
+            Some(first) => v
+                .src
+                .invalid(first, &format!("{field}.probability"), message),
+            None => match &e.csv {
+                Some(path) => v.src.invalid(path, &format!("{field}.csv"), message),
+                None => v.src.invalid_file(&format!("{field}.probability"), message),
+            },
+        });
+    }
+    for c in &cells {
+        if c.hs_hi_m <= 0.0 {
+            return Err(v.src.invalid_file(&field, "a cell with non-zero probability has zero significant wave height at its upper edge"));
+        }
+    }
+    Ok(cells)
+}
+
+fn envelope_csv(
+    v: &Fields,
+    path: &Spanned<String>,
+    field: &str,
+    resolve: &mut Resolver<'_>,
+) -> Result<Vec<Cell>> {
+    let (name, text) = resolve(&path.value).map_err(|e| {
+        v.src
+            .invalid(path, field, format!("cannot read `{}`: {e}", path.value))
+    })?;
+    let bad = |line: usize, msg: String| {
+        crate::validate::csv_error(&name, "envelope csv", line as u64, msg)
+    };
+    let mut rdr = crate::validate::csv_reader(&text);
+    let headers = rdr.headers().map_err(|e| bad(1, e.to_string()))?.clone();
+    let col = |prefix: &str| -> Result<(usize, Dim, Option<&'static str>)> {
+        let (i, h) = headers
+            .iter()
+            .enumerate()
+            .find(|(_, h)| h.starts_with(prefix))
+            .ok_or_else(|| bad(1, format!("no `{prefix}…` column; expected speed_lo, speed_hi, hs_lo, hs_hi, probability")))?;
+        let unit = h.strip_prefix(prefix).unwrap_or("").trim_start_matches('_');
+        let dim = if prefix.starts_with("speed") {
+            Dim::Speed
+        } else if prefix.starts_with("hs") {
+            Dim::Length
+        } else {
+            Dim::Dimensionless
+        };
+        let unit: Option<&'static str> = match unit {
+            "" => None,
+            "kn" => Some("kn"),
+            "ft_s" => Some("ft/s"),
+            "m_s" => Some("m/s"),
+            "ft" => Some("ft"),
+            "m" => Some("m"),
+            other => {
+                return Err(bad(
+                    1,
+                    format!(
+                        "column `{h}`: unit suffix `{other}` not understood (kn, ft_s, m_s, ft, m)"
+                    ),
+                ))
+            }
+        };
+        Ok((i, dim, unit))
+    };
+    let cols = [
+        col("speed_lo")?,
+        col("speed_hi")?,
+        col("hs_lo")?,
+        col("hs_hi")?,
+        col("probability")?,
+    ];
+    let mut cells = Vec::new();
+    for (n, rec) in rdr.records().enumerate() {
+        let line = rec
+            .as_ref()
+            .ok()
+            .and_then(|r| r.position())
+            .map(|p| p.line() as usize)
+            .unwrap_or(n + 2);
+        let rec = rec.map_err(|e| bad(line, e.to_string()))?;
+        let mut vals = [0.0; 5];
+        for (k, (i, dim, unit)) in cols.iter().enumerate() {
+            let cell = rec.get(*i).unwrap_or("");
+            let x: f64 = cell.parse().map_err(|_| {
+                bad(
+                    line,
+                    format!(
+                        "`{cell}` in column {} is not a number",
+                        headers.get(*i).unwrap_or("?")
+                    ),
+                )
+            })?;
+            let si = match unit {
+                Some(u) => dim
+                    .parse_si(&format!("{x} {u}"))
+                    .map_err(|m| bad(line, m))?,
+                None => x * dim.factor(v.units),
+            };
+            if !(si.is_finite() && si >= 0.0) {
+                return Err(bad(
+                    line,
+                    format!(
+                        "`{cell}` in column {} must be a non-negative number",
+                        headers.get(*i).unwrap_or("?")
+                    ),
+                ));
+            }
+            vals[k] = si;
+        }
+        if vals[1] < vals[0] || vals[3] < vals[2] {
+            return Err(bad(
+                line,
+                "a cell's upper edge is below its lower edge".into(),
+            ));
+        }
+        if vals[4] > 0.0 {
+            cells.push(Cell {
+                probability: vals[4],
+                speed_lo_mps: vals[0],
+                speed_hi_mps: vals[1],
+                hs_lo_m: vals[2],
+                hs_hi_m: vals[3],
+            });
+        }
+    }
+    Ok(cells)
+}

@@ -1,0 +1,105 @@
+//! The scalar options of a mission file: the return period of the design level (default
+//! 50 operating hours, MIL-A-8866), how seaway levels are spread along the hull, the
+//! combination rule of the envelopes (seed 003 §F as published, or DESIGN §7's consistent
+//! one), the modal superposition of the structural-dynamic slam, the landing deceleration
+//! (default 2 g) and whether oblique headings stand for waves from either side.
+
+use super::input::Q;
+use super::run::SeawayLevels;
+use crate::combine::Rule;
+use crate::error::Result;
+use crate::slam::modes::ModalCombination;
+use crate::units::Dim;
+use crate::validate::Fields;
+use serde_saphyr::Spanned;
+
+/// Operating hours per design exceedance: a plain number is hours, whatever the unit
+/// system; a quantity with a time unit is converted (default 50 h).
+pub(crate) fn return_period_h(v: &Fields, q: Option<&Q>) -> Result<f64> {
+    Ok(match q {
+        // A quoted "50" too (regression `quoted_return_period_is_hours`: was 50 s).
+        Some(q) => match q.value.unitless() {
+            Some(h) if h > 0.0 && h.is_finite() => h,
+            _ => v.positive(q, Dim::Time, "return_period")? / 3600.0,
+        },
+        None => 50.0,
+    })
+}
+
+/// The options validated after the stations, as written (`None`: absent).
+pub(crate) struct OptionsIn<'a> {
+    pub seaway_levels: Option<&'a Spanned<String>>,
+    pub combination: Option<&'a Spanned<String>>,
+    pub modal_combination: Option<&'a Spanned<String>>,
+    pub landing_deceleration: Option<&'a Q>,
+}
+
+/// The validated options.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Options {
+    pub seaway_levels: SeawayLevels,
+    pub combination: Rule,
+    pub modal_combination: ModalCombination,
+    pub landing_deceleration_mps2: f64,
+}
+
+impl Options {
+    /// Each option a known name (or a non-negative deceleration), its default when absent.
+    pub(crate) fn new(v: &Fields, raw: OptionsIn, gravity_mps2: f64) -> Result<Options> {
+        let src = v.src;
+        let seaway_levels = match raw.seaway_levels {
+            None => SeawayLevels::Full,
+            Some(s) => match s.value.as_str() {
+                "full" => SeawayLevels::Full,
+                "k_sigma_most_severe" => SeawayLevels::KSigmaMostSevere,
+                "k_sigma_most_frequent" => SeawayLevels::KSigmaMostFrequent,
+                other => {
+                    return Err(src.invalid(
+                        s,
+                        "seaway_levels",
+                        format!("`{other}` is not one of full (default), k_sigma_most_severe, k_sigma_most_frequent"),
+                    ))
+                }
+            },
+        };
+        let combination = match raw.combination {
+            None => Rule::Consistent,
+            Some(s) => match s.value.as_str() {
+                "consistent" => Rule::Consistent,
+                "paper" => Rule::Paper,
+                other => {
+                    return Err(src.invalid(
+                        s,
+                        "combination",
+                        format!("`{other}` is not a rule; use `consistent` (default) or `paper`"),
+                    ))
+                }
+            },
+        };
+        let modal_combination = match raw.modal_combination {
+            None => ModalCombination::Signed,
+            Some(s) => match s.value.as_str() {
+                "signed" => ModalCombination::Signed,
+                "absolute_sum" => ModalCombination::AbsoluteSum,
+                "srss" => ModalCombination::Srss,
+                other => {
+                    return Err(src.invalid(
+                        s,
+                        "modal_combination",
+                        format!("`{other}` is not one of signed, absolute_sum, srss"),
+                    ))
+                }
+            },
+        };
+        let landing_deceleration_mps2 = match raw.landing_deceleration {
+            Some(q) => v.non_negative(q, Dim::Acceleration, "landing_deceleration")?,
+            None => 2.0 * gravity_mps2,
+        };
+        Ok(Options {
+            seaway_levels,
+            combination,
+            modal_combination,
+            landing_deceleration_mps2,
+        })
+    }
+}

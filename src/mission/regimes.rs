@@ -1,0 +1,398 @@
+//! The `regimes` section of a mission file: the three operating regimes of Lavis &
+//! Bartholomew 1975 (seed 003 §II.D) — on-cushion water, off-cushion (hull-borne) water and
+//! on-cushion terrain — each with its surface (sea spectrum rule and speed–height envelope,
+//! or terrain spectrum and speed), heading probabilities (Table 1) and weight-condition
+//! probabilities (Table 2). A regime's fraction of operating time comes from `fractions`.
+//!
+//! Headings are degrees off the bow wave direction: 180 head seas, 90 beam, 0 following.
+
+use super::envelope::{envelope, Cell, EnvelopeIn};
+use super::fractions::Fractions;
+use super::input::Q;
+use super::terrain::{terrain_regime, TerrainRegimeIn};
+use super::{tftable, Resolver};
+use crate::craft::Craft;
+use crate::environment::{SeaSpectrum, TerrainSpectrum};
+use crate::error::{Error, Result};
+use crate::units::Dim;
+use crate::validate::Fields;
+use serde::Deserialize;
+use serde_saphyr::Spanned;
+use std::collections::BTreeMap;
+
+/// `regimes` as written: any of the three, each required when its fraction is non-zero.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RegimesIn {
+    #[serde(default)]
+    pub on_cushion_water: Option<WaterRegimeIn>,
+    #[serde(default)]
+    pub off_cushion_water: Option<WaterRegimeIn>,
+    #[serde(default)]
+    pub on_cushion_terrain: Option<TerrainRegimeIn>,
+}
+
+/// A water regime as written.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WaterRegimeIn {
+    /// pierson_moskowitz (default) or bretschneider / jonswap with a peak-period rule.
+    #[serde(default)]
+    pub spectrum: Option<SpectrumIn>,
+    pub envelope: EnvelopeIn,
+    pub headings: BTreeMap<String, Q>,
+    pub weights: BTreeMap<String, Q>,
+    /// Hull-borne heave damping ratio (off-cushion only; default 0.2).
+    #[serde(default)]
+    pub heave_damping_ratio: Option<Q>,
+    /// Off-cushion only: sectional-load transfer functions as a CSV beside the mission,
+    /// used instead of the built-in floating-hull model (see `mission::tftable`).
+    #[serde(default)]
+    pub transfer_functions: Option<Spanned<String>>,
+}
+
+/// A water regime's spectrum rule as written.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "snake_case")]
+pub enum SpectrumIn {
+    PiersonMoskowitz {},
+    /// Tp = coefficient × √Hs (Hs in m, Tp in s), e.g. 4.9 for developing seas.
+    Bretschneider {
+        tp_per_sqrt_hs: Q,
+    },
+    Jonswap {
+        tp_per_sqrt_hs: Q,
+        gamma: Q,
+    },
+}
+
+/// The three operating regimes of seed 003.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Regime {
+    OffCushionWater,
+    OnCushionWater,
+    OnCushionTerrain,
+}
+
+impl Regime {
+    /// The regime's key in the mission file and in outputs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Regime::OffCushionWater => "off_cushion_water",
+            Regime::OnCushionWater => "on_cushion_water",
+            Regime::OnCushionTerrain => "on_cushion_terrain",
+        }
+    }
+}
+
+/// How a water regime's spectrum follows the cell's significant height.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SeaRule {
+    PiersonMoskowitz,
+    Bretschneider { tp_per_sqrt_hs: f64 },
+    Jonswap { tp_per_sqrt_hs: f64, gamma: f64 },
+}
+
+impl SeaRule {
+    /// The sea spectrum of significant height `hs_m`.
+    pub fn spectrum(&self, hs_m: f64) -> Result<SeaSpectrum> {
+        let r = match *self {
+            SeaRule::PiersonMoskowitz => SeaSpectrum::pierson_moskowitz(hs_m),
+            SeaRule::Bretschneider { tp_per_sqrt_hs } => {
+                SeaSpectrum::bretschneider(hs_m, tp_per_sqrt_hs * hs_m.sqrt())
+            }
+            SeaRule::Jonswap {
+                tp_per_sqrt_hs,
+                gamma,
+            } => SeaSpectrum::jonswap(hs_m, tp_per_sqrt_hs * hs_m.sqrt(), gamma),
+        };
+        r.map_err(|e| Error::Request(e.to_string()))
+    }
+    /// One phrase for reports.
+    pub fn describe(&self) -> String {
+        match self {
+            SeaRule::PiersonMoskowitz => "Pierson-Moskowitz (Hs only)".into(),
+            SeaRule::Bretschneider { tp_per_sqrt_hs } => {
+                format!("Bretschneider, Tp = {tp_per_sqrt_hs} sqrt(Hs[m]) s")
+            }
+            SeaRule::Jonswap {
+                tp_per_sqrt_hs,
+                gamma,
+            } => format!("JONSWAP gamma {gamma}, Tp = {tp_per_sqrt_hs} sqrt(Hs[m]) s"),
+        }
+    }
+}
+
+/// The surface a regime runs over.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Surface {
+    /// Water: a spectrum rule and the speed–height envelope cells.
+    Sea { rule: SeaRule, cells: Vec<Cell> },
+    /// Terrain: a roughness spectrum crossed at one speed.
+    Terrain {
+        spectrum: TerrainSpectrum,
+        speed_mps: f64,
+    },
+}
+
+/// A validated regime.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RegimeSpec {
+    pub regime: Regime,
+    /// P_w·P_on, P_w·P_off or P_t.
+    pub fraction: f64,
+    pub surface: Surface,
+    /// (heading rad, probability).
+    pub headings_rad: Vec<(f64, f64)>,
+    /// (weight condition index, probability).
+    pub weights: Vec<(usize, f64)>,
+    pub heave_damping_ratio: f64,
+    /// User transfer functions replacing the model (hull-borne regime only).
+    pub table: Option<tftable::TransferTable>,
+}
+
+/// Every described regime (on-cushion water, off-cushion water, terrain), each with its
+/// fraction of operating time; a regime the fractions give time but the file does not
+/// describe is refused.
+pub(crate) fn regimes(
+    v: &Fields,
+    r: &RegimesIn,
+    f: &Fractions,
+    craft: &Craft,
+    resolve: &mut Resolver<'_>,
+) -> Result<Vec<RegimeSpec>> {
+    let src = v.src;
+    let mut regimes = Vec::new();
+    let water_regimes = [
+        (
+            Regime::OnCushionWater,
+            &r.on_cushion_water,
+            f.water * f.on_cushion,
+        ),
+        (
+            Regime::OffCushionWater,
+            &r.off_cushion_water,
+            f.water * f.off_cushion,
+        ),
+    ];
+    for (regime, spec, fraction) in water_regimes {
+        let name = regime.name();
+        match spec {
+            None if fraction > 0.0 => {
+                return Err(src.invalid_file(
+                    &format!("regimes.{name}"),
+                    format!("the fractions give this regime {fraction:.4} of the operating time, but it is not described"),
+                ))
+            }
+            None => {}
+            Some(w) => regimes.push(water_regime(v, regime, w, fraction, craft, resolve)?),
+        }
+    }
+    match &r.on_cushion_terrain {
+        None if f.terrain > 0.0 => {
+            return Err(src.invalid_file(
+                "regimes.on_cushion_terrain",
+                format!(
+                    "fractions.terrain is {} but no terrain regime is described",
+                    f.terrain
+                ),
+            ))
+        }
+        None => {}
+        Some(t) => regimes.push(terrain_regime(v, t, f.terrain, craft)?),
+    }
+    Ok(regimes)
+}
+
+/// A water regime's spectrum rule.
+fn sea_rule(v: &Fields, spectrum: &Option<SpectrumIn>, name: &str) -> Result<SeaRule> {
+    let tp = |q: &Q| {
+        v.positive(
+            q,
+            Dim::Dimensionless,
+            &format!("regimes.{name}.spectrum.tp_per_sqrt_hs"),
+        )
+    };
+    Ok(match spectrum {
+        None | Some(SpectrumIn::PiersonMoskowitz {}) => SeaRule::PiersonMoskowitz,
+        Some(SpectrumIn::Bretschneider { tp_per_sqrt_hs }) => SeaRule::Bretschneider {
+            tp_per_sqrt_hs: tp(tp_per_sqrt_hs)?,
+        },
+        Some(SpectrumIn::Jonswap {
+            tp_per_sqrt_hs,
+            gamma,
+        }) => SeaRule::Jonswap {
+            tp_per_sqrt_hs: tp(tp_per_sqrt_hs)?,
+            gamma: {
+                let field = format!("regimes.{name}.spectrum.gamma");
+                let g = v.positive(gamma, Dim::Dimensionless, &field)?;
+                if !(1.0..=100.0).contains(&g) {
+                    return Err(v.src.invalid(
+                        gamma,
+                        &field,
+                        format!("JONSWAP peak enhancement must lie in [1, 100], got {g}"),
+                    ));
+                }
+                g
+            },
+        },
+    })
+}
+
+/// A water regime: spectrum rule, envelope, damping, headings, the hull-borne transfer
+/// table if any, weights (validated in that order, so the first error is the same).
+fn water_regime(
+    v: &Fields,
+    regime: Regime,
+    w: &WaterRegimeIn,
+    fraction: f64,
+    craft: &Craft,
+    resolve: &mut Resolver<'_>,
+) -> Result<RegimeSpec> {
+    let src = v.src;
+    let name = regime.name();
+    let rule = sea_rule(v, &w.spectrum, name)?;
+    let cells = envelope(v, &w.envelope, name, resolve)?;
+    let heave_damping_ratio = match &w.heave_damping_ratio {
+        Some(q) => v.positive(
+            q,
+            Dim::Dimensionless,
+            &format!("regimes.{name}.heave_damping_ratio"),
+        )?,
+        None => 0.2,
+    };
+    let headings = headings(v, &w.headings, name, false)?;
+    let field = format!("regimes.{name}.transfer_functions");
+    let table = match &w.transfer_functions {
+        None => None,
+        Some(p) if regime != Regime::OffCushionWater => {
+            return Err(src.invalid(p, &field, "a transfer-function table replaces the hull-borne model only: give it under off_cushion_water"));
+        }
+        Some(p) => {
+            let (tname, text) = resolve(&p.value)
+                .map_err(|e| src.invalid(p, &field, format!("cannot read `{}`: {e}", p.value)))?;
+            let t = tftable::TransferTable::parse(&tname, &text, v.units)?;
+            let degs: Vec<f64> = headings.iter().map(|h| h.0.to_degrees()).collect();
+            t.check_headings(&degs)
+                .map_err(|m| src.invalid(p, &field, m))?;
+            Some(t)
+        }
+    };
+    Ok(RegimeSpec {
+        regime,
+        fraction,
+        surface: Surface::Sea { rule, cells },
+        headings_rad: headings,
+        weights: weights(v, craft, &w.weights, name)?,
+        heave_damping_ratio,
+        table,
+    })
+}
+
+/// The heading probabilities of a regime: (heading rad, probability) for those with
+/// non-zero probability, in the file's (sorted key) order. Two keys that are the same
+/// angle (`180` and `180.0`) are refused: the heading would be counted twice.
+pub(crate) fn headings(
+    v: &Fields,
+    map: &BTreeMap<String, Q>,
+    regime: &str,
+    terrain: bool,
+) -> Result<Vec<(f64, f64)>> {
+    let field = format!("regimes.{regime}.headings");
+    let mut out = Vec::new();
+    let mut sum = 0.0;
+    let mut first: Option<&Q> = None;
+    let mut seen: Vec<(&String, f64)> = Vec::new();
+    for (k, q) in map {
+        first.get_or_insert(q);
+        let deg: f64 = k.trim().parse().map_err(|_| {
+            v.src.invalid(
+                q,
+                &field,
+                format!("heading `{k}` is not a number of degrees"),
+            )
+        })?;
+        if !(0.0..=180.0).contains(&deg) {
+            return Err(v.src.invalid(
+                q,
+                &field,
+                format!("heading {deg}° is outside 0–180° (180 head, 90 beam, 0 following)"),
+            ));
+        }
+        // `180` and `180.0` are different keys but one heading: refuse rather than count it
+        // twice (issue 9).
+        if let Some((prev, _)) = seen.iter().find(|(_, d)| *d == deg) {
+            return Err(v.src.invalid(
+                q,
+                &field,
+                format!("headings `{prev}` and `{k}` are the same angle, {deg}°: give each heading once"),
+            ));
+        }
+        seen.push((k, deg));
+        let p = v.probability(q, &format!("{field}.{k}"))?;
+        if terrain && p > 0.0 && deg <= 90.0 {
+            return Err(v.src.invalid(
+                q,
+                &field,
+                format!("terrain at heading {deg}°: a stationary surface gives no encounter at beam heading, and a following heading only repeats a head one — use 90° < heading ≤ 180°"),
+            ));
+        }
+        sum += p;
+        if p > 0.0 {
+            out.push((deg.to_radians(), p));
+        }
+    }
+    match first {
+        None => Err(v.src.invalid_file(&field, "no headings given")),
+        Some(q) => {
+            v.sums_to_one(q, &field, sum)?;
+            Ok(out)
+        }
+    }
+}
+
+/// The weight-condition probabilities of a regime: (index in the craft's conditions,
+/// probability) for those with non-zero probability, in the craft's order.
+pub(crate) fn weights(
+    v: &Fields,
+    craft: &Craft,
+    map: &BTreeMap<String, Q>,
+    regime: &str,
+) -> Result<Vec<(usize, f64)>> {
+    let field = format!("regimes.{regime}.weights");
+    let mut out = Vec::new();
+    let mut sum = 0.0;
+    let mut first: Option<&Q> = None;
+    // In the craft's order, so conditions enumerate the same way every run.
+    for (k, q) in map {
+        first.get_or_insert(q);
+        let idx = craft
+            .conditions
+            .iter()
+            .position(|c| c == k)
+            .ok_or_else(|| {
+                v.src.invalid(
+                    q,
+                    &field,
+                    format!(
+                        "weight condition `{k}` is not defined by the craft; it defines {}",
+                        craft.conditions.join(", ")
+                    ),
+                )
+            })?;
+        let p = v.probability(q, &format!("{field}.{k}"))?;
+        sum += p;
+        if p > 0.0 {
+            out.push((idx, p));
+        }
+    }
+    out.sort_by_key(|w| w.0);
+    match first {
+        None => Err(v.src.invalid_file(&field, "no weight conditions given")),
+        Some(q) => {
+            v.sums_to_one(q, &field, sum)?;
+            Ok(out)
+        }
+    }
+}
