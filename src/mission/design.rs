@@ -184,17 +184,20 @@ pub struct DesignLoads {
     /// Index into `points` of the point driving the bending slam (the largest design force
     /// on the centreline) and of the off-centre point driving torsion.
     pub bending_point: Option<usize>,
+    /// Index into `points` of the off-centre point driving the torsion slam.
     pub torsion_point: Option<usize>,
     /// Static load of every weight condition (craft order) per kind and station.
     pub static_by_weight: Vec<PerKind<Vec<f64>>>,
     /// Static load on each envelope side: per station the weight condition worst for the
     /// upper (largest) and the lower (smallest) side.
     pub static_upper: PerKind<Vec<f64>>,
+    /// Static load on the lower side: per station the smallest over the weight conditions.
     pub static_lower: PerKind<Vec<f64>>,
     /// Which weight condition gives each side its static load, per kind and station;
     /// `None` when every weight condition gives the same load to round-off (1e-9 of
     /// [`DesignLoads::static_scale`]) and there is more than one.
     pub static_upper_weight: PerKind<Vec<Option<usize>>>,
+    /// Which weight condition gives the lower side its static load (as `static_upper_weight`).
     pub static_lower_weight: PerKind<Vec<Option<usize>>>,
     /// Quasi-static slam (design weight condition): shear and bending from the bending
     /// point, torsion from the torsion point; 0 for the transverse kinds.

@@ -33,10 +33,15 @@ pub struct EnvelopeIn {
 /// One envelope cell, evaluated at its upper-right corner.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Cell {
+    /// Probability of the cell (of the regime's time).
     pub probability: f64,
+    /// Lower speed edge, m/s.
     pub speed_lo_mps: f64,
+    /// Upper speed edge, m/s: the speed the cell is evaluated at.
     pub speed_hi_mps: f64,
+    /// Lower significant-wave-height edge, m.
     pub hs_lo_m: f64,
+    /// Upper significant-wave-height edge, m: the height the cell is evaluated at.
     pub hs_hi_m: f64,
 }
 

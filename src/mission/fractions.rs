@@ -12,10 +12,13 @@ use super::input::Q;
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FractionsIn {
+    /// Of the operating time, on water.
     pub water: Q,
+    /// Of the operating time, on terrain.
     pub terrain: Q,
     /// Of the water time.
     pub on_cushion: Q,
+    /// Of the water time, hull-borne.
     pub off_cushion: Q,
 }
 

@@ -19,6 +19,7 @@ pub type Q = Spanned<RawQuantity>;
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MissionFile {
+    /// The mission's name (the default output directory out/<name>).
     pub name: String,
     /// Craft file, relative to the mission file.
     pub craft: Spanned<String>,
@@ -28,11 +29,15 @@ pub struct MissionFile {
     /// Operating hours per design exceedance (default 50 h, MIL-A-8866).
     #[serde(default)]
     pub return_period: Option<Q>,
+    /// Shares of operating time (`fractions` section).
     pub fractions: FractionsIn,
     #[serde(default)]
+    /// The speed-in-waves limit (`speed_limit` section).
     pub speed_limit: Option<SpeedLimitIn>,
+    /// The operating regimes (`regimes` section).
     pub regimes: RegimesIn,
     #[serde(default)]
+    /// Where loads are computed (`stations` section; default 41 along, 21 across).
     pub stations: Option<StationsIn>,
     /// How the seaway level is spread along the hull: full (default, the long-term sum at
     /// every station), k_sigma_most_severe or k_sigma_most_frequent (the paper's shortcut).

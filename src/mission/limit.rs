@@ -41,14 +41,19 @@ use num_complex::Complex64;
 /// Long-term slam statistics of one hard-structure point.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct PointSlam {
+    /// The hard point's name in the craft file.
     pub name: String,
+    /// Its position, m from the cushion's aft edge.
     pub x_from_aft_m: f64,
+    /// Its position, m from the centreline (starboard positive).
     pub y_m: f64,
+    /// Its share of the long-term slam rate per on-cushion condition (nominal footprint).
     pub terms: Vec<SlamTerm>,
     /// Slam force exceeded once per return period (0: not reached).
     pub design_force_n: f64,
     /// Design force with the footprint halved and doubled (sensitivity; DESIGN §6).
     pub design_force_half_footprint_n: f64,
+    /// Design force with the footprint doubled.
     pub design_force_double_footprint_n: f64,
     /// Conditions whose rms relative submergence exceeds a quarter of the skirt depth
     /// (significant relative motion above the skirt depth: the linear model is doubtful).
@@ -91,6 +96,7 @@ impl PointSlam {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SdStatus {
+    /// Computed: [`DesignLoads::sd`] holds it.
     Computed,
     /// The craft has no `slam` section: no slam loads at all.
     NoSlamLaw,
@@ -118,6 +124,7 @@ impl SdStatus {
 pub enum DesignCase {
     /// The seaway-and-slam envelope of the combination rule.
     SeawayAndSlam,
+    /// A deterministic landing case.
     Landing(Contact),
 }
 
@@ -143,9 +150,13 @@ impl DesignCase {
 /// a separate load case, not combined with the seaway: seed 003 Figs. 13–14).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct DesignEnvelope {
+    /// Upper side (hog, positive) at every station, SI.
     pub upper: Vec<f64>,
+    /// Lower side (sag, negative) at every station, SI.
     pub lower: Vec<f64>,
+    /// Which case governs the upper side at every station.
     pub upper_case: Vec<DesignCase>,
+    /// Which case governs the lower side at every station.
     pub lower_case: Vec<DesignCase>,
 }
 

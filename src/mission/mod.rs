@@ -10,17 +10,28 @@
 //! The library reads no files: `Mission::from_yaml` takes a resolver that returns the text
 //! of a file named relative to the mission (the craft file, envelope CSVs).
 
+#[warn(missing_docs)]
 pub mod design;
+#[warn(missing_docs)]
 pub mod envelope;
+#[warn(missing_docs)]
 pub mod fractions;
+#[warn(missing_docs)]
 pub mod input;
+#[warn(missing_docs)]
 pub mod limit;
-pub mod options;
+#[warn(missing_docs)]
+pub(crate) mod options;
+#[warn(missing_docs)]
 pub mod regimes;
 pub mod run;
+#[warn(missing_docs)]
 pub mod speed_limit;
+#[warn(missing_docs)]
 pub mod stations;
+#[warn(missing_docs)]
 pub mod terrain;
+#[warn(missing_docs)]
 pub mod tftable;
 
 use crate::craft::Craft;
@@ -34,10 +45,15 @@ pub use stations::StationChoice;
 /// The validated mission.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mission {
+    /// The mission's name (the default output directory out/<name>).
     pub name: String,
+    /// The craft, read from the file the mission names.
     pub craft: Craft,
+    /// The craft file as the resolver named it.
     pub craft_file: String,
+    /// Operating hours per design exceedance (default 50).
     pub return_period_h: f64,
+    /// The described regimes with their fractions of operating time.
     pub regimes: Vec<RegimeSpec>,
     /// The speed-in-waves limit, by increasing Hs (empty: none).
     pub speed_limit: Vec<SpeedLimitPoint>,
@@ -48,8 +64,11 @@ pub struct Mission {
     pub stations_across: StationChoice,
     /// How the seaway levels at the stations are found (`seaway_levels`, default full).
     pub seaway_levels: run::SeawayLevels,
+    /// How static, slam and seaway combine into the envelopes (default consistent).
     pub combination: crate::combine::Rule,
+    /// How the structural-dynamic modes superpose (default signed).
     pub modal_combination: crate::slam::modes::ModalCombination,
+    /// Landing deceleration a, m/s² (default 2 g): contact load factor n = 1 + a/g.
     pub landing_deceleration_mps2: f64,
     /// Each oblique heading's probability is split between waves from port (χ) and from
     /// starboard (−χ): a symmetric craft then gets symmetric loads and bow-corner slams.

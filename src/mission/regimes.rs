@@ -25,10 +25,13 @@ use std::collections::BTreeMap;
 #[serde(deny_unknown_fields)]
 pub struct RegimesIn {
     #[serde(default)]
+    /// Water borne on the cushion.
     pub on_cushion_water: Option<WaterRegimeIn>,
     #[serde(default)]
+    /// Water borne off the cushion (hull-borne).
     pub off_cushion_water: Option<WaterRegimeIn>,
     #[serde(default)]
+    /// Over terrain (ice, land) on the cushion.
     pub on_cushion_terrain: Option<TerrainRegimeIn>,
 }
 
@@ -39,8 +42,11 @@ pub struct WaterRegimeIn {
     /// pierson_moskowitz (default) or bretschneider / jonswap with a peak-period rule.
     #[serde(default)]
     pub spectrum: Option<SpectrumIn>,
+    /// The joint speed–height probabilities.
     pub envelope: EnvelopeIn,
+    /// Heading (degrees, 180 head seas) → probability.
     pub headings: BTreeMap<String, Q>,
+    /// Weight condition (craft-file name) → probability.
     pub weights: BTreeMap<String, Q>,
     /// Hull-borne heave damping ratio (off-cushion only; default 0.2).
     #[serde(default)]
@@ -55,13 +61,18 @@ pub struct WaterRegimeIn {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "snake_case")]
 pub enum SpectrumIn {
+    /// The two-parameter spectrum of Hs alone.
     PiersonMoskowitz {},
     /// Tp = coefficient × √Hs (Hs in m, Tp in s), e.g. 4.9 for developing seas.
     Bretschneider {
+        /// Tp/√Hs, s/√m.
         tp_per_sqrt_hs: Q,
     },
+    /// JONSWAP with a peak-period rule and peak enhancement γ.
     Jonswap {
+        /// Tp/√Hs, s/√m.
         tp_per_sqrt_hs: Q,
+        /// Peak enhancement γ, 1 to 100.
         gamma: Q,
     },
 }
@@ -70,8 +81,11 @@ pub enum SpectrumIn {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Regime {
+    /// Water, hull-borne (off cushion).
     OffCushionWater,
+    /// Water, on cushion.
     OnCushionWater,
+    /// Terrain, on cushion.
     OnCushionTerrain,
 }
 
@@ -89,9 +103,20 @@ impl Regime {
 /// How a water regime's spectrum follows the cell's significant height.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum SeaRule {
+    /// Pierson-Moskowitz of Hs alone.
     PiersonMoskowitz,
-    Bretschneider { tp_per_sqrt_hs: f64 },
-    Jonswap { tp_per_sqrt_hs: f64, gamma: f64 },
+    /// Bretschneider, Tp = tp_per_sqrt_hs·√Hs (Hs in m, Tp in s).
+    Bretschneider {
+        /// Tp/√Hs, s/√m.
+        tp_per_sqrt_hs: f64,
+    },
+    /// JONSWAP, Tp = tp_per_sqrt_hs·√Hs, peak enhancement γ.
+    Jonswap {
+        /// Tp/√Hs, s/√m.
+        tp_per_sqrt_hs: f64,
+        /// Peak enhancement γ.
+        gamma: f64,
+    },
 }
 
 impl SeaRule {
@@ -128,10 +153,18 @@ impl SeaRule {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Surface {
     /// Water: a spectrum rule and the speed–height envelope cells.
-    Sea { rule: SeaRule, cells: Vec<Cell> },
+    /// Water: a spectrum rule and the speed–height envelope cells.
+    Sea {
+        /// How the spectrum follows Hs.
+        rule: SeaRule,
+        /// The envelope cells of non-zero probability.
+        cells: Vec<Cell>,
+    },
     /// Terrain: a roughness spectrum crossed at one speed.
     Terrain {
+        /// The terrain's roughness spectrum.
         spectrum: TerrainSpectrum,
+        /// The one speed the terrain is crossed at, m/s.
         speed_mps: f64,
     },
 }
@@ -139,14 +172,17 @@ pub enum Surface {
 /// A validated regime.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RegimeSpec {
+    /// Which of the three regimes.
     pub regime: Regime,
     /// P_w·P_on, P_w·P_off or P_t.
     pub fraction: f64,
+    /// What the craft runs over.
     pub surface: Surface,
     /// (heading rad, probability).
     pub headings_rad: Vec<(f64, f64)>,
     /// (weight condition index, probability).
     pub weights: Vec<(usize, f64)>,
+    /// Hull-borne heave damping ratio (off-cushion only).
     pub heave_damping_ratio: f64,
     /// User transfer functions replacing the model (hull-borne regime only).
     pub table: Option<tftable::TransferTable>,

@@ -19,9 +19,13 @@ use std::collections::BTreeMap;
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TerrainRegimeIn {
+    /// The speed over the terrain.
     pub speed: Q,
+    /// The terrain surface.
     pub terrain: TerrainIn,
+    /// Heading (degrees, 90 < χ ≤ 180) → probability.
     pub headings: BTreeMap<String, Q>,
+    /// Weight condition (craft-file name) → probability.
     pub weights: BTreeMap<String, Q>,
 }
 
@@ -32,8 +36,11 @@ pub struct TerrainRegimeIn {
 pub enum TerrainIn {
     /// Arctic ridge field (truncated-Gaussian heights, Poisson spacings, triangular ridges).
     Ridges {
+        /// Cut-off height of the surveyed ridge population.
         min_height: Q,
+        /// Largest ridge height.
         max_height: Q,
+        /// Mean height of the surveyed population (above min_height).
         mean_height: Q,
         /// Sail side slope; a plain number is degrees.
         side_slope: Q,
@@ -43,7 +50,9 @@ pub enum TerrainIn {
     /// Tabulated PSD: spatial frequency (cycles per length unit) and density (length² per
     /// cycle per length unit).
     Table {
+        /// Spatial frequencies, cycles per length unit.
         cycles_per_length: Vec<Q>,
+        /// Densities, length² per cycle per length unit.
         density: Vec<Q>,
     },
 }

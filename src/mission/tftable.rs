@@ -41,6 +41,7 @@ struct Block {
 /// The parsed table.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TransferTable {
+    /// The file the table was read from (named in messages).
     pub source: String,
     blocks: Vec<Block>,
 }
@@ -83,39 +84,8 @@ impl TransferTable {
             find("amplitude")?,
             find("amplitude_unit")?,
         );
-        let speed_factor = match headers
-            .get(is)
-            .unwrap_or("")
-            .strip_prefix("speed")
-            .unwrap_or("")
-        {
-            "_kn" => crate::units::KNOT_MPS,
-            "_ft_s" => crate::units::FT_M,
-            "_m_s" => 1.0,
-            "" => Dim::Speed.factor(units),
-            other => {
-                return Err(bad(
-                    1,
-                    format!("speed column unit `{other}` not understood (_kn, _ft_s, _m_s)"),
-                ))
-            }
-        };
-        let station_factor = match headers
-            .get(ix)
-            .unwrap_or("")
-            .strip_prefix("station")
-            .unwrap_or("")
-        {
-            "_ft" => crate::units::FT_M,
-            "_m" => 1.0,
-            "" => Dim::Length.factor(units),
-            other => {
-                return Err(bad(
-                    1,
-                    format!("station column unit `{other}` not understood (_ft, _m)"),
-                ))
-            }
-        };
+        let (speed_factor, station_factor) =
+            column_factors(&headers, is, ix, units).map_err(|m| bad(1, m))?;
         let mut blocks: Vec<Block> = Vec::new();
         for rec in rdr.records() {
             let rec =
@@ -161,55 +131,13 @@ impl TransferTable {
                 (Dim::Moment, "nm_m") => 1.0,
                 _ => return Err(bad(line, format!("amplitude unit `{unit}` does not fit load `{name}` (shear: lb_ft or n_m; moments: lbft_ft or nm_m)"))),
             };
-            let bi = match blocks.iter().position(|b| {
-                (b.heading_deg - heading_deg).abs() < 1e-9
-                    && (b.speed_mps - speed_mps).abs() < 1e-9
-                    && b.kind == kind
-            }) {
-                Some(i) => i,
-                None => {
-                    blocks.push(Block {
-                        heading_deg,
-                        speed_mps,
-                        kind,
-                        curves: Vec::new(),
-                    });
-                    blocks.len() - 1
-                }
-            };
-            let curves = &mut blocks[bi].curves;
-            let ci = match curves
-                .iter()
-                .position(|c| (c.station_m - station_m).abs() < 1e-9)
-            {
-                Some(i) => i,
-                None => {
-                    curves.push(Curve {
-                        station_m,
-                        points: Vec::new(),
-                    });
-                    curves.len() - 1
-                }
-            };
-            curves[ci].points.push((omega, amp * unit_factor));
+            add_point(
+                &mut blocks,
+                (heading_deg, speed_mps, kind, station_m),
+                (omega, amp * unit_factor),
+            );
         }
-        for b in &mut blocks {
-            b.curves.sort_by(|p, q| p.station_m.total_cmp(&q.station_m));
-            for c in &mut b.curves {
-                c.points.sort_by(|p, q| p.0.total_cmp(&q.0));
-                if c.points.windows(2).any(|w| w[0].0 == w[1].0) {
-                    return Err(bad(
-                        0,
-                        format!(
-                            "{} at heading {}°, station {} m: a wave frequency is given twice",
-                            b.kind.name(),
-                            b.heading_deg,
-                            c.station_m
-                        ),
-                    ));
-                }
-            }
-        }
+        sort_and_check(&mut blocks).map_err(|m| bad(0, m))?;
         if blocks.is_empty() {
             return Err(bad(0, "the table has no rows".into()));
         }
@@ -290,6 +218,107 @@ impl TransferTable {
             out.push(v.into());
         }
     }
+}
+
+/// SI factors of the unit-less-or-suffixed speed (column `is`) and station (`ix`) columns.
+fn column_factors(
+    headers: &csv::StringRecord,
+    is: usize,
+    ix: usize,
+    units: UnitSystem,
+) -> std::result::Result<(f64, f64), String> {
+    let speed_factor = match headers
+        .get(is)
+        .unwrap_or("")
+        .strip_prefix("speed")
+        .unwrap_or("")
+    {
+        "_kn" => crate::units::KNOT_MPS,
+        "_ft_s" => crate::units::FT_M,
+        "_m_s" => 1.0,
+        "" => Dim::Speed.factor(units),
+        other => {
+            return Err(format!(
+                "speed column unit `{other}` not understood (_kn, _ft_s, _m_s)"
+            ))
+        }
+    };
+    let station_factor = match headers
+        .get(ix)
+        .unwrap_or("")
+        .strip_prefix("station")
+        .unwrap_or("")
+    {
+        "_ft" => crate::units::FT_M,
+        "_m" => 1.0,
+        "" => Dim::Length.factor(units),
+        other => {
+            return Err(format!(
+                "station column unit `{other}` not understood (_ft, _m)"
+            ))
+        }
+    };
+    Ok((speed_factor, station_factor))
+}
+
+/// Adds one (ω, amplitude) point to the curve of its block (heading, speed, load) and
+/// station, creating either as needed.
+fn add_point(
+    blocks: &mut Vec<Block>,
+    (heading_deg, speed_mps, kind, station_m): (f64, f64, LoadKind, f64),
+    point: (f64, f64),
+) {
+    let bi = match blocks.iter().position(|b| {
+        (b.heading_deg - heading_deg).abs() < 1e-9
+            && (b.speed_mps - speed_mps).abs() < 1e-9
+            && b.kind == kind
+    }) {
+        Some(i) => i,
+        None => {
+            blocks.push(Block {
+                heading_deg,
+                speed_mps,
+                kind,
+                curves: Vec::new(),
+            });
+            blocks.len() - 1
+        }
+    };
+    let curves = &mut blocks[bi].curves;
+    let ci = match curves
+        .iter()
+        .position(|c| (c.station_m - station_m).abs() < 1e-9)
+    {
+        Some(i) => i,
+        None => {
+            curves.push(Curve {
+                station_m,
+                points: Vec::new(),
+            });
+            curves.len() - 1
+        }
+    };
+    curves[ci].points.push(point);
+}
+
+/// Sorts every block's curves by station and their points by frequency; a frequency given
+/// twice on one curve is an error.
+fn sort_and_check(blocks: &mut [Block]) -> std::result::Result<(), String> {
+    for b in blocks.iter_mut() {
+        b.curves.sort_by(|p, q| p.station_m.total_cmp(&q.station_m));
+        for c in &mut b.curves {
+            c.points.sort_by(|p, q| p.0.total_cmp(&q.0));
+            if c.points.windows(2).any(|w| w[0].0 == w[1].0) {
+                return Err(format!(
+                    "{} at heading {}°, station {} m: a wave frequency is given twice",
+                    b.kind.name(),
+                    b.heading_deg,
+                    c.station_m
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]

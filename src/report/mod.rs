@@ -2,6 +2,8 @@
 //! Every column name carries its unit suffix in the chosen unit system; every CSV starts with
 //! `#` comment lines stating the sign conventions and what amplitudes are per.
 
+#![warn(missing_docs)]
+
 pub mod compare;
 pub mod mission;
 pub mod plot;
@@ -13,25 +15,32 @@ use crate::units::{Dim, UnitSystem};
 /// A CSV document: comment lines, a header and rows of numbers (or text).
 #[derive(Debug, Clone, Default)]
 pub struct Csv {
+    /// `#` comment lines, written first.
     pub comments: Vec<String>,
+    /// Column names, with unit suffixes.
     pub header: Vec<String>,
+    /// Rows of formatted cells.
     pub rows: Vec<Vec<String>>,
 }
 
 impl Csv {
+    /// An empty document with this header.
     pub fn new(header: Vec<String>) -> Csv {
         Csv {
             header,
             ..Default::default()
         }
     }
+    /// Adds a comment line (without the `# `).
     pub fn comment(&mut self, line: impl Into<String>) -> &mut Self {
         self.comments.push(line.into());
         self
     }
+    /// Adds a row of formatted cells.
     pub fn push(&mut self, row: Vec<String>) {
         self.rows.push(row);
     }
+    /// Adds a row of numbers in the fixed number format (`num`).
     pub fn push_numbers(&mut self, row: &[f64]) {
         self.rows.push(row.iter().map(|v| num(*v)).collect());
     }

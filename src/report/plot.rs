@@ -103,33 +103,80 @@ pub fn tick_label(v: f64, step: f64) -> String {
     }
 }
 
-fn svg(title: &str, caption: &str, x_label: &str, y_label: &str, series: &[Series]) -> String {
-    let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64, 0.0f64);
-    for s in series {
-        for (&x, &y) in s.x.iter().zip(&s.y) {
-            x0 = x0.min(x);
-            x1 = x1.max(x);
-            y0 = y0.min(y);
-            y1 = y1.max(y);
+/// The plot area: data ranges, tick steps and the mapping from data to SVG coordinates.
+struct Frame {
+    x0: f64,
+    x1: f64,
+    y0: f64,
+    y1: f64,
+    x_step: f64,
+    y_step: f64,
+    /// Width and height of the plot area.
+    pw: f64,
+    ph: f64,
+}
+
+impl Frame {
+    /// The frame enclosing every series: the load axis runs between nice ticks enclosing
+    /// the data (and 0); the x axis spans the data.
+    fn new(series: &[Series]) -> Frame {
+        let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64, 0.0f64);
+        for s in series {
+            for (&x, &y) in s.x.iter().zip(&s.y) {
+                x0 = x0.min(x);
+                x1 = x1.max(x);
+                y0 = y0.min(y);
+                y1 = y1.max(y);
+            }
+        }
+        if x1.partial_cmp(&x0) != Some(std::cmp::Ordering::Greater) {
+            x1 = x0 + 1.0;
+        }
+        if y1.partial_cmp(&y0) != Some(std::cmp::Ordering::Greater) {
+            y1 = y0 + 1.0;
+        }
+        // The load axis runs between nice ticks enclosing the data; the x axis spans the hull.
+        let y_step = nice_step(y1 - y0, TICK_TARGET);
+        (y0, y1) = (
+            (y0 / y_step - 1e-9).floor() * y_step,
+            (y1 / y_step + 1e-9).ceil() * y_step,
+        );
+        let x_step = nice_step(x1 - x0, TICK_TARGET);
+        Frame {
+            x0,
+            x1,
+            y0,
+            y1,
+            x_step,
+            y_step,
+            pw: W - LEFT - RIGHT,
+            ph: H - TOP - BOTTOM,
         }
     }
-    if x1.partial_cmp(&x0) != Some(std::cmp::Ordering::Greater) {
-        x1 = x0 + 1.0;
+    fn px(&self, x: f64) -> f64 {
+        LEFT + (x - self.x0) / (self.x1 - self.x0) * self.pw
     }
-    if y1.partial_cmp(&y0) != Some(std::cmp::Ordering::Greater) {
-        y1 = y0 + 1.0;
+    fn py(&self, y: f64) -> f64 {
+        TOP + self.ph - (y - self.y0) / (self.y1 - self.y0) * self.ph
     }
-    // The load axis runs between nice ticks enclosing the data; the x axis spans the hull.
-    let y_step = nice_step(y1 - y0, TICK_TARGET);
-    (y0, y1) = (
-        (y0 / y_step - 1e-9).floor() * y_step,
-        (y1 / y_step + 1e-9).ceil() * y_step,
-    );
-    let x_step = nice_step(x1 - x0, TICK_TARGET);
-    let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
-    let px = |x: f64| LEFT + (x - x0) / (x1 - x0) * pw;
-    let py = |y: f64| TOP + ph - (y - y0) / (y1 - y0) * ph;
+}
+
+/// A line plot of `series` with title, caption and axis labels, as SVG text.
+fn svg(title: &str, caption: &str, x_label: &str, y_label: &str, series: &[Series]) -> String {
+    let f = Frame::new(series);
     let mut s = String::new();
+    frame_svg(&mut s, &f, title);
+    ticks_svg(&mut s, &f);
+    labels_svg(&mut s, &f, caption, x_label, y_label);
+    series_svg(&mut s, &f, series);
+    s.push_str("</svg>\n");
+    s
+}
+
+/// The document, background, title, plot border and zero line.
+fn frame_svg(s: &mut String, f: &Frame, title: &str) {
+    let (pw, ph) = (f.pw, f.ph);
+    let py = |y: f64| f.py(y);
     let _ = writeln!(
         s,
         r#"<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" viewBox="0 0 {W} {H}" font-family="sans-serif" font-size="12">"#
@@ -152,7 +199,15 @@ fn svg(title: &str, caption: &str, x_label: &str, y_label: &str, series: &[Serie
         LEFT + pw,
         py(0.0)
     );
-    for xv in nice_ticks(x0, x1, TICK_TARGET) {
+}
+
+/// Tick labels and marks of both axes (grid lines across for the load axis).
+fn ticks_svg(s: &mut String, f: &Frame) {
+    let (ph, pw) = (f.ph, f.pw);
+    let (x_step, y_step) = (f.x_step, f.y_step);
+    let px = |x: f64| f.px(x);
+    let py = |y: f64| f.py(y);
+    for xv in nice_ticks(f.x0, f.x1, TICK_TARGET) {
         let _ = writeln!(
             s,
             r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text>"#,
@@ -169,7 +224,7 @@ fn svg(title: &str, caption: &str, x_label: &str, y_label: &str, series: &[Serie
             TOP + ph + 5.0
         );
     }
-    for yv in nice_ticks(y0, y1, TICK_TARGET) {
+    for yv in nice_ticks(f.y0, f.y1, TICK_TARGET) {
         let _ = writeln!(
             s,
             r#"<text x="{:.1}" y="{:.1}" text-anchor="end">{}</text>"#,
@@ -185,6 +240,11 @@ fn svg(title: &str, caption: &str, x_label: &str, y_label: &str, series: &[Serie
             py(yv)
         );
     }
+}
+
+/// Axis titles and the caption.
+fn labels_svg(s: &mut String, f: &Frame, caption: &str, x_label: &str, y_label: &str) {
+    let (pw, ph) = (f.pw, f.ph);
     let _ = writeln!(
         s,
         r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text>"#,
@@ -205,6 +265,13 @@ fn svg(title: &str, caption: &str, x_label: &str, y_label: &str, series: &[Serie
         TOP + ph / 2.0,
         esc(y_label)
     );
+}
+
+/// Every series as a polyline, with its legend entry.
+fn series_svg(s: &mut String, f: &Frame, series: &[Series]) {
+    let pw = f.pw;
+    let px = |x: f64| f.px(x);
+    let py = |y: f64| f.py(y);
     for (k, ser) in series.iter().enumerate() {
         let c = COLOURS[k % COLOURS.len()];
         let pts: Vec<String> = ser
@@ -234,8 +301,6 @@ fn svg(title: &str, caption: &str, x_label: &str, y_label: &str, series: &[Serie
             esc(&ser.name)
         );
     }
-    s.push_str("</svg>\n");
-    s
 }
 
 /// The sign convention of `kind`, one caption line.

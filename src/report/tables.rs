@@ -91,8 +91,19 @@ pub fn craft_particulars(craft: &Craft, u: UnitSystem) -> String {
     s
 }
 
+/// The particulars of one weight condition: mass, cushion, stiffness and damping, the
+/// modes and the static attitude.
 fn configuration_rows(cfg: &Configuration, u: UnitSystem) -> Rows {
     let mut r = Rows(Vec::new());
+    mass_rows(&mut r, cfg, u);
+    cushion_rows(&mut r, cfg, u);
+    stiffness_rows(&mut r, cfg, u);
+    mode_rows(&mut r, cfg);
+    r
+}
+
+/// Weight, mass, c.g. and inertias.
+fn mass_rows(r: &mut Rows, cfg: &Configuration, u: UnitSystem) {
     let g = cfg.gravity_mps2;
     let pf = &cfg.planform;
     r.add("weight W", cfg.mass_kg * g, Dim::Force, u);
@@ -125,6 +136,10 @@ fn configuration_rows(cfg: &Configuration, u: UnitSystem) -> Rows {
         Dim::MassMomentOfInertia,
         u,
     );
+}
+
+/// Cushion pressure, fan and leakage.
+fn cushion_rows(r: &mut Rows, cfg: &Configuration, u: UnitSystem) {
     r.add("cushion pressure p̄_B", cfg.pressure_pa, Dim::Pressure, u);
     r.add("fan flow Q̄_F", cfg.flow_m3_s, Dim::VolumeFlow, u);
     r.add(
@@ -146,6 +161,11 @@ fn configuration_rows(cfg: &Configuration, u: UnitSystem) -> Rows {
         u,
     );
     r.add("heave leakage G", cfg.g_m2_s, Dim::AreaRate, u);
+}
+
+/// Bedspring stiffness and damping of the cushion, and its static depression.
+fn stiffness_rows(r: &mut Rows, cfg: &Configuration, u: UnitSystem) {
+    let pf = &cfg.planform;
     let ka = cfg.bedspring.stiffness_n_per_m3;
     let ca = cfg.bedspring.damping_ns_per_m3;
     r.add(
@@ -190,6 +210,10 @@ fn configuration_rows(cfg: &Configuration, u: UnitSystem) -> Rows {
         Dim::Length,
         u,
     );
+}
+
+/// Natural frequencies and damping of the modes, and the static trim and heel.
+fn mode_rows(r: &mut Rows, cfg: &Configuration) {
     let model = Model::new(cfg);
     // Same row order for every condition: oscillatory modes by degree of freedom (heave,
     // pitch, roll), then the real roots, each group by frequency.
@@ -225,12 +249,13 @@ fn configuration_rows(cfg: &Configuration, u: UnitSystem) -> Rows {
             "deg",
         );
     }
-    r
 }
 
 /// One RAO channel for the CSV: name, how to scale the SI value per unit SI amplitude.
 pub struct RaoColumn {
+    /// Column name (without the unit suffix).
     pub name: &'static str,
+    /// Unit label of the amplitude per unit wave amplitude.
     pub unit: String,
     /// Multiplies the SI amplitude per metre of wave amplitude.
     pub scale: f64,
