@@ -15,78 +15,13 @@
 //! serialise as maps keyed by the kind's name.
 
 use super::limit::{self, DesignCase, DesignEnvelope, PointSlam, SdStatus};
+pub use super::per_kind::PerKind;
 use super::run::{KSigmaCondition, MissionResult};
 use super::Mission;
 use crate::combine::Envelope;
 use crate::error::Result;
 use crate::loads::{LoadKind, Stations};
 use crate::slam::cases::{Contact, SdResult};
-use std::ops::{Index, IndexMut};
-
-/// One value per load kind, indexed by [`LoadKind`] (in [`LoadKind::ALL`] order).
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct PerKind<T>(pub [T; 5]);
-
-impl<T> PerKind<T> {
-    /// The value of every kind from a function of the kind.
-    pub fn from_fn(mut f: impl FnMut(LoadKind) -> T) -> PerKind<T> {
-        PerKind(LoadKind::ALL.map(&mut f))
-    }
-
-    /// The values in [`LoadKind::ALL`] order.
-    pub fn iter(&self) -> std::slice::Iter<'_, T> {
-        self.0.iter()
-    }
-
-    /// (kind, value) pairs in [`LoadKind::ALL`] order.
-    pub fn kinds(&self) -> impl Iterator<Item = (LoadKind, &T)> {
-        LoadKind::ALL.into_iter().zip(self.0.iter())
-    }
-}
-
-/// Position of `kind` in [`LoadKind::ALL`].
-pub(crate) fn position(kind: LoadKind) -> usize {
-    match kind {
-        LoadKind::Shear => 0,
-        LoadKind::Bending => 1,
-        LoadKind::Torsion => 2,
-        LoadKind::TransverseShear => 3,
-        LoadKind::TransverseBending => 4,
-    }
-}
-
-impl<T> Index<LoadKind> for PerKind<T> {
-    type Output = T;
-    fn index(&self, kind: LoadKind) -> &T {
-        &self.0[position(kind)]
-    }
-}
-
-impl<T> IndexMut<LoadKind> for PerKind<T> {
-    fn index_mut(&mut self, kind: LoadKind) -> &mut T {
-        &mut self.0[position(kind)]
-    }
-}
-
-/// By position in [`LoadKind::ALL`], for code that loops over indices.
-impl<T> Index<usize> for PerKind<T> {
-    type Output = T;
-    fn index(&self, k: usize) -> &T {
-        &self.0[k]
-    }
-}
-
-impl<T: serde::Serialize> serde::Serialize for PerKind<T> {
-    /// A map keyed by the kind's name (`shear`, `bending`, …).
-    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
-        use serde::ser::SerializeMap;
-        let mut m = s.serialize_map(Some(5))?;
-        for (kind, v) in self.kinds() {
-            m.serialize_entry(kind.name(), v)?;
-        }
-        m.end()
-    }
-}
 
 /// Index and value of the largest (`sign` = 1) or smallest (`sign` = −1) entry, the first
 /// one on ties (so the station reported is deterministic); (0, 0) for an empty or all-NaN

@@ -91,12 +91,12 @@ impl PointSlam {
     }
 }
 
-/// Whether the structural-dynamic slam was computed, and if not why ([`DesignLoads::sd`] is
+/// Whether the structural-dynamic slam was computed, and if not why (`DesignLoads::sd` is
 /// `Some` exactly for [`SdStatus::Computed`]; otherwise the dynamic parts are zero).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SdStatus {
-    /// Computed: [`DesignLoads::sd`] holds it.
+    /// Computed: `DesignLoads::sd` holds it.
     Computed,
     /// The craft has no `slam` section: no slam loads at all.
     NoSlamLaw,

@@ -23,6 +23,8 @@ pub mod limit;
 #[warn(missing_docs)]
 pub(crate) mod options;
 #[warn(missing_docs)]
+pub mod per_kind;
+#[warn(missing_docs)]
 pub mod regimes;
 pub mod run;
 #[warn(missing_docs)]

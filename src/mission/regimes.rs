@@ -9,7 +9,7 @@
 use super::envelope::{envelope, Cell, EnvelopeIn};
 use super::fractions::Fractions;
 use super::input::Q;
-use super::terrain::{terrain_regime, TerrainRegimeIn};
+use super::terrain::{terrain_surface, TerrainRegimeIn};
 use super::{tftable, Resolver};
 use crate::craft::Craft;
 use crate::environment::{SeaSpectrum, TerrainSpectrum};
@@ -241,6 +241,25 @@ pub(crate) fn regimes(
     Ok(regimes)
 }
 
+/// The terrain regime, with fraction `p_t` of the operating time: surface, then headings
+/// (90° < χ ≤ 180°) and weights.
+fn terrain_regime(v: &Fields, t: &TerrainRegimeIn, p_t: f64, craft: &Craft) -> Result<RegimeSpec> {
+    let name = Regime::OnCushionTerrain.name();
+    let (spectrum, speed_mps) = terrain_surface(v, t)?;
+    Ok(RegimeSpec {
+        regime: Regime::OnCushionTerrain,
+        fraction: p_t,
+        surface: Surface::Terrain {
+            spectrum,
+            speed_mps,
+        },
+        headings_rad: headings(v, &t.headings, name, true)?,
+        weights: weights(v, craft, &t.weights, name)?,
+        heave_damping_ratio: 0.2,
+        table: None,
+    })
+}
+
 /// A water regime's spectrum rule.
 fn sea_rule(v: &Fields, spectrum: &Option<SpectrumIn>, name: &str) -> Result<SeaRule> {
     let tp = |q: &Q| {
@@ -329,7 +348,7 @@ fn water_regime(
 /// The heading probabilities of a regime: (heading rad, probability) for those with
 /// non-zero probability, in the file's (sorted key) order. Two keys that are the same
 /// angle (`180` and `180.0`) are refused: the heading would be counted twice.
-pub(crate) fn headings(
+fn headings(
     v: &Fields,
     map: &BTreeMap<String, Q>,
     regime: &str,
@@ -390,7 +409,7 @@ pub(crate) fn headings(
 
 /// The weight-condition probabilities of a regime: (index in the craft's conditions,
 /// probability) for those with non-zero probability, in the craft's order.
-pub(crate) fn weights(
+fn weights(
     v: &Fields,
     craft: &Craft,
     map: &BTreeMap<String, Q>,

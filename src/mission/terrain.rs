@@ -6,8 +6,6 @@
 //! beam heading, and following repeats head.
 
 use super::input::Q;
-use super::regimes::{headings, weights, Regime, RegimeSpec, Surface};
-use crate::craft::Craft;
 use crate::environment::{RidgeField, RidgeParams, TabulatedPsd, TerrainSpectrum};
 use crate::error::Result;
 use crate::units::{Dim, UnitSystem};
@@ -57,14 +55,9 @@ pub enum TerrainIn {
     },
 }
 
-/// The validated terrain regime, with fraction `p_t` of the operating time.
-pub(crate) fn terrain_regime(
-    v: &Fields,
-    t: &TerrainRegimeIn,
-    p_t: f64,
-    craft: &Craft,
-) -> Result<RegimeSpec> {
-    let name = "on_cushion_terrain";
+/// The validated terrain surface: (roughness spectrum, speed over it in m/s). The regime's
+/// headings and weights are validated with the other regimes' (`regimes`).
+pub(crate) fn terrain_surface(v: &Fields, t: &TerrainRegimeIn) -> Result<(TerrainSpectrum, f64)> {
     let spectrum = match &t.terrain {
         TerrainIn::Ridges {
             min_height,
@@ -88,18 +81,7 @@ pub(crate) fn terrain_regime(
         } => table(v, cycles_per_length, density)?,
     };
     let speed = v.positive(&t.speed, Dim::Speed, "regimes.on_cushion_terrain.speed")?;
-    Ok(RegimeSpec {
-        regime: Regime::OnCushionTerrain,
-        fraction: p_t,
-        surface: Surface::Terrain {
-            spectrum,
-            speed_mps: speed,
-        },
-        headings_rad: headings(v, &t.headings, name, true)?,
-        weights: weights(v, craft, &t.weights, name)?,
-        heave_damping_ratio: 0.2,
-        table: None,
-    })
+    Ok((spectrum, speed))
 }
 
 /// A ridge field: [min_height, max_height, mean_height, side_slope, mean_spacing].

@@ -1,0 +1,71 @@
+//! One value per sectional-load kind (shear, bending, torsion, transverse shear, transverse
+//! bending), indexed by [`LoadKind`] instead of a position, and serialised as a map keyed
+//! by the kind's name.
+
+use crate::loads::LoadKind;
+use std::ops::{Index, IndexMut};
+
+/// One value per load kind, indexed by [`LoadKind`] (in [`LoadKind::ALL`] order).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct PerKind<T>(pub [T; 5]);
+
+impl<T> PerKind<T> {
+    /// The value of every kind from a function of the kind.
+    pub fn from_fn(mut f: impl FnMut(LoadKind) -> T) -> PerKind<T> {
+        PerKind(LoadKind::ALL.map(&mut f))
+    }
+
+    /// The values in [`LoadKind::ALL`] order.
+    pub fn iter(&self) -> std::slice::Iter<'_, T> {
+        self.0.iter()
+    }
+
+    /// (kind, value) pairs in [`LoadKind::ALL`] order.
+    pub fn kinds(&self) -> impl Iterator<Item = (LoadKind, &T)> {
+        LoadKind::ALL.into_iter().zip(self.0.iter())
+    }
+}
+
+/// Position of `kind` in [`LoadKind::ALL`].
+fn position(kind: LoadKind) -> usize {
+    match kind {
+        LoadKind::Shear => 0,
+        LoadKind::Bending => 1,
+        LoadKind::Torsion => 2,
+        LoadKind::TransverseShear => 3,
+        LoadKind::TransverseBending => 4,
+    }
+}
+
+impl<T> Index<LoadKind> for PerKind<T> {
+    type Output = T;
+    fn index(&self, kind: LoadKind) -> &T {
+        &self.0[position(kind)]
+    }
+}
+
+impl<T> IndexMut<LoadKind> for PerKind<T> {
+    fn index_mut(&mut self, kind: LoadKind) -> &mut T {
+        &mut self.0[position(kind)]
+    }
+}
+
+/// By position in [`LoadKind::ALL`], for code that loops over indices.
+impl<T> Index<usize> for PerKind<T> {
+    type Output = T;
+    fn index(&self, k: usize) -> &T {
+        &self.0[k]
+    }
+}
+
+impl<T: serde::Serialize> serde::Serialize for PerKind<T> {
+    /// A map keyed by the kind's name (`shear`, `bending`, …).
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = s.serialize_map(Some(5))?;
+        for (kind, v) in self.kinds() {
+            m.serialize_entry(kind.name(), v)?;
+        }
+        m.end()
+    }
+}
