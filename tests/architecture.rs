@@ -96,7 +96,7 @@ fn imports(
             continue;
         }
         let mut rest = t;
-        while let Some(i) = rest.find(|c: char| c == 'c' || c == 's') {
+        while let Some(i) = rest.find(['c', 's']) {
             let tail = &rest[i..];
             let boundary = i == 0
                 || !rest.as_bytes()[i - 1].is_ascii_alphanumeric()
