@@ -84,170 +84,26 @@ pub enum Dim {
 }
 
 impl Dim {
+    fn info(self) -> &'static DimInfo {
+        &DIMS[self as usize]
+    }
+
     /// SI value of one unit of this dimension in the given system.
     pub fn factor(self, system: UnitSystem) -> f64 {
         match system {
             UnitSystem::Si => 1.0,
-            UnitSystem::Us => self.us_factor(),
-        }
-    }
-
-    fn us_factor(self) -> f64 {
-        let (l, f) = (FT_M, LBF_N);
-        match self {
-            Dim::Dimensionless | Dim::Time | Dim::Frequency | Dim::Angle => 1.0,
-            Dim::Length => l,
-            Dim::Area => l * l,
-            Dim::Volume => l * l * l,
-            Dim::Mass => SLUG_KG,
-            Dim::Force => f,
-            Dim::ForcePerLength => f / l,
-            Dim::Pressure => f / (l * l),
-            Dim::Density => SLUG_KG / (l * l * l),
-            Dim::Speed => l,
-            Dim::Acceleration => l,
-            Dim::VolumeFlow => l * l * l,
-            Dim::MassMomentOfInertia => SLUG_KG * l * l,
-            Dim::Moment | Dim::RotationalStiffness => f * l,
-            Dim::StiffnessPerArea => f / (l * l * l),
-            Dim::DampingPerArea => f / (l * l * l),
-            Dim::FlexuralRigidity => f * l * l,
-            Dim::MassPerLength => SLUG_KG / l,
-            Dim::InertiaPerLength => SLUG_KG * l,
-            Dim::FlowPerPressure => l * l * l / (f / (l * l)),
-            Dim::FlowPerPressureSquared => l * l * l / (f / (l * l)).powi(2),
-            Dim::SeaSpectralDensity => l * l,
-            Dim::PressurePerVolume => f / (l * l * l * l * l),
-            Dim::LinearDamping => f / l,
-            Dim::RotationalDamping => f * l,
-            Dim::AreaRate => l * l,
+            UnitSystem::Us => self.info().us_factor,
         }
     }
 
     /// The unit symbol used in CSV column names (`bending_moment_lbft`) and tables.
     pub fn suffix(self, system: UnitSystem) -> &'static str {
-        use Dim::*;
-        match (self, system) {
-            (Dimensionless, _) => "",
-            (Time, _) => "s",
-            (Frequency, _) => "rad_s",
-            (Angle, _) => "rad",
-            (Length, UnitSystem::Us) => "ft",
-            (Length, UnitSystem::Si) => "m",
-            (Area, UnitSystem::Us) => "ft2",
-            (Area, UnitSystem::Si) => "m2",
-            (Volume, UnitSystem::Us) => "ft3",
-            (Volume, UnitSystem::Si) => "m3",
-            (Mass, UnitSystem::Us) => "slug",
-            (Mass, UnitSystem::Si) => "kg",
-            (Force, UnitSystem::Us) => "lb",
-            (Force, UnitSystem::Si) => "n",
-            (ForcePerLength, UnitSystem::Us) => "lb_ft",
-            (ForcePerLength, UnitSystem::Si) => "n_m",
-            (Pressure, UnitSystem::Us) => "psf",
-            (Pressure, UnitSystem::Si) => "pa",
-            (Density, UnitSystem::Us) => "slug_ft3",
-            (Density, UnitSystem::Si) => "kg_m3",
-            (Speed, UnitSystem::Us) => "ft_s",
-            (Speed, UnitSystem::Si) => "m_s",
-            (Acceleration, UnitSystem::Us) => "ft_s2",
-            (Acceleration, UnitSystem::Si) => "m_s2",
-            (VolumeFlow, UnitSystem::Us) => "ft3_s",
-            (VolumeFlow, UnitSystem::Si) => "m3_s",
-            (MassMomentOfInertia, UnitSystem::Us) => "slugft2",
-            (MassMomentOfInertia, UnitSystem::Si) => "kgm2",
-            (Moment, UnitSystem::Us) => "lbft",
-            (Moment, UnitSystem::Si) => "nm",
-            (RotationalStiffness, UnitSystem::Us) => "lbft_rad",
-            (RotationalStiffness, UnitSystem::Si) => "nm_rad",
-            (StiffnessPerArea, UnitSystem::Us) => "lb_ft3",
-            (StiffnessPerArea, UnitSystem::Si) => "n_m3",
-            (DampingPerArea, UnitSystem::Us) => "lbs_ft3",
-            (DampingPerArea, UnitSystem::Si) => "ns_m3",
-            (FlexuralRigidity, UnitSystem::Us) => "lbft2",
-            (FlexuralRigidity, UnitSystem::Si) => "nm2",
-            (MassPerLength, UnitSystem::Us) => "slug_ft",
-            (MassPerLength, UnitSystem::Si) => "kg_m",
-            (InertiaPerLength, UnitSystem::Us) => "slugft",
-            (InertiaPerLength, UnitSystem::Si) => "kgm",
-            (FlowPerPressure, UnitSystem::Us) => "ft5_lbs",
-            (FlowPerPressure, UnitSystem::Si) => "m5_ns",
-            (FlowPerPressureSquared, UnitSystem::Us) => "ft7_lb2s",
-            (FlowPerPressureSquared, UnitSystem::Si) => "m7_n2s",
-            (SeaSpectralDensity, UnitSystem::Us) => "ft2s",
-            (SeaSpectralDensity, UnitSystem::Si) => "m2s",
-            (PressurePerVolume, UnitSystem::Us) => "lb_ft5",
-            (PressurePerVolume, UnitSystem::Si) => "n_m5",
-            (LinearDamping, UnitSystem::Us) => "lbs_ft",
-            (LinearDamping, UnitSystem::Si) => "ns_m",
-            (RotationalDamping, UnitSystem::Us) => "lbfts_rad",
-            (RotationalDamping, UnitSystem::Si) => "nms_rad",
-            (AreaRate, UnitSystem::Us) => "ft2_s",
-            (AreaRate, UnitSystem::Si) => "m2_s",
-        }
+        self.info().suffix[system as usize]
     }
 
     /// Human-readable unit for printed tables.
     pub fn label(self, system: UnitSystem) -> &'static str {
-        use Dim::*;
-        match (self, system) {
-            (Dimensionless, _) => "-",
-            (Time, _) => "s",
-            (Frequency, _) => "rad/s",
-            (Angle, _) => "rad",
-            (Length, UnitSystem::Us) => "ft",
-            (Length, UnitSystem::Si) => "m",
-            (Area, UnitSystem::Us) => "ft²",
-            (Area, UnitSystem::Si) => "m²",
-            (Volume, UnitSystem::Us) => "ft³",
-            (Volume, UnitSystem::Si) => "m³",
-            (Mass, UnitSystem::Us) => "slug",
-            (Mass, UnitSystem::Si) => "kg",
-            (Force, UnitSystem::Us) => "lb",
-            (Force, UnitSystem::Si) => "N",
-            (ForcePerLength, UnitSystem::Us) => "lb/ft",
-            (ForcePerLength, UnitSystem::Si) => "N/m",
-            (Pressure, UnitSystem::Us) => "lb/ft²",
-            (Pressure, UnitSystem::Si) => "Pa",
-            (Density, UnitSystem::Us) => "slug/ft³",
-            (Density, UnitSystem::Si) => "kg/m³",
-            (Speed, UnitSystem::Us) => "ft/s",
-            (Speed, UnitSystem::Si) => "m/s",
-            (Acceleration, UnitSystem::Us) => "ft/s²",
-            (Acceleration, UnitSystem::Si) => "m/s²",
-            (VolumeFlow, UnitSystem::Us) => "ft³/s",
-            (VolumeFlow, UnitSystem::Si) => "m³/s",
-            (MassMomentOfInertia, UnitSystem::Us) => "slug·ft²",
-            (MassMomentOfInertia, UnitSystem::Si) => "kg·m²",
-            (Moment, UnitSystem::Us) => "lb·ft",
-            (Moment, UnitSystem::Si) => "N·m",
-            (RotationalStiffness, UnitSystem::Us) => "lb·ft/rad",
-            (RotationalStiffness, UnitSystem::Si) => "N·m/rad",
-            (StiffnessPerArea, UnitSystem::Us) => "lb/ft³",
-            (StiffnessPerArea, UnitSystem::Si) => "N/m³",
-            (DampingPerArea, UnitSystem::Us) => "lb·s/ft³",
-            (DampingPerArea, UnitSystem::Si) => "N·s/m³",
-            (FlexuralRigidity, UnitSystem::Us) => "lb·ft²",
-            (FlexuralRigidity, UnitSystem::Si) => "N·m²",
-            (MassPerLength, UnitSystem::Us) => "slug/ft",
-            (MassPerLength, UnitSystem::Si) => "kg/m",
-            (InertiaPerLength, UnitSystem::Us) => "slug·ft",
-            (InertiaPerLength, UnitSystem::Si) => "kg·m",
-            (FlowPerPressure, UnitSystem::Us) => "ft⁵/(lb·s)",
-            (FlowPerPressure, UnitSystem::Si) => "m⁵/(N·s)",
-            (FlowPerPressureSquared, UnitSystem::Us) => "ft⁷/(lb²·s)",
-            (FlowPerPressureSquared, UnitSystem::Si) => "m⁷/(N²·s)",
-            (SeaSpectralDensity, UnitSystem::Us) => "ft²·s",
-            (SeaSpectralDensity, UnitSystem::Si) => "m²·s",
-            (PressurePerVolume, UnitSystem::Us) => "lb/ft⁵",
-            (PressurePerVolume, UnitSystem::Si) => "N/m⁵",
-            (LinearDamping, UnitSystem::Us) => "lb·s/ft",
-            (LinearDamping, UnitSystem::Si) => "N·s/m",
-            (RotationalDamping, UnitSystem::Us) => "lb·ft·s/rad",
-            (RotationalDamping, UnitSystem::Si) => "N·m·s/rad",
-            (AreaRate, UnitSystem::Us) => "ft²/s",
-            (AreaRate, UnitSystem::Si) => "m²/s",
-        }
+        self.info().label[system as usize]
     }
 
     /// Converts an SI value into this dimension's unit of `system`.
@@ -257,73 +113,7 @@ impl Dim {
 
     /// Named units a string quantity may carry, with their SI value.
     fn named_units(self) -> &'static [(&'static str, f64)] {
-        use Dim::*;
-        match self {
-            Length => &[("ft", FT_M), ("in", FT_M / 12.0), ("m", 1.0), ("mm", 1e-3)],
-            Area => &[
-                ("ft2", FT_M * FT_M),
-                ("ft^2", FT_M * FT_M),
-                ("m2", 1.0),
-                ("m^2", 1.0),
-            ],
-            Volume => &[
-                ("ft3", FT_M * FT_M * FT_M),
-                ("ft^3", FT_M * FT_M * FT_M),
-                ("m3", 1.0),
-                ("m^3", 1.0),
-            ],
-            Mass => &[
-                ("slug", SLUG_KG),
-                ("kg", 1.0),
-                ("t", 1000.0),
-                ("tonne", 1000.0),
-            ],
-            Force => &[
-                ("lb", LBF_N),
-                ("lbf", LBF_N),
-                ("kip", 1000.0 * LBF_N),
-                ("ton", 2000.0 * LBF_N),
-                ("N", 1.0),
-                ("kN", 1e3),
-                ("MN", 1e6),
-            ],
-            ForcePerLength => &[("lb/ft", LBF_N / FT_M), ("N/m", 1.0), ("kN/m", 1e3)],
-            Pressure => &[
-                ("psf", LBF_N / (FT_M * FT_M)),
-                ("lb/ft2", LBF_N / (FT_M * FT_M)),
-                ("psi", LBF_N / (FT_M * FT_M) * 144.0),
-                ("Pa", 1.0),
-                ("kPa", 1e3),
-            ],
-            Density => &[("slug/ft3", SLUG_KG / (FT_M * FT_M * FT_M)), ("kg/m3", 1.0)],
-            Speed => &[
-                ("kn", KNOT_MPS),
-                ("ft/s", FT_M),
-                ("m/s", 1.0),
-                ("km/h", 1.0 / 3.6),
-            ],
-            Acceleration => &[("ft/s2", FT_M), ("m/s2", 1.0), ("g", G_STANDARD_MPS2)],
-            Time => &[("s", 1.0), ("ms", 1e-3), ("h", 3600.0), ("min", 60.0)],
-            Frequency => &[("rad/s", 1.0), ("Hz", 2.0 * std::f64::consts::PI)],
-            Angle => &[("deg", std::f64::consts::PI / 180.0), ("rad", 1.0)],
-            VolumeFlow => &[("ft3/s", FT_M * FT_M * FT_M), ("m3/s", 1.0)],
-            MassMomentOfInertia => &[("slug ft2", SLUG_KG * FT_M * FT_M), ("kg m2", 1.0)],
-            Moment => &[("lb ft", LBF_N * FT_M), ("N m", 1.0), ("kN m", 1e3)],
-            RotationalStiffness => &[("lb ft/rad", LBF_N * FT_M), ("N m/rad", 1.0)],
-            // Also torsional rigidity GJ, per radian.
-            FlexuralRigidity => &[
-                ("lb ft2", LBF_N * FT_M * FT_M),
-                ("lb ft^2", LBF_N * FT_M * FT_M),
-                ("lb ft2/rad", LBF_N * FT_M * FT_M),
-                ("lb ft^2/rad", LBF_N * FT_M * FT_M),
-                ("N m2", 1.0),
-                ("N m^2", 1.0),
-                ("N m2/rad", 1.0),
-                ("N m^2/rad", 1.0),
-            ],
-            MassPerLength => &[("slug/ft", SLUG_KG / FT_M), ("kg/m", 1.0)],
-            _ => &[],
-        }
+        self.info().named_units
     }
 
     /// Parses a quantity written with its unit, e.g. `"82.2 ft"`, into SI.
@@ -363,41 +153,308 @@ impl Dim {
 
     /// What this dimension is called in error messages.
     pub fn name(self) -> &'static str {
-        use Dim::*;
-        match self {
-            Dimensionless => "a pure number",
-            Length => "length",
-            Area => "area",
-            Volume => "volume",
-            Mass => "mass",
-            Force => "force",
-            ForcePerLength => "force per length",
-            Pressure => "pressure",
-            Density => "density",
-            Speed => "speed",
-            Acceleration => "acceleration",
-            Time => "time",
-            Frequency => "frequency",
-            Angle => "angle",
-            VolumeFlow => "volume flow",
-            MassMomentOfInertia => "mass moment of inertia",
-            Moment => "moment",
-            RotationalStiffness => "rotational stiffness",
-            StiffnessPerArea => "stiffness per area",
-            DampingPerArea => "damping per area",
-            FlexuralRigidity => "flexural rigidity",
-            MassPerLength => "mass per length",
-            InertiaPerLength => "inertia per length",
-            FlowPerPressure => "fan slope",
-            FlowPerPressureSquared => "fan curvature",
-            SeaSpectralDensity => "spectral density",
-            PressurePerVolume => "pressure per volume",
-            LinearDamping => "damping",
-            RotationalDamping => "rotational damping",
-            AreaRate => "area per time",
-        }
+        self.info().name
     }
 }
+
+/// Everything the program knows of a dimension, in one row: its name in messages, the SI
+/// value of its US customary unit, its CSV suffix and printed label in each system (US
+/// first), and the units a quoted quantity may name. A row per `Dim`, in declaration order.
+struct DimInfo {
+    dim: Dim,
+    name: &'static str,
+    us_factor: f64,
+    suffix: [&'static str; 2],
+    label: [&'static str; 2],
+    named_units: &'static [(&'static str, f64)],
+}
+
+const DIMS: [DimInfo; 30] = [
+    DimInfo {
+        dim: Dim::Dimensionless,
+        name: "a pure number",
+        us_factor: 1.0,
+        suffix: ["", ""],
+        label: ["-", "-"],
+        named_units: &[],
+    },
+    DimInfo {
+        dim: Dim::Length,
+        name: "length",
+        us_factor: FT_M,
+        suffix: ["ft", "m"],
+        label: ["ft", "m"],
+        named_units: &[("ft", FT_M), ("in", FT_M / 12.0), ("m", 1.0), ("mm", 1e-3)],
+    },
+    DimInfo {
+        dim: Dim::Area,
+        name: "area",
+        us_factor: FT_M * FT_M,
+        suffix: ["ft2", "m2"],
+        label: ["ft²", "m²"],
+        named_units: &[
+            ("ft2", FT_M * FT_M),
+            ("ft^2", FT_M * FT_M),
+            ("m2", 1.0),
+            ("m^2", 1.0),
+        ],
+    },
+    DimInfo {
+        dim: Dim::Volume,
+        name: "volume",
+        us_factor: FT_M * FT_M * FT_M,
+        suffix: ["ft3", "m3"],
+        label: ["ft³", "m³"],
+        named_units: &[
+            ("ft3", FT_M * FT_M * FT_M),
+            ("ft^3", FT_M * FT_M * FT_M),
+            ("m3", 1.0),
+            ("m^3", 1.0),
+        ],
+    },
+    DimInfo {
+        dim: Dim::Mass,
+        name: "mass",
+        us_factor: SLUG_KG,
+        suffix: ["slug", "kg"],
+        label: ["slug", "kg"],
+        named_units: &[
+            ("slug", SLUG_KG),
+            ("kg", 1.0),
+            ("t", 1000.0),
+            ("tonne", 1000.0),
+        ],
+    },
+    DimInfo {
+        dim: Dim::Force,
+        name: "force",
+        us_factor: LBF_N,
+        suffix: ["lb", "n"],
+        label: ["lb", "N"],
+        named_units: &[
+            ("lb", LBF_N),
+            ("lbf", LBF_N),
+            ("kip", 1000.0 * LBF_N),
+            ("ton", 2000.0 * LBF_N),
+            ("N", 1.0),
+            ("kN", 1e3),
+            ("MN", 1e6),
+        ],
+    },
+    DimInfo {
+        dim: Dim::ForcePerLength,
+        name: "force per length",
+        us_factor: LBF_N / FT_M,
+        suffix: ["lb_ft", "n_m"],
+        label: ["lb/ft", "N/m"],
+        named_units: &[("lb/ft", LBF_N / FT_M), ("N/m", 1.0), ("kN/m", 1e3)],
+    },
+    DimInfo {
+        dim: Dim::Pressure,
+        name: "pressure",
+        us_factor: LBF_N / (FT_M * FT_M),
+        suffix: ["psf", "pa"],
+        label: ["lb/ft²", "Pa"],
+        named_units: &[
+            ("psf", LBF_N / (FT_M * FT_M)),
+            ("lb/ft2", LBF_N / (FT_M * FT_M)),
+            ("psi", LBF_N / (FT_M * FT_M) * 144.0),
+            ("Pa", 1.0),
+            ("kPa", 1e3),
+        ],
+    },
+    DimInfo {
+        dim: Dim::Density,
+        name: "density",
+        us_factor: SLUG_KG / (FT_M * FT_M * FT_M),
+        suffix: ["slug_ft3", "kg_m3"],
+        label: ["slug/ft³", "kg/m³"],
+        named_units: &[("slug/ft3", SLUG_KG / (FT_M * FT_M * FT_M)), ("kg/m3", 1.0)],
+    },
+    DimInfo {
+        dim: Dim::Speed,
+        name: "speed",
+        us_factor: FT_M,
+        suffix: ["ft_s", "m_s"],
+        label: ["ft/s", "m/s"],
+        named_units: &[
+            ("kn", KNOT_MPS),
+            ("ft/s", FT_M),
+            ("m/s", 1.0),
+            ("km/h", 1.0 / 3.6),
+        ],
+    },
+    DimInfo {
+        dim: Dim::Acceleration,
+        name: "acceleration",
+        us_factor: FT_M,
+        suffix: ["ft_s2", "m_s2"],
+        label: ["ft/s²", "m/s²"],
+        named_units: &[("ft/s2", FT_M), ("m/s2", 1.0), ("g", G_STANDARD_MPS2)],
+    },
+    DimInfo {
+        dim: Dim::Time,
+        name: "time",
+        us_factor: 1.0,
+        suffix: ["s", "s"],
+        label: ["s", "s"],
+        named_units: &[("s", 1.0), ("ms", 1e-3), ("h", 3600.0), ("min", 60.0)],
+    },
+    DimInfo {
+        dim: Dim::Frequency,
+        name: "frequency",
+        us_factor: 1.0,
+        suffix: ["rad_s", "rad_s"],
+        label: ["rad/s", "rad/s"],
+        named_units: &[("rad/s", 1.0), ("Hz", 2.0 * std::f64::consts::PI)],
+    },
+    DimInfo {
+        dim: Dim::Angle,
+        name: "angle",
+        us_factor: 1.0,
+        suffix: ["rad", "rad"],
+        label: ["rad", "rad"],
+        named_units: &[("deg", std::f64::consts::PI / 180.0), ("rad", 1.0)],
+    },
+    DimInfo {
+        dim: Dim::VolumeFlow,
+        name: "volume flow",
+        us_factor: FT_M * FT_M * FT_M,
+        suffix: ["ft3_s", "m3_s"],
+        label: ["ft³/s", "m³/s"],
+        named_units: &[("ft3/s", FT_M * FT_M * FT_M), ("m3/s", 1.0)],
+    },
+    DimInfo {
+        dim: Dim::MassMomentOfInertia,
+        name: "mass moment of inertia",
+        us_factor: SLUG_KG * FT_M * FT_M,
+        suffix: ["slugft2", "kgm2"],
+        label: ["slug·ft²", "kg·m²"],
+        named_units: &[("slug ft2", SLUG_KG * FT_M * FT_M), ("kg m2", 1.0)],
+    },
+    DimInfo {
+        dim: Dim::Moment,
+        name: "moment",
+        us_factor: LBF_N * FT_M,
+        suffix: ["lbft", "nm"],
+        label: ["lb·ft", "N·m"],
+        named_units: &[("lb ft", LBF_N * FT_M), ("N m", 1.0), ("kN m", 1e3)],
+    },
+    DimInfo {
+        dim: Dim::RotationalStiffness,
+        name: "rotational stiffness",
+        us_factor: LBF_N * FT_M,
+        suffix: ["lbft_rad", "nm_rad"],
+        label: ["lb·ft/rad", "N·m/rad"],
+        named_units: &[("lb ft/rad", LBF_N * FT_M), ("N m/rad", 1.0)],
+    },
+    DimInfo {
+        dim: Dim::StiffnessPerArea,
+        name: "stiffness per area",
+        us_factor: LBF_N / (FT_M * FT_M * FT_M),
+        suffix: ["lb_ft3", "n_m3"],
+        label: ["lb/ft³", "N/m³"],
+        named_units: &[],
+    },
+    DimInfo {
+        dim: Dim::DampingPerArea,
+        name: "damping per area",
+        us_factor: LBF_N / (FT_M * FT_M * FT_M),
+        suffix: ["lbs_ft3", "ns_m3"],
+        label: ["lb·s/ft³", "N·s/m³"],
+        named_units: &[],
+    },
+    DimInfo {
+        dim: Dim::FlexuralRigidity,
+        name: "flexural rigidity",
+        us_factor: LBF_N * FT_M * FT_M,
+        suffix: ["lbft2", "nm2"],
+        label: ["lb·ft²", "N·m²"],
+        // Also torsional rigidity GJ, per radian.
+        named_units: &[
+            ("lb ft2", LBF_N * FT_M * FT_M),
+            ("lb ft^2", LBF_N * FT_M * FT_M),
+            ("lb ft2/rad", LBF_N * FT_M * FT_M),
+            ("lb ft^2/rad", LBF_N * FT_M * FT_M),
+            ("N m2", 1.0),
+            ("N m^2", 1.0),
+            ("N m2/rad", 1.0),
+            ("N m^2/rad", 1.0),
+        ],
+    },
+    DimInfo {
+        dim: Dim::MassPerLength,
+        name: "mass per length",
+        us_factor: SLUG_KG / FT_M,
+        suffix: ["slug_ft", "kg_m"],
+        label: ["slug/ft", "kg/m"],
+        named_units: &[("slug/ft", SLUG_KG / FT_M), ("kg/m", 1.0)],
+    },
+    DimInfo {
+        dim: Dim::InertiaPerLength,
+        name: "inertia per length",
+        us_factor: SLUG_KG * FT_M,
+        suffix: ["slugft", "kgm"],
+        label: ["slug·ft", "kg·m"],
+        named_units: &[],
+    },
+    DimInfo {
+        dim: Dim::FlowPerPressure,
+        name: "fan slope",
+        us_factor: FT_M * FT_M * FT_M / (LBF_N / (FT_M * FT_M)),
+        suffix: ["ft5_lbs", "m5_ns"],
+        label: ["ft⁵/(lb·s)", "m⁵/(N·s)"],
+        named_units: &[],
+    },
+    DimInfo {
+        dim: Dim::FlowPerPressureSquared,
+        name: "fan curvature",
+        us_factor: FT_M * FT_M * FT_M / ((LBF_N / (FT_M * FT_M)) * (LBF_N / (FT_M * FT_M))),
+        suffix: ["ft7_lb2s", "m7_n2s"],
+        label: ["ft⁷/(lb²·s)", "m⁷/(N²·s)"],
+        named_units: &[],
+    },
+    DimInfo {
+        dim: Dim::SeaSpectralDensity,
+        name: "spectral density",
+        us_factor: FT_M * FT_M,
+        suffix: ["ft2s", "m2s"],
+        label: ["ft²·s", "m²·s"],
+        named_units: &[],
+    },
+    DimInfo {
+        dim: Dim::PressurePerVolume,
+        name: "pressure per volume",
+        us_factor: LBF_N / (FT_M * FT_M * FT_M * FT_M * FT_M),
+        suffix: ["lb_ft5", "n_m5"],
+        label: ["lb/ft⁵", "N/m⁵"],
+        named_units: &[],
+    },
+    DimInfo {
+        dim: Dim::LinearDamping,
+        name: "damping",
+        us_factor: LBF_N / FT_M,
+        suffix: ["lbs_ft", "ns_m"],
+        label: ["lb·s/ft", "N·s/m"],
+        named_units: &[],
+    },
+    DimInfo {
+        dim: Dim::RotationalDamping,
+        name: "rotational damping",
+        us_factor: LBF_N * FT_M,
+        suffix: ["lbfts_rad", "nms_rad"],
+        label: ["lb·ft·s/rad", "N·m·s/rad"],
+        named_units: &[],
+    },
+    DimInfo {
+        dim: Dim::AreaRate,
+        name: "area per time",
+        us_factor: FT_M * FT_M,
+        suffix: ["ft2_s", "m2_s"],
+        label: ["ft²/s", "m²/s"],
+        named_units: &[],
+    },
+];
 
 /// A number as written in an input file: plain (in the file's unit system) or with a unit.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -497,6 +554,19 @@ mod tests {
             quoted.to_si(Dim::Length, UnitSystem::Us).unwrap(),
             42.0 * FT_M
         );
+    }
+
+    #[test]
+    fn the_dimension_table_has_one_row_per_dim_in_order() {
+        for (i, row) in DIMS.iter().enumerate() {
+            assert_eq!(row.dim as usize, i, "row {i} is {:?}", row.dim);
+        }
+        // Spot checks through the table against factors written out independently.
+        assert_eq!(Dim::Moment.suffix(UnitSystem::Us), "lbft");
+        assert_eq!(Dim::Moment.suffix(UnitSystem::Si), "nm");
+        assert_eq!(Dim::Pressure.label(UnitSystem::Si), "Pa");
+        assert!((Dim::Pressure.factor(UnitSystem::Us) - 47.880_258_980_335_84).abs() < 1e-12);
+        assert_eq!(Dim::Frequency.suffix(UnitSystem::Us), "rad_s");
     }
 
     #[test]
