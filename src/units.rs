@@ -85,7 +85,9 @@ pub enum Dim {
 
 impl Dim {
     fn info(self) -> &'static DimInfo {
-        &DIMS[self as usize]
+        let row = &DIMS[self as usize];
+        debug_assert_eq!(row.dim, self, "DIMS is out of declaration order");
+        row
     }
 
     /// SI value of one unit of this dimension in the given system.
