@@ -11,6 +11,7 @@
 //! σ² = Σ weight·|H(ω_e, k)|² for any linear response.
 
 pub mod grid;
+pub mod ochi_hubble;
 pub mod sea;
 pub mod terrain;
 
