@@ -10,6 +10,7 @@
 //! This is the paper's Eq. 14 with the Jacobian absorbed, and it treats following seas (up
 //! to three wave frequencies per encounter frequency) without any singularity.
 
+pub mod extremes;
 pub mod longterm;
 
 use crate::dynamics::{Encounter, Model, Motion};
