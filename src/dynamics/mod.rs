@@ -13,6 +13,7 @@
 //! phase relative to the surface elevation at the c.g.
 
 pub mod integrals;
+pub mod step;
 
 use crate::craft::{Bedspring, Configuration, Craft, SkirtDamping};
 use crate::error::{Error, Result};
