@@ -38,22 +38,39 @@ pub enum UnitSystem {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Dim {
+    /// A pure number.
     Dimensionless,
+    /// ft or m.
     Length,
+    /// ft² or m².
     Area,
+    /// ft³ or m³.
     Volume,
+    /// slug or kg.
     Mass,
+    /// lbf or N.
     Force,
+    /// lb/ft or N/m.
     ForcePerLength,
+    /// lb/ft² or Pa.
     Pressure,
+    /// slug/ft³ or kg/m³.
     Density,
+    /// ft/s or m/s (knots on input).
     Speed,
+    /// ft/s² or m/s².
     Acceleration,
+    /// s.
     Time,
+    /// rad/s.
     Frequency,
+    /// rad (degrees on input).
     Angle,
+    /// ft³/s or m³/s.
     VolumeFlow,
+    /// slug·ft² or kg·m².
     MassMomentOfInertia,
+    /// lb·ft or N·m.
     Moment,
     /// Pitch/roll spring rate, moment per radian.
     RotationalStiffness,
@@ -462,7 +479,9 @@ const DIMS: [DimInfo; 30] = [
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(untagged)]
 pub enum RawQuantity {
+    /// A bare number, in the file's unit system.
     Plain(f64),
+    /// A number with its unit, e.g. `"82.2 ft"`, or a quoted bare number.
     WithUnit(String),
 }
 

@@ -31,12 +31,27 @@ const SIGMA_ABOVE: f64 = 0.09;
 #[serde(tag = "family", rename_all = "snake_case", deny_unknown_fields)]
 pub enum SeaFamily {
     /// S = A/ω⁵ exp(−B/ω⁴), A = 8.1e-3 g², B = 4A/Hs²: fully developed sea fixed by Hs alone.
-    PiersonMoskowitz { hs_m: f64 },
+    PiersonMoskowitz {
+        /// Significant wave height, m.
+        hs_m: f64,
+    },
     /// S = (5/16) Hs² ωp⁴/ω⁵ exp(−1.25 (ωp/ω)⁴), ωp = 2π/Tp.
-    Bretschneider { hs_m: f64, tp_s: f64 },
+    Bretschneider {
+        /// Significant wave height, m.
+        hs_m: f64,
+        /// Peak period, s.
+        tp_s: f64,
+    },
     /// Bretschneider shape times γ^r, r = exp(−(ω−ωp)²/(2σ²ωp²)), σ = 0.07 (ω ≤ ωp) or
     /// 0.09, rescaled so that m0 = Hs²/16; 1 ≤ γ ≤ 100.
-    Jonswap { hs_m: f64, tp_s: f64, gamma: f64 },
+    Jonswap {
+        /// Significant wave height, m.
+        hs_m: f64,
+        /// Peak period, s.
+        tp_s: f64,
+        /// Peak enhancement factor γ.
+        gamma: f64,
+    },
 }
 
 /// A validated sea spectrum with its normalisation precomputed.
@@ -178,10 +193,12 @@ impl SeaSpectrum {
         })
     }
 
+    /// Pierson–Moskowitz at significant height `hs_m` (m).
     pub fn pierson_moskowitz(hs_m: f64) -> Result<Self, SpectrumError> {
         Self::new(SeaFamily::PiersonMoskowitz { hs_m })
     }
 
+    /// Bretschneider at `hs_m` (m) and peak period `tp_s` (s).
     pub fn bretschneider(hs_m: f64, tp_s: f64) -> Result<Self, SpectrumError> {
         Self::new(SeaFamily::Bretschneider { hs_m, tp_s })
     }
@@ -199,10 +216,12 @@ impl SeaSpectrum {
         Self::bretschneider(hs_m, tz_s / bretschneider_tz_over_tp())
     }
 
+    /// JONSWAP at `hs_m` (m), peak period `tp_s` (s) and peak enhancement `gamma`.
     pub fn jonswap(hs_m: f64, tp_s: f64, gamma: f64) -> Result<Self, SpectrumError> {
         Self::new(SeaFamily::Jonswap { hs_m, tp_s, gamma })
     }
 
+    /// The family and parameters as the user stated them.
     pub fn family(&self) -> &SeaFamily {
         &self.family
     }
@@ -217,10 +236,12 @@ impl SeaSpectrum {
         self.m0_m2() / (self.omega_p_rad_s * self.shape_integral) * shape(x, self.gamma)
     }
 
+    /// Peak frequency ωp, rad/s.
     pub fn peak_omega_rad_s(&self) -> f64 {
         self.omega_p_rad_s
     }
 
+    /// Peak period Tp = 2π/ωp, s.
     pub fn peak_period_s(&self) -> f64 {
         std::f64::consts::TAU / self.omega_p_rad_s
     }
@@ -230,6 +251,7 @@ impl SeaSpectrum {
         self.hs_m * self.hs_m / 16.0
     }
 
+    /// Significant wave height, m.
     pub fn hs_m(&self) -> f64 {
         self.hs_m
     }

@@ -84,6 +84,7 @@ fn sinc(u: f64) -> f64 {
 }
 
 impl RidgeField {
+    /// Validates the ridge parameters and precomputes the field's spectrum.
     pub fn new(params: RidgeParams) -> Result<Self, SpectrumError> {
         let RidgeParams {
             h0_m,
@@ -160,6 +161,7 @@ impl RidgeField {
         .expect("default ridge parameters are valid")
     }
 
+    /// The parameters the field was built from.
     pub fn params(&self) -> &RidgeParams {
         &self.params
     }
@@ -199,6 +201,7 @@ impl RidgeField {
     }
 
     /// One-sided elevation PSD S(μ) = 2ν E_h[h² a² sinc⁴(aμ)], m²/(cycle/m); zero for μ < 0.
+    /// Elevation spectral density at spatial frequency μ (cycles/m), m²/(cycle/m).
     pub fn density_m2_per_cycle_per_m(&self, mu_cycles_per_m: f64) -> f64 {
         if mu_cycles_per_m.is_nan() || mu_cycles_per_m < 0.0 {
             return 0.0;
@@ -328,6 +331,7 @@ pub struct TabulatedPsd {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TabulatedRows {
+    /// (μ cycles/m, S m²/(cycle/m)) pairs.
     pub rows: Vec<(f64, f64)>,
 }
 
@@ -366,10 +370,12 @@ impl TabulatedPsd {
         Ok(Self { rows })
     }
 
+    /// The validated rows.
     pub fn rows(&self) -> &[(f64, f64)] {
         &self.rows
     }
 
+    /// Elevation spectral density at spatial frequency μ (cycles/m), m²/(cycle/m).
     pub fn density_m2_per_cycle_per_m(&self, mu_cycles_per_m: f64) -> f64 {
         let first = self.rows[0];
         let last = self.rows[self.rows.len() - 1];
@@ -398,11 +404,14 @@ impl TabulatedPsd {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum TerrainSpectrum {
+    /// Random ridges of the Arctic pack-ice model.
     Ridges(RidgeField),
+    /// A measured or tabulated PSD.
     Tabulated(TabulatedPsd),
 }
 
 impl TerrainSpectrum {
+    /// Elevation spectral density at spatial frequency μ (cycles/m), m²/(cycle/m).
     pub fn density_m2_per_cycle_per_m(&self, mu_cycles_per_m: f64) -> f64 {
         match self {
             Self::Ridges(r) => r.density_m2_per_cycle_per_m(mu_cycles_per_m),
@@ -410,6 +419,7 @@ impl TerrainSpectrum {
         }
     }
 
+    /// Elevation variance, m².
     pub fn variance_m2(&self) -> f64 {
         match self {
             Self::Ridges(r) => r.variance_m2(),

@@ -145,12 +145,15 @@ pub enum Contact {
 }
 
 impl Contact {
+    /// Every landing case, in the order of the outputs.
     pub const ALL: [Contact; 4] = [
         Contact::BowAndStern,
         Contact::MidSection,
         Contact::DiagonalCorners,
         Contact::OtherDiagonalCorners,
     ];
+
+    /// The case's name in CSV columns and summary.json keys.
     pub fn name(self) -> &'static str {
         match self {
             Contact::BowAndStern => "bow_and_stern",
@@ -251,8 +254,11 @@ pub fn landing(cfg: &Configuration, accel_mps2: f64, contact: Contact) -> Result
 /// One mode's entry in the structural-dynamic summary.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModeSummary {
+    /// Mode number, 1 = fundamental.
     pub index: usize,
+    /// Natural period T_n, s.
     pub period_s: f64,
+    /// Pulse duration over natural period, τ/T_n: where the mode sits on the shock spectrum.
     pub tau_over_period: f64,
     /// Half-sine maximax amplification A_n(τ/T_n, ζ) (ζ = [`SdResult::modal_damping_ratio`]).
     pub amplification: f64,
@@ -272,17 +278,27 @@ pub struct SdLoads {
 /// The structural-dynamic slam at the stations.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SdResult {
+    /// Stations, m forward of the aft end of the hull beam.
     pub stations_x_from_aft_m: Vec<f64>,
+    /// How the modal peaks are combined (absolute sum or root-sum-square).
     pub combination: ModalCombination,
+    /// Half-sine pulse duration τ, s.
     pub pulse_s: f64,
     /// Damping ratio ζ of every mode used for the amplifications (0: undamped spectrum).
     pub modal_damping_ratio: f64,
+    /// Uniform mass per length of the beam, kg/m.
     pub mass_per_length_kg_per_m: f64,
+    /// Uniform polar mass moment of inertia per length, kg·m.
     pub polar_inertia_per_length_kgm: f64,
+    /// The bending modes used, with their amplifications.
     pub bending_modes: Vec<ModeSummary>,
+    /// The torsion modes used, with their amplifications.
     pub torsion_modes: Vec<ModeSummary>,
+    /// Shear force, N.
     pub shear_n: SdLoads,
+    /// Bending moment, N·m.
     pub bending_nm: SdLoads,
+    /// Torsion moment, N·m.
     pub torsion_nm: SdLoads,
 }
 
