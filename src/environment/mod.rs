@@ -176,6 +176,9 @@ mod tests {
             SeaSpectrum::bretschneider(1.0, 5.0).unwrap(),
             SeaSpectrum::jonswap(3.0, 9.0, 3.3).unwrap(),
             SeaSpectrum::jonswap(1.5, 6.0, 7.0).unwrap(),
+            SeaSpectrum::ochi_hubble(4.0, ochi_hubble::OchiHubbleMember::MostProbable).unwrap(),
+            SeaSpectrum::ochi_hubble(2.0, ochi_hubble::OchiHubbleMember::Bounding(10)).unwrap(),
+            SeaSpectrum::ochi_hubble(6.0, ochi_hubble::OchiHubbleMember::Bounding(6)).unwrap(),
         ]
     }
 
@@ -226,7 +229,8 @@ mod tests {
     fn sea_tail_bounds_leave_the_stated_energy() {
         for s in seas() {
             for tail in [1e-3, 1e-7, 1e-12] {
-                let [lo, wp, hi] = s.breakpoints_rad_s(tail);
+                let b = s.breakpoints_rad_s(tail);
+                let (lo, wp, hi) = (b[0], s.peak_omega_rad_s(), b[b.len() - 1]);
                 // Fine quadrature of the tails themselves; beyond 1e4·hi lies < 1e-16 of m0.
                 let tail_energy = |a: f64, b: f64| -> f64 {
                     grid::panel_nodes(&[a, b], 1e-3, 8)

@@ -21,6 +21,7 @@
 //!
 //! Conventions: SI, ω in rad/s, one-sided density in m²·s/rad, as `sea.rs`.
 
+use serde::{Deserialize, Serialize};
 use statrs::function::gamma::{gamma, ln_gamma};
 
 /// One generalised Bretschneider component of an Ochi–Hubble spectrum.
@@ -73,8 +74,10 @@ impl OchiHubbleComponent {
     }
 }
 
-/// Which member of the Ochi–Hubble family for a given Hs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+/// Which member of the Ochi–Hubble family for a given Hs; written `most_probable` or
+/// `bounding_1` … `bounding_10` in input and output files.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[serde(try_from = "String", into = "String")]
 pub enum OchiHubbleMember {
     /// The most probable spectrum at that Hs.
     MostProbable,
@@ -96,6 +99,21 @@ impl OchiHubbleMember {
             OchiHubbleMember::MostProbable => "most_probable".into(),
             OchiHubbleMember::Bounding(k) => format!("bounding_{k}"),
         }
+    }
+}
+
+impl TryFrom<String> for OchiHubbleMember {
+    type Error = String;
+    fn try_from(s: String) -> Result<Self, String> {
+        OchiHubbleMember::all()
+            .find(|m| m.name() == s)
+            .ok_or_else(|| format!("`{s}` is not an Ochi–Hubble member: expected most_probable or bounding_1 … bounding_10"))
+    }
+}
+
+impl From<OchiHubbleMember> for String {
+    fn from(m: OchiHubbleMember) -> String {
+        m.name()
     }
 }
 
@@ -398,6 +416,26 @@ mod tests {
         assert!(b.lower.1 < b.values[0].1 && b.values[0].1 < b.upper.1);
         assert!(OchiHubble::member(OchiHubbleMember::Bounding(11), 4.0).is_none());
         assert!(OchiHubble::member(OchiHubbleMember::MostProbable, f64::NAN).is_none());
+    }
+
+    #[test]
+    fn members_are_named_both_ways_and_enter_the_sea_spectrum() {
+        for m in OchiHubbleMember::all() {
+            assert_eq!(OchiHubbleMember::try_from(m.name()), Ok(m));
+        }
+        let e = OchiHubbleMember::try_from("bounding_11".to_string()).unwrap_err();
+        assert!(e.contains("most_probable or bounding_1"), "{e}");
+        let s = crate::environment::SeaSpectrum::ochi_hubble(5.0, OchiHubbleMember::Bounding(3))
+            .unwrap();
+        let oh = OchiHubble::member(OchiHubbleMember::Bounding(3), 5.0).unwrap();
+        for w in [0.2, 0.5, 0.9, 1.7] {
+            assert_eq!(s.density(w), oh.density(w));
+        }
+        assert_eq!(s.m0_m2(), oh.moment(0).unwrap());
+        assert!(
+            crate::environment::SeaSpectrum::ochi_hubble(-1.0, OchiHubbleMember::MostProbable)
+                .is_err()
+        );
     }
 
     #[test]

@@ -14,6 +14,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::grid::gauss_legendre_16;
+use super::ochi_hubble::{OchiHubble, OchiHubbleMember};
 use super::SpectrumError;
 
 /// Standard gravity, m/s².
@@ -52,6 +53,15 @@ pub enum SeaFamily {
         /// Peak enhancement factor γ.
         gamma: f64,
     },
+    /// One member of the Ochi–Hubble six-parameter family at Hs (`ochi_hubble.rs`): the
+    /// sum of a swell and a wind-sea generalised Bretschneider spectrum, m0 within 0.5 %
+    /// of Hs²/16 (the published two-digit table).
+    OchiHubble {
+        /// Significant wave height the family is entered with, m.
+        hs_m: f64,
+        /// `most_probable` or `bounding_1` … `bounding_10`.
+        member: OchiHubbleMember,
+    },
 }
 
 /// A validated sea spectrum with its normalisation precomputed.
@@ -64,6 +74,9 @@ pub struct SeaSpectrum {
     gamma: f64,
     /// I(γ) = ∫₀^∞ x⁻⁵ exp(−1.25 x⁻⁴) γ^r(x) dx.
     shape_integral: f64,
+    /// The two components, for an Ochi–Hubble member (the fields above then describe the
+    /// dominant peak only).
+    ochi_hubble: Option<OchiHubble>,
 }
 
 impl TryFrom<SeaFamily> for SeaSpectrum {
@@ -183,6 +196,22 @@ impl SeaSpectrum {
                 }
                 (hs_m, std::f64::consts::TAU / tp_s, gamma)
             }
+            SeaFamily::OchiHubble { hs_m, member } => {
+                let hs_m = check_hs(hs_m)?;
+                let oh =
+                    OchiHubble::member(member, hs_m).ok_or(SpectrumError::InvalidHs { hs_m })?;
+                // The dominant peak: the modal frequency where the density is larger.
+                let [a, b] = oh.components.map(|c| c.omega_m_rad_s);
+                let wp = if oh.density(a) >= oh.density(b) { a } else { b };
+                return Ok(Self {
+                    family,
+                    hs_m,
+                    omega_p_rad_s: wp,
+                    gamma: 1.0,
+                    shape_integral: 0.2,
+                    ochi_hubble: Some(oh),
+                });
+            }
         };
         Ok(Self {
             family,
@@ -190,7 +219,13 @@ impl SeaSpectrum {
             omega_p_rad_s,
             gamma,
             shape_integral: shape_integral(gamma),
+            ochi_hubble: None,
         })
+    }
+
+    /// A member of the Ochi–Hubble family at `hs_m` (m).
+    pub fn ochi_hubble(hs_m: f64, member: OchiHubbleMember) -> Result<Self, SpectrumError> {
+        Self::new(SeaFamily::OchiHubble { hs_m, member })
     }
 
     /// Pierson–Moskowitz at significant height `hs_m` (m).
@@ -232,6 +267,9 @@ impl SeaSpectrum {
         if omega_rad_s.is_nan() || omega_rad_s <= 0.0 {
             return 0.0;
         }
+        if let Some(oh) = &self.ochi_hubble {
+            return oh.density(omega_rad_s);
+        }
         let x = omega_rad_s / self.omega_p_rad_s;
         self.m0_m2() / (self.omega_p_rad_s * self.shape_integral) * shape(x, self.gamma)
     }
@@ -246,9 +284,12 @@ impl SeaSpectrum {
         std::f64::consts::TAU / self.omega_p_rad_s
     }
 
-    /// Zeroth moment, m²: Hs²/16 by construction.
+    /// Zeroth moment, m²: Hs²/16 by construction (an Ochi–Hubble member: (Hs₁² + Hs₂²)/16).
     pub fn m0_m2(&self) -> f64 {
-        self.hs_m * self.hs_m / 16.0
+        match &self.ochi_hubble {
+            Some(oh) => oh.moment(0).unwrap_or(0.0),
+            None => self.hs_m * self.hs_m / 16.0,
+        }
     }
 
     /// Significant wave height, m.
@@ -263,13 +304,83 @@ impl SeaSpectrum {
     /// 1e−7), above X it holds (1 − e^(−1.25 X⁻⁴))/(5I) ≈ X⁻⁴/(4I), the slow ω⁻⁴ decay of
     /// the ω⁻⁵ tail, which is why the upper bound sits at tens of ωp. The peak is a
     /// breakpoint because the JONSWAP σ switch makes S″ jump there.
-    pub(crate) fn breakpoints_rad_s(&self, tail_fraction: f64) -> [f64; 3] {
+    pub(crate) fn breakpoints_rad_s(&self, tail_fraction: f64) -> Vec<f64> {
+        if let Some(oh) = &self.ochi_hubble {
+            return ochi_hubble_breakpoints(oh, tail_fraction);
+        }
         let eps = 0.5 * tail_fraction * 5.0 * self.shape_integral;
         let x_lo = (1.25 / (1.0 / eps).ln()).powf(0.25);
         let x_hi = (1.25 / -(-eps).ln_1p()).powf(0.25);
         let wp = self.omega_p_rad_s;
-        [x_lo * wp, wp, x_hi * wp]
+        vec![x_lo * wp, wp, x_hi * wp]
     }
+}
+
+/// [ω_lo, ωm of each component, ω_hi] for an Ochi–Hubble member, the bounds leaving
+/// `tail_fraction`/2 of m0 in each tail. A component's energy below ω is exactly
+/// m0ⱼ · Q(λⱼ, q ωmⱼ⁴/ω⁴) (Q the regularised upper incomplete gamma function; substitute
+/// t = q ωm⁴/ω⁴), so the bounds are found by bisection on the sum in ln ω.
+fn ochi_hubble_breakpoints(oh: &OchiHubble, tail_fraction: f64) -> Vec<f64> {
+    use statrs::function::gamma::{gamma_ur, ln_gamma};
+    // P(a, x) by its series for x < 1, where the tail bound sits (x ~ 1e-15 for the slow
+    // ω^-(4λ+1) tails): statrs' gamma_lr loses the relative accuracy there, its absolute
+    // error being ~1e-13. P = x^a e^-x / Γ(a+1) · Σ xⁿ / ((a+1)…(a+n)).
+    let gamma_lr = |a: f64, x: f64| -> f64 {
+        if x >= 1.0 {
+            return statrs::function::gamma::gamma_lr(a, x);
+        }
+        let (mut term, mut sum) = (1.0, 1.0);
+        for n in 1..200 {
+            term *= x / (a + f64::from(n));
+            sum += term;
+            if term < 1e-17 * sum {
+                break;
+            }
+        }
+        (a * x.ln() - x - ln_gamma(a + 1.0)).exp() * sum
+    };
+    let m0 = oh.moment(0).unwrap_or(0.0);
+    let target = 0.5 * tail_fraction * m0;
+    let below = |w: f64| -> f64 {
+        oh.components
+            .iter()
+            .map(|c| {
+                let q = (4.0 * c.lambda + 1.0) / 4.0;
+                c.hs_m * c.hs_m / 16.0 * gamma_ur(c.lambda, q * (c.omega_m_rad_s / w).powi(4))
+            })
+            .sum()
+    };
+    let above = |w: f64| -> f64 {
+        oh.components
+            .iter()
+            .map(|c| {
+                let q = (4.0 * c.lambda + 1.0) / 4.0;
+                c.hs_m * c.hs_m / 16.0 * gamma_lr(c.lambda, q * (c.omega_m_rad_s / w).powi(4))
+            })
+            .sum()
+    };
+    let [a, b] = oh.components.map(|c| c.omega_m_rad_s);
+    let (w_min, w_max) = (a.min(b), a.max(b));
+    // Bisection in ln ω: `below` rises with ω, `above` falls; 200 halvings of a factor
+    // 1e6 bracket is far below f64 resolution, and it always terminates.
+    let solve = |f: &dyn Fn(f64) -> f64, lo: f64, hi: f64, rising: bool| {
+        let (mut lo, mut hi) = (lo.ln(), hi.ln());
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            let too_much = (f(mid.exp()) > target) == rising;
+            if too_much {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        (0.5 * (lo + hi)).exp()
+    };
+    let w_lo = solve(&below, w_min * 1e-3, w_min, true);
+    let w_hi = solve(&above, w_max, w_max * 1e6, false);
+    let mut v = vec![w_lo, w_min, w_max, w_hi];
+    v.dedup();
+    v
 }
 
 #[cfg(test)]
