@@ -14,7 +14,8 @@ pub(crate) struct Fields<'a> {
     pub units: UnitSystem,
 }
 
-type Q = Spanned<RawQuantity>;
+/// A number with an optional unit, with its place in the file (as serde reads it).
+pub(crate) type Q = Spanned<RawQuantity>;
 
 impl Fields<'_> {
     pub fn q(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {

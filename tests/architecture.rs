@@ -210,7 +210,6 @@ fn no_module_imports_from_a_layer_above_it() {
 const KNOWN_CYCLES: &[(&str, &str)] = &[
     ("craft", "dynamics"),
     ("environment::grid", "environment::sea"),
-    ("report::mission", "report::plot"),
 ];
 
 #[test]

@@ -3,11 +3,11 @@
 //! seed 003 §II.D). Each cell's probability is placed at its upper-right corner (highest
 //! speed, highest wave height) for conservatism; the probabilities sum to one.
 
-use super::input::Q;
 use super::{Resolver, PROBABILITY_TOLERANCE};
 use crate::error::Result;
 use crate::units::Dim;
 use crate::validate::Fields;
+use crate::validate::Q;
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 

@@ -6,7 +6,7 @@ use crate::error::Result;
 use crate::validate::Fields;
 use serde::Deserialize;
 
-use super::input::Q;
+use crate::validate::Q;
 
 /// `fractions` as written.
 #[derive(Debug, Deserialize)]

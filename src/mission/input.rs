@@ -2,18 +2,14 @@
 //! section's own module (`fractions`, `speed_limit`, `regimes`, `terrain`, `envelope`,
 //! `stations`, `options`). Validated in `super::Mission::from_yaml`.
 
-pub use super::envelope::EnvelopeIn;
-pub use super::fractions::FractionsIn;
-pub use super::regimes::{RegimesIn, SpectrumIn, WaterRegimeIn};
-pub use super::speed_limit::SpeedLimitIn;
-pub use super::stations::StationsIn;
-pub use super::terrain::{TerrainIn, TerrainRegimeIn};
-use crate::units::{RawQuantity, UnitSystem};
+use super::fractions::FractionsIn;
+use super::regimes::RegimesIn;
+use super::speed_limit::SpeedLimitIn;
+use super::stations::StationsIn;
+use crate::units::UnitSystem;
+use crate::validate::Q;
 use serde::Deserialize;
 use serde_saphyr::Spanned;
-
-/// A number with an optional unit, with its place in the file.
-pub type Q = Spanned<RawQuantity>;
 
 /// The whole mission file as written.
 #[derive(Debug, Deserialize)]

@@ -20,9 +20,7 @@
 //! the inertia balance of the quasi-static slam), which is |y − y_cg,c|/I_φ,c when the
 //! condition's product of inertia I_xy vanishes (every shipped craft).
 
-#[cfg(doc)]
-use super::design::DesignLoads;
-use super::design::PerKind;
+use super::per_kind::PerKind;
 use super::run::{hard_point_channel_index, ConditionResult, MissionResult};
 use super::{Mission, Regime};
 use crate::combine::{combine, Envelope, Parts};

@@ -4,13 +4,13 @@
 //! one), the modal superposition of the structural-dynamic slam, the landing deceleration
 //! (default 2 g) and whether oblique headings stand for waves from either side.
 
-use super::input::Q;
 use super::run::SeawayLevels;
 use crate::combine::Rule;
 use crate::error::Result;
 use crate::slam::modes::ModalCombination;
 use crate::units::Dim;
 use crate::validate::Fields;
+use crate::validate::Q;
 use serde_saphyr::Spanned;
 
 /// Operating hours per design exceedance: a plain number is hours, whatever the unit

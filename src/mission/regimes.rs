@@ -8,7 +8,6 @@
 
 use super::envelope::{envelope, Cell, EnvelopeIn};
 use super::fractions::Fractions;
-use super::input::Q;
 use super::terrain::{terrain_surface, TerrainRegimeIn};
 use super::{tftable, Resolver};
 use crate::craft::Craft;
@@ -16,6 +15,7 @@ use crate::environment::{SeaSpectrum, TerrainSpectrum};
 use crate::error::{Error, Result};
 use crate::units::Dim;
 use crate::validate::Fields;
+use crate::validate::Q;
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 use std::collections::BTreeMap;

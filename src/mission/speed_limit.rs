@@ -7,7 +7,7 @@ use crate::units::Dim;
 use crate::validate::Fields;
 use serde::Deserialize;
 
-use super::input::Q;
+use crate::validate::Q;
 
 /// `speed_limit` as written.
 #[derive(Debug, Deserialize)]

@@ -4,10 +4,10 @@
 //! ends, the mid-section and every weight condition's c.g. are added anyway
 //! (`Mission::station_lists`).
 
-use super::input::Q;
 use crate::error::Result;
 use crate::units::Dim;
 use crate::validate::Fields;
+use crate::validate::Q;
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 

@@ -5,11 +5,11 @@
 //! Terrain headings must lie in 90° < χ ≤ 180°: a stationary surface gives no encounter at
 //! beam heading, and following repeats head.
 
-use super::input::Q;
 use crate::environment::{RidgeField, RidgeParams, TabulatedPsd, TerrainSpectrum};
 use crate::error::Result;
 use crate::units::{Dim, UnitSystem};
 use crate::validate::Fields;
+use crate::validate::Q;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 
