@@ -38,19 +38,11 @@ pub struct Fractions {
 impl Fractions {
     /// Each fraction a probability, each pair summing to one.
     pub(crate) fn new(v: &Fields, f: &FractionsIn) -> Result<Fractions> {
-        let water = v.probability(&f.water, "fractions.water")?;
-        let terrain = v.probability(&f.terrain, "fractions.terrain")?;
-        v.sums_to_one(
-            &f.water,
-            "fractions.water + fractions.terrain",
-            water + terrain,
-        )?;
-        let on_cushion = v.probability(&f.on_cushion, "fractions.on_cushion")?;
-        let off_cushion = v.probability(&f.off_cushion, "fractions.off_cushion")?;
-        v.sums_to_one(
-            &f.on_cushion,
-            "fractions.on_cushion + fractions.off_cushion",
-            on_cushion + off_cushion,
+        let (water, terrain) = pair(v, (&f.water, &f.terrain), ("water", "terrain"))?;
+        let (on_cushion, off_cushion) = pair(
+            v,
+            (&f.on_cushion, &f.off_cushion),
+            ("on_cushion", "off_cushion"),
         )?;
         Ok(Fractions {
             water,
@@ -59,4 +51,12 @@ impl Fractions {
             off_cushion,
         })
     }
+}
+
+/// Two complementary fractions: each a probability, their sum one (reported at the first).
+fn pair(v: &Fields, (a, b): (&Q, &Q), (na, nb): (&str, &str)) -> Result<(f64, f64)> {
+    let pa = v.probability(a, &format!("fractions.{na}"))?;
+    let pb = v.probability(b, &format!("fractions.{nb}"))?;
+    v.sums_to_one(a, &format!("fractions.{na} + fractions.{nb}"), pa + pb)?;
+    Ok((pa, pb))
 }

@@ -9,31 +9,28 @@
 //!
 //! The library reads no files: `Mission::from_yaml` takes a resolver that returns the text
 //! of a file named relative to the mission (the craft file, envelope CSVs).
+//!
+//! Each section of the mission file has its own module with its raw serde form and its
+//! validation (`fractions`, `speed_limit`, `regimes`, `terrain`, `envelope`, `stations`,
+//! `options`); the stages after reading are `run` (seaway statistics), `design` (design
+//! loads) and, outside this module, `report`.
 
-#[warn(missing_docs)]
+#![warn(missing_docs)]
+
 pub mod design;
-#[warn(missing_docs)]
 pub mod envelope;
-#[warn(missing_docs)]
 pub mod fractions;
-#[warn(missing_docs)]
 pub mod input;
-#[warn(missing_docs)]
 pub mod limit;
-#[warn(missing_docs)]
 pub(crate) mod options;
-#[warn(missing_docs)]
 pub mod per_kind;
-#[warn(missing_docs)]
 pub mod regimes;
+// The seaway stage's items are documented with the kernel work on `run` (issue 8).
+#[allow(missing_docs)]
 pub mod run;
-#[warn(missing_docs)]
 pub mod speed_limit;
-#[warn(missing_docs)]
 pub mod stations;
-#[warn(missing_docs)]
 pub mod terrain;
-#[warn(missing_docs)]
 pub mod tftable;
 
 use crate::craft::Craft;

@@ -46,51 +46,37 @@ pub(crate) struct Options {
 impl Options {
     /// Each option a known name (or a non-negative deceleration), its default when absent.
     pub(crate) fn new(v: &Fields, raw: OptionsIn, gravity_mps2: f64) -> Result<Options> {
-        let src = v.src;
-        let seaway_levels = match raw.seaway_levels {
-            None => SeawayLevels::Full,
-            Some(s) => match s.value.as_str() {
-                "full" => SeawayLevels::Full,
-                "k_sigma_most_severe" => SeawayLevels::KSigmaMostSevere,
-                "k_sigma_most_frequent" => SeawayLevels::KSigmaMostFrequent,
-                other => {
-                    return Err(src.invalid(
-                        s,
-                        "seaway_levels",
-                        format!("`{other}` is not one of full (default), k_sigma_most_severe, k_sigma_most_frequent"),
-                    ))
-                }
+        let seaway_levels = named(
+            v,
+            (raw.seaway_levels, "seaway_levels"),
+            SeawayLevels::Full,
+            &[
+                ("full", SeawayLevels::Full),
+                ("k_sigma_most_severe", SeawayLevels::KSigmaMostSevere),
+                ("k_sigma_most_frequent", SeawayLevels::KSigmaMostFrequent),
+            ],
+            |other| {
+                format!("`{other}` is not one of full (default), k_sigma_most_severe, k_sigma_most_frequent")
             },
-        };
-        let combination = match raw.combination {
-            None => Rule::Consistent,
-            Some(s) => match s.value.as_str() {
-                "consistent" => Rule::Consistent,
-                "paper" => Rule::Paper,
-                other => {
-                    return Err(src.invalid(
-                        s,
-                        "combination",
-                        format!("`{other}` is not a rule; use `consistent` (default) or `paper`"),
-                    ))
-                }
-            },
-        };
-        let modal_combination = match raw.modal_combination {
-            None => ModalCombination::Signed,
-            Some(s) => match s.value.as_str() {
-                "signed" => ModalCombination::Signed,
-                "absolute_sum" => ModalCombination::AbsoluteSum,
-                "srss" => ModalCombination::Srss,
-                other => {
-                    return Err(src.invalid(
-                        s,
-                        "modal_combination",
-                        format!("`{other}` is not one of signed, absolute_sum, srss"),
-                    ))
-                }
-            },
-        };
+        )?;
+        let combination = named(
+            v,
+            (raw.combination, "combination"),
+            Rule::Consistent,
+            &[("consistent", Rule::Consistent), ("paper", Rule::Paper)],
+            |other| format!("`{other}` is not a rule; use `consistent` (default) or `paper`"),
+        )?;
+        let modal_combination = named(
+            v,
+            (raw.modal_combination, "modal_combination"),
+            ModalCombination::Signed,
+            &[
+                ("signed", ModalCombination::Signed),
+                ("absolute_sum", ModalCombination::AbsoluteSum),
+                ("srss", ModalCombination::Srss),
+            ],
+            |other| format!("`{other}` is not one of signed, absolute_sum, srss"),
+        )?;
         let landing_deceleration_mps2 = match raw.landing_deceleration {
             Some(q) => v.non_negative(q, Dim::Acceleration, "landing_deceleration")?,
             None => 2.0 * gravity_mps2,
@@ -101,5 +87,23 @@ impl Options {
             modal_combination,
             landing_deceleration_mps2,
         })
+    }
+}
+
+/// An option given by name: `default` when absent, the value of its name in `names`, or
+/// an error at the option naming it (`message` of the unknown name).
+fn named<T: Copy>(
+    v: &Fields,
+    (given, field): (Option<&Spanned<String>>, &str),
+    default: T,
+    names: &[(&str, T)],
+    message: impl Fn(&str) -> String,
+) -> Result<T> {
+    let Some(s) = given else {
+        return Ok(default);
+    };
+    match names.iter().find(|(n, _)| *n == s.value) {
+        Some((_, t)) => Ok(*t),
+        None => Err(v.src.invalid(s, field, message(&s.value))),
     }
 }
