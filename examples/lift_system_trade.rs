@@ -4,7 +4,6 @@
 //!
 //!     cargo run --release --example lift_system_trade
 
-use acv_loads::craft::Craft;
 use acv_loads::dynamics::Model;
 use acv_loads::environment::{Environment, GridSpec, SeaSpectrum};
 use acv_loads::loads::{LoadKind, StationSpec, Stations};
@@ -22,7 +21,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 "design_point: {{ design_flow: {flow}, cutoff_pressure_ratio: {ratio}, shape: linear }}"
             );
             let text = base.replace("coefficients: { f1: 5219.6, f2: -11.0, f3: 0.0 }", &fan);
-            let craft = Craft::from_yaml("trade.yaml", &text)?;
+            let craft = acv_loads::read_craft("trade.yaml", &text)?;
             let cfg = craft.configuration(0);
             let model = Model::new(&cfg);
             let st = Stations::new(&cfg, &StationSpec::default())?;

@@ -23,4 +23,5 @@ mod test_rng;
 pub mod units;
 mod validate;
 
+pub use dynamics::read_craft;
 pub use error::{Error, Result};

@@ -14,7 +14,17 @@ pub(crate) struct Fields<'a> {
     pub units: UnitSystem,
 }
 
-type Q = Spanned<RawQuantity>;
+/// A number of an input file as written, with its place.
+pub(crate) type Q = Spanned<RawQuantity>;
+
+/// A plain number with no place in any file: what a craft built in code validates, in SI.
+pub(crate) fn si(value: f64) -> Q {
+    Spanned::new(
+        RawQuantity::Plain(value),
+        serde_saphyr::Location::UNKNOWN,
+        serde_saphyr::Location::UNKNOWN,
+    )
+}
 
 impl Fields<'_> {
     pub fn q(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
@@ -59,6 +69,60 @@ impl Fields<'_> {
             ));
         }
         Ok(v)
+    }
+    /// A density checked against the plausible range of `what`, so that a density in the
+    /// other unit system (1025 in a US file, 500× sea water) is caught rather than scaling
+    /// every hydrostatic term.
+    pub fn density_in_range(
+        &self,
+        value: f64,
+        q: &Q,
+        field: &str,
+        lo: f64,
+        hi: f64,
+        what: &str,
+    ) -> Result<f64> {
+        if (lo..=hi).contains(&value) {
+            return Ok(value);
+        }
+        let u = self.units;
+        let show = |x: f64| crate::fmt::fmt_sig(Dim::Density.from_si(x, u));
+        Err(self.src.invalid(
+            q,
+            field,
+            format!(
+                "{} {l} is not the density of {what} ({} to {} {l}); is the value in the other unit system?",
+                show(value),
+                show(lo),
+                show(hi),
+                l = Dim::Density.label(u)
+            ),
+        ))
+    }
+    /// The index of a named weight condition among `conditions`; none named: the first.
+    pub fn condition_index(
+        &self,
+        conditions: &[String],
+        name: Option<&Spanned<String>>,
+        field: &str,
+    ) -> Result<usize> {
+        match name {
+            None => Ok(0),
+            Some(n) => conditions
+                .iter()
+                .position(|c| *c == n.value)
+                .ok_or_else(|| {
+                    self.src.invalid(
+                        n,
+                        field,
+                        format!(
+                            "`{}` is not a weight condition; the craft defines {}",
+                            n.value,
+                            conditions.join(", ")
+                        ),
+                    )
+                }),
+        }
     }
     pub fn sums_to_one(&self, at: &Q, field: &str, sum: f64) -> Result<()> {
         if (sum - 1.0).abs() > PROBABILITY_TOLERANCE {

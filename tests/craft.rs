@@ -12,7 +12,7 @@ fn aalc() -> String {
 
 fn with_fan(fan: &str) -> Craft {
     let text = aalc().replace("coefficients: { f1: 5219.6, f2: -11.0, f3: 0.0 }", fan);
-    Craft::from_yaml("fan.yaml", &text).unwrap_or_else(|e| panic!("{e}"))
+    acv_loads::read_craft("fan.yaml", &text).unwrap_or_else(|e| panic!("{e}"))
 }
 
 #[test]
@@ -41,7 +41,9 @@ fn fan_design_point_gives_the_slope_of_its_shape() {
 }
 
 fn error_of(text: &str) -> String {
-    Craft::from_yaml("bad.yaml", text).unwrap_err().to_string()
+    acv_loads::read_craft("bad.yaml", text)
+        .unwrap_err()
+        .to_string()
 }
 
 #[test]
@@ -133,7 +135,7 @@ fn us_and_si_craft_tables_agree_row_by_row() {
     use acv_loads::units::UnitSystem;
     let read = |f: &str| {
         let p = format!("{}/data/craft/{f}", env!("CARGO_MANIFEST_DIR"));
-        Craft::from_yaml(f, &std::fs::read_to_string(p).unwrap()).unwrap()
+        acv_loads::read_craft(f, &std::fs::read_to_string(p).unwrap()).unwrap()
     };
     let (ft, lb, slug) = (0.3048, 4.448_221_615_260_5, 14.593_902_937_206_4);
     // unit label → SI value of one such unit (NIST SP 811 factors).

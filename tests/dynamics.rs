@@ -342,9 +342,9 @@ fn uniform_craft_pitch_frequency_match() {
     spec.zeta = 0.2;
     let text = spec.yaml();
     let craft = with_timeout(30, move || {
-        acv_loads::craft::Craft::from_yaml("uniform.yaml", &text).map_err(|e| e.to_string())
+        acv_loads::read_craft("uniform.yaml", &text).map_err(|e| e.to_string())
     })
-    .expect("Craft::from_yaml did not return within 30 s")
+    .expect("read_craft did not return within 30 s")
     .unwrap_or_else(|e| panic!("rejected: {e}"));
     let cfg = craft.configuration(0);
     let ixx = 12.0 * 30.0f64.powi(3) / 12.0;
@@ -364,7 +364,7 @@ fn uniform_craft_pitch_frequency_match() {
 /// SVD with no iteration limit (max_niter = 0); for this all-uniform craft with the skirt
 /// values `match_pitch_mode`'s Newton iteration reaches (after the mis-identified mode of
 /// the test above), the complex SVD never converges and `mode_of` spins forever — so
-/// `Craft::from_yaml` hangs on such a craft file. Mode shapes now come from inverse
+/// `read_craft` hangs on such a craft file. Mode shapes now come from inverse
 /// iteration (three LU solves per start), which always terminates.
 #[test]
 fn mode_identification_terminates() {
@@ -645,8 +645,7 @@ skirt:
   damping_acts_on: relative_velocity
 ";
     let (omega, zeta) = (0.8362382684358124, 0.3471175972609876);
-    let craft = acv_loads::craft::Craft::from_yaml("ci.yaml", text)
-        .unwrap_or_else(|e| panic!("rejected: {e}"));
+    let craft = acv_loads::read_craft("ci.yaml", text).unwrap_or_else(|e| panic!("rejected: {e}"));
     let m = Model::new(&craft.configuration(0));
     let pitch = m.mode_of(1).expect("a pitch mode");
     assert!(close(pitch.natural_frequency_rad_s, omega, 1e-9, 0.0));

@@ -49,7 +49,7 @@ use common::small_mission_text as small_text;
 
 fn aalc_craft() -> Craft {
     let p = root().join("data/craft/aalc-150.yaml");
-    Craft::from_yaml("aalc-150.yaml", &std::fs::read_to_string(p).unwrap()).unwrap()
+    acv_loads::read_craft("aalc-150.yaml", &std::fs::read_to_string(p).unwrap()).unwrap()
 }
 
 /// The small AALC mission, run once and shared.

@@ -185,7 +185,7 @@ proptest! {
         let file = ["aalc-150.yaml", "asev-150.yaml"][which];
         let (text, was) = mutate(&read(&format!("data/craft/{file}")), token, value);
         let ctx = format!("{file}: `{was}` → `{}`", HOSTILE[value]);
-        guarded(60, move || match Craft::from_yaml(file, &text) {
+        guarded(60, move || match acv_loads::read_craft(file, &text) {
             Ok(craft) => {
                 exercise_craft(&craft);
                 // The hull beam, hard points and slam law only act in a mission.

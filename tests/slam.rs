@@ -580,7 +580,7 @@ fn modal_static_sum_approaches_the_quasi_static_slam_on_a_uniform_craft() {
     // its truncated modal series (inertia relief); at mid-length it is within 10 %.
     let spec = uniform_spec();
     let text = spec.yaml() + "hull_beam: { ei: 2.0e10, gj: 3.0e10 }\n";
-    let craft = Craft::from_yaml("uniform.yaml", &text).unwrap();
+    let craft = acv_loads::read_craft("uniform.yaml", &text).unwrap();
     let cfg = craft.configuration(0);
     let st = stations(&cfg);
     let mid = st.mid_index(&cfg);
@@ -751,8 +751,8 @@ fn zero_modal_damping_reproduces_the_undamped_spectrum_exactly() {
     // is the paper's undamped closed form itself (not the damped solver at ζ = 0).
     let base = shipped_text("aalc-150.yaml");
     let zero = aalc_with_slam_line("modal_damping_ratio: 0");
-    let a = Craft::from_yaml("a.yaml", &base).unwrap();
-    let b = Craft::from_yaml("b.yaml", &zero).unwrap();
+    let a = acv_loads::read_craft("a.yaml", &base).unwrap();
+    let b = acv_loads::read_craft("b.yaml", &zero).unwrap();
     assert_eq!(a, b);
     assert_eq!(a.slam.as_ref().unwrap().modal_damping_ratio, 0.0);
     let (_, la) = limit_loads(&one_cell_mission(&base, "{ heavy: 1.0 }"));
@@ -1142,7 +1142,7 @@ fn slam_law_without_hull_beam_is_flagged_not_silently_zero() {
     let slam_at = base.find("slam:\n").unwrap();
     assert!(beam_at < slam_at);
     let no_beam = format!("{}{}", &base[..beam_at], &base[slam_at..]);
-    assert!(Craft::from_yaml("b.yaml", &no_beam)
+    assert!(acv_loads::read_craft("b.yaml", &no_beam)
         .unwrap()
         .hull_beam
         .is_none());

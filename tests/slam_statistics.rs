@@ -12,7 +12,7 @@ fn aalc() -> Craft {
         "/data/craft/aalc-150.yaml"
     ))
     .unwrap();
-    Craft::from_yaml("aalc-150.yaml", &text).unwrap()
+    acv_loads::read_craft("aalc-150.yaml", &text).unwrap()
 }
 
 /// rms relative velocity at the bow centre with the spectrum cut off at `cutoff` × ω_p.
@@ -73,13 +73,15 @@ fn slam_inputs_that_make_no_sense_are_refused() {
         "pressure_coefficient: { coefficient: 4.0, area: 128 }",
         "table: { velocity: [0, 5, 10], force: [0, 80000, 60000] }",
     );
-    let e = Craft::from_yaml("t.yaml", &table).unwrap_err().to_string();
+    let e = acv_loads::read_craft("t.yaml", &table)
+        .unwrap_err()
+        .to_string();
     assert!(
         e.contains("not monotone") && e.starts_with("t.yaml:"),
         "{e}"
     );
     let negative = base.replace("pulse_duration: 0.09", "pulse_duration: -0.09");
-    let e = Craft::from_yaml("n.yaml", &negative)
+    let e = acv_loads::read_craft("n.yaml", &negative)
         .unwrap_err()
         .to_string();
     assert!(
@@ -87,10 +89,14 @@ fn slam_inputs_that_make_no_sense_are_refused() {
         "{e}"
     );
     let ei = base.replace("ei: 1.57e10", "ei: -1.57e10");
-    let e = Craft::from_yaml("e.yaml", &ei).unwrap_err().to_string();
+    let e = acv_loads::read_craft("e.yaml", &ei)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("hull_beam.ei"), "{e}");
     let off = base.replace("{ name: bow centre, x: 82.2,", "{ name: bow centre, x: 90,");
-    let e = Craft::from_yaml("o.yaml", &off).unwrap_err().to_string();
+    let e = acv_loads::read_craft("o.yaml", &off)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("off the hull"), "{e}");
 }
 
@@ -118,7 +124,7 @@ fn modal_damping_ratio_outside_zero_to_one_is_refused_at_its_line() {
         ("1.5", "must be below 1"),
         ("\"2 kn\"", ""),
     ] {
-        let e = Craft::from_yaml("z.yaml", &with(zeta))
+        let e = acv_loads::read_craft("z.yaml", &with(zeta))
             .unwrap_err()
             .to_string();
         assert!(
@@ -130,13 +136,13 @@ fn modal_damping_ratio_outside_zero_to_one_is_refused_at_its_line() {
     }
     // Non-finite numbers are refused by the YAML reader itself, still at the line.
     for zeta in [".nan", ".inf"] {
-        let e = Craft::from_yaml("z.yaml", &with(zeta))
+        let e = acv_loads::read_craft("z.yaml", &with(zeta))
             .unwrap_err()
             .to_string();
         assert!(e.starts_with(&format!("z.yaml:{line}:")), "ζ = {zeta}: {e}");
     }
     for zeta in ["0", "0.02", "0.999"] {
-        let c = Craft::from_yaml("z.yaml", &with(zeta)).unwrap();
+        let c = acv_loads::read_craft("z.yaml", &with(zeta)).unwrap();
         let expected: f64 = zeta.parse().unwrap();
         assert_eq!(c.slam.unwrap().modal_damping_ratio, expected);
     }

@@ -294,7 +294,7 @@ fn parse_length(s: &str) -> std::result::Result<f64, String> {
 pub fn load_craft(path: &Path) -> Result<Craft> {
     let text = std::fs::read_to_string(path)
         .with_context(|| format!("cannot read craft file {}", path.display()))?;
-    Ok(Craft::from_yaml(&path.display().to_string(), &text)?)
+    Ok(acv_loads::read_craft(&path.display().to_string(), &text)?)
 }
 
 /// Writes files atomically: every one to a temporary name beside it first, then the

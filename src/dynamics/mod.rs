@@ -12,10 +12,12 @@
 //! compression under the hull is w + η. Complex amplitudes are per unit η0 with the
 //! phase relative to the surface elevation at the c.g.
 
+mod calibrate;
 pub mod integrals;
 
 use crate::craft::{Bedspring, Configuration, Craft, SkirtDamping};
 use crate::error::{Error, Result};
+pub use calibrate::{calibrate, read_craft};
 use integrals::WaveIntegrals;
 use nalgebra::{Matrix4, SMatrix, Vector4};
 use num_complex::Complex64;
@@ -251,7 +253,7 @@ impl Model {
 
     /// First-order state matrix of the free system, state [z, θ, φ, ż, θ̇, φ̇, m_B]; `None`
     /// when the rigid-body mass matrix is singular (a craft file refuses that, see
-    /// `Craft::from_yaml`, but a `Configuration` built by hand may have it).
+    /// `CraftSpec::from_yaml`, but a `Configuration` built by hand may have it).
     pub fn state_matrix(&self) -> Option<SMatrix<f64, 7, 7>> {
         let m3 = self.a.fixed_view::<3, 3>(0, 0).into_owned();
         let minv = m3.try_inverse()?;

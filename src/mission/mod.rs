@@ -172,7 +172,7 @@ impl Mission {
                 format!("cannot read the craft file `{}`: {e}", raw.craft.value),
             )
         })?;
-        let craft = Craft::from_yaml(&craft_name, &craft_text)?;
+        let craft = crate::read_craft(&craft_name, &craft_text)?;
         let units = raw.units.unwrap_or(craft.units);
         let v = crate::validate::Fields { src: &src, units };
 

@@ -140,13 +140,13 @@ impl Spec {
     /// deep, leaky cushion can make heave unstable: ~5 % of the random craft below). Property
     /// tests draw stable craft only; every other refusal still fails the test.
     pub fn is_stable(&self) -> bool {
-        !matches!(Craft::from_yaml("test.yaml", &self.yaml()),
+        !matches!(acv_loads::read_craft("test.yaml", &self.yaml()),
             Err(e) if e.to_string().contains("is unstable on its cushion"))
     }
 
     pub fn craft(&self) -> Craft {
         let text = self.yaml();
-        Craft::from_yaml("test.yaml", &text)
+        acv_loads::read_craft("test.yaml", &text)
             .unwrap_or_else(|e| panic!("test craft rejected: {e}\n{text}"))
     }
 
@@ -172,7 +172,7 @@ pub fn with_timeout<T: Send + 'static>(
 pub fn shipped(file: &str) -> Craft {
     let path = format!("{}/data/craft/{file}", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    Craft::from_yaml(file, &text).unwrap_or_else(|e| panic!("{e}"))
+    acv_loads::read_craft(file, &text).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// Deep-water wave of wavenumber k met at heading χ (rad, 180° head seas) and speed U:
