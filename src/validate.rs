@@ -26,7 +26,66 @@ pub(crate) fn si(value: f64) -> Q {
     )
 }
 
+/// A hard bound on a physical input, SI, and why a value beyond it is no craft's.
+pub(crate) struct Bound {
+    pub lo_si: f64,
+    pub hi_si: f64,
+    pub why: &'static str,
+}
+
 impl Fields<'_> {
+    /// `value` (the SI value of `q`) within the hard bound `b`.
+    pub fn within(&self, value: f64, q: &Q, dim: Dim, field: &str, b: &Bound) -> Result<f64> {
+        if (b.lo_si..=b.hi_si).contains(&value) {
+            return Ok(value);
+        }
+        let u = self.units;
+        let show = |x: f64| crate::fmt::fmt_sig(dim.from_si(x, u));
+        let unit = match dim.label(u) {
+            "" | "-" => String::new(),
+            l => format!(" {l}"),
+        };
+        Err(self.src.invalid(
+            q,
+            field,
+            format!(
+                "{}{unit} lies outside the hard bound {} to {}{unit} ({})",
+                show(value),
+                show(b.lo_si),
+                show(b.hi_si),
+                b.why
+            ),
+        ))
+    }
+    /// A positive value within the hard bound `b`.
+    pub fn positive_within(&self, q: &Q, dim: Dim, field: &str, b: &Bound) -> Result<f64> {
+        let v = self.positive(q, dim, field)?;
+        self.within(v, q, dim, field, b)
+    }
+    /// A non-negative value within the hard bound `b`.
+    pub fn non_negative_within(&self, q: &Q, dim: Dim, field: &str, b: &Bound) -> Result<f64> {
+        let v = self.non_negative(q, dim, field)?;
+        self.within(v, q, dim, field, b)
+    }
+    /// Any finite value within the hard bound `b`.
+    pub fn q_within(&self, q: &Q, dim: Dim, field: &str, b: &Bound) -> Result<f64> {
+        let v = self.q(q, dim, field)?;
+        self.within(v, q, dim, field, b)
+    }
+    /// A positive optional value within the hard bound `b`, or its default (SI).
+    pub fn opt_within(
+        &self,
+        q: &Option<Q>,
+        dim: Dim,
+        field: &str,
+        default_si: f64,
+        b: &Bound,
+    ) -> Result<f64> {
+        match q {
+            Some(q) => self.positive_within(q, dim, field, b),
+            None => Ok(default_si),
+        }
+    }
     pub fn q(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
         q.value
             .to_si(dim, self.units)

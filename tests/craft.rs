@@ -208,3 +208,127 @@ fn us_and_si_craft_tables_agree_row_by_row() {
         );
     }
 }
+
+/// A US-unit number of the AALC file in SI, converted exactly as the file reader does.
+fn us(value: f64, dim: acv_loads::units::Dim) -> f64 {
+    acv_loads::units::RawQuantity::Plain(value)
+        .to_si(dim, acv_loads::units::UnitSystem::Us)
+        .unwrap()
+}
+
+/// data/craft/aalc-150.yaml, section by section, in code.
+fn aalc_in_code() -> acv_loads::craft::CraftBuilder {
+    use acv_loads::craft::{CraftBuilder, DampingForm, Weight};
+    use acv_loads::units::{Dim::*, UnitSystem};
+    let per = |heavy: f64, light: f64| {
+        Weight::PerCondition(vec![
+            ("heavy".to_string(), us(heavy, Force)),
+            ("light".to_string(), us(light, Force)),
+        ])
+    };
+    let same = |w: f64| Weight::Same(us(w, Force));
+    let at = |x: f64, y: f64| (us(x, Length), us(y, Length));
+    let mut b = CraftBuilder::new("AALC-150 (5 ft skirt)", UnitSystem::Us)
+        .cushion(us(82.2, Length), us(42.0, Length), us(5.0, Length))
+        .conditions(&["heavy", "light"])
+        .uniform_weight_per_length(us(1581.5, ForcePerLength));
+    let items = [
+        ("propulsion port", at(8.0, -13.0), same(20000.0)),
+        ("propulsion stbd", at(8.0, 13.0), same(20000.0)),
+        ("lift system port", at(62.0, -16.0), same(12000.0)),
+        ("lift system stbd", at(62.0, 16.0), same(12000.0)),
+        ("fuel port", at(48.0, -8.0), per(13000.0, 1300.0)),
+        ("fuel stbd", at(48.0, 8.0), per(13000.0, 1300.0)),
+        ("payload 1", at(30.0, 0.0), per(25000.0, 0.0)),
+        ("payload 2", at(42.0, 0.0), per(25000.0, 0.0)),
+        ("payload 3", at(54.0, 0.0), per(25000.0, 0.0)),
+        ("payload 4", at(66.0, 0.0), per(25000.0, 0.0)),
+    ];
+    for (name, (x, y), w) in items {
+        b = b.item(name, x, y, w);
+    }
+    b = b
+        .fan_coefficients(
+            us(5219.6, VolumeFlow),
+            us(-11.0, FlowPerPressure),
+            us(0.0, FlowPerPressureSquared),
+        )
+        .leakage(0.6, us(40.0, Length))
+        .atmosphere(us(2116.2, Pressure), us(0.002377, Density), 1.4)
+        .water_density(us(1.9905, Density))
+        .pitch_natural_frequency(1.5, 0.25)
+        .measured_at("heavy")
+        .damping_acts_on(DampingForm::HullVelocity);
+    for (name, y, width) in [
+        ("bow centre", 0.0, 16.0),
+        ("bow stbd", 17.0, 8.0),
+        ("bow port", -17.0, 8.0),
+    ] {
+        b = b.hard_point(name, at(82.2, y), us(5.0, Length), at(8.0, width));
+    }
+    b.hull_beam(
+        us(1.57e10, FlexuralRigidity),
+        us(2.2e10, FlexuralRigidity),
+        None,
+        None,
+    )
+    .slam_pulse_duration(0.09)
+    .slam_pressure_coefficient(4.0, us(128.0, Area))
+}
+
+#[test]
+fn aalc_built_in_code_is_the_aalc_of_the_craft_file() {
+    use acv_loads::dynamics::{Encounter, Model};
+    let from_file = acv_loads::read_craft("aalc-150.yaml", &aalc()).unwrap();
+    let in_code = acv_loads::dynamics::calibrate(aalc_in_code().build().unwrap()).unwrap();
+    assert_eq!(in_code, from_file);
+    for i in 0..from_file.conditions.len() {
+        let (a, b) = (in_code.configuration(i), from_file.configuration(i));
+        assert_eq!(a, b);
+        let (ma, mb) = (Model::new(&a), Model::new(&b));
+        for omega in [0.3, 0.8, 1.5, 3.0] {
+            let e = Encounter::deep_water(omega, 18.0, 0.75 * std::f64::consts::PI);
+            let (ra, rb) = (ma.solve(e).unwrap(), mb.solve(e).unwrap());
+            assert_eq!((ra.heave, ra.pitch, ra.roll), (rb.heave, rb.pitch, rb.roll));
+        }
+    }
+}
+
+#[test]
+fn a_craft_built_in_code_is_validated_as_a_file_is() {
+    let e = aalc_in_code()
+        .cushion(-1.0, 12.8, 1.5)
+        .build()
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        e,
+        "craft `AALC-150 (5 ft skirt)` (built in code): `cushion.length`: must be positive, got -1"
+    );
+    let e = aalc_in_code()
+        .measured_at("laden")
+        .build()
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("`skirt.measured_at`: `laden` is not a weight condition"),
+        "{e}"
+    );
+    let e = acv_loads::dynamics::calibrate(
+        aalc_in_code()
+            .pitch_natural_frequency(1.5, 1.5)
+            .build()
+            .unwrap(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("`skirt.pitch_natural_frequency`: a pitch damping ratio of 1.5"),
+        "{e}"
+    );
+    let e = acv_loads::craft::CraftBuilder::new("bare", acv_loads::units::UnitSystem::Si)
+        .build()
+        .unwrap_err()
+        .to_string();
+    assert_eq!(e, "craft `bare` built in code: no cushion given");
+}

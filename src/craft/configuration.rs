@@ -8,19 +8,26 @@ use super::{Bedspring, Craft, DampingForm};
 /// A rectangle in c.g. axes, m.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Planform {
+    /// Aft edge, m (negative: aft of the c.g.).
     pub x_aft_m: f64,
+    /// Forward edge, m.
     pub x_fwd_m: f64,
+    /// Port edge, m (negative: to port of the c.g.).
     pub y_port_m: f64,
+    /// Starboard edge, m.
     pub y_stbd_m: f64,
 }
 
 impl Planform {
+    /// Fore-and-aft length, m.
     pub fn length_m(&self) -> f64 {
         self.x_fwd_m - self.x_aft_m
     }
+    /// Athwartships beam, m.
     pub fn beam_m(&self) -> f64 {
         self.y_stbd_m - self.y_port_m
     }
+    /// Area, m².
     pub fn area_m2(&self) -> f64 {
         self.length_m() * self.beam_m()
     }
@@ -44,6 +51,7 @@ impl Planform {
     pub fn shape_vector(&self) -> [f64; 3] {
         [self.moment(0, 0), -self.moment(1, 0), self.moment(0, 1)]
     }
+    /// Whether (x, y) in c.g. axes lies on the rectangle, edges included to rounding.
     pub fn contains(&self, x_m: f64, y_m: f64) -> bool {
         let tol = 1e-9 * self.length_m().max(self.beam_m());
         x_m >= self.x_aft_m - tol
@@ -56,28 +64,40 @@ impl Planform {
 /// A discrete mass in c.g. axes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PointMass {
+    /// The mass item's name.
     pub name: String,
+    /// Its mass in this condition, kg.
     pub mass_kg: f64,
+    /// Forward of the c.g., m.
     pub x_m: f64,
+    /// To starboard of the c.g., m.
     pub y_m: f64,
 }
 
 /// Everything derived for one weight condition, in c.g. axes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Configuration {
+    /// The weight condition's name.
     pub condition: String,
+    /// The cushion planform in c.g. axes.
     pub planform: Planform,
+    /// Total mass M, kg.
     pub mass_kg: f64,
     /// Uniform part, per unit planform area.
     pub mass_per_area_kg_m2: f64,
+    /// The discrete masses of this condition (those with mass), c.g. axes.
     pub points: Vec<PointMass>,
     /// c.g. in user axes.
     pub cg_from_aft_m: f64,
+    /// c.g. to starboard of the centreline, m.
     pub cg_y_m: f64,
     /// Rigid-body mass matrix M_ij = Σ m ψ_i ψ_j, ψ = (1, −x, y): [[M,0,0],[0,Iθ,−Ixy],[0,−Ixy,Iφ]].
     pub mass_matrix: [[f64; 3]; 3],
+    /// Equilibrium cushion pressure p̄ = Mg/A, Pa (0 hull-borne).
     pub pressure_pa: f64,
+    /// Fan flow at p̄, m³/s.
     pub flow_m3_s: f64,
+    /// Fan-curve slope F_c at p̄, m⁵/(N·s).
     pub fan_slope_m5_per_ns: f64,
     /// Fan conductance R1 = F_c − Q̄/(2p̄), negative for a stable lift system.
     pub r1_m5_per_ns: f64,
@@ -85,6 +105,7 @@ pub struct Configuration {
     pub cb_pa_per_m3: f64,
     /// Heave-dependent leakage G = C_D C (2 p̄/ρ_A)^½.
     pub g_m2_s: f64,
+    /// The skirt bedspring (hull-borne: the water's).
     pub bedspring: Bedspring,
     /// Added mass per unit planform area acting on the relative motion (floating hull only).
     pub added_mass_kg_per_m2: f64,
@@ -92,12 +113,16 @@ pub struct Configuration {
     pub surface_depth_m: f64,
     /// On cushion (cushion and fan active) or hull-borne.
     pub on_cushion: bool,
+    /// Air density ρ_A, kg/m³.
     pub air_density_kg_m3: f64,
+    /// Water density ρ_w, kg/m³.
     pub water_density_kg_m3: f64,
+    /// Acceleration of gravity, m/s².
     pub gravity_mps2: f64,
 }
 
 impl Configuration {
+    /// Cushion length L, m.
     pub fn length_m(&self) -> f64 {
         self.planform.length_m()
     }
@@ -105,12 +130,15 @@ impl Configuration {
     pub fn m_ratio(&self) -> f64 {
         self.planform.x_fwd_m / self.planform.length_m()
     }
+    /// Pitch inertia I_θ about the c.g., kg·m².
     pub fn pitch_inertia_kgm2(&self) -> f64 {
         self.mass_matrix[1][1]
     }
+    /// Roll inertia I_φ about the c.g., kg·m².
     pub fn roll_inertia_kgm2(&self) -> f64 {
         self.mass_matrix[2][2]
     }
+    /// Product of inertia I_xy about the c.g., kg·m².
     pub fn product_of_inertia_kgm2(&self) -> f64 {
         -self.mass_matrix[1][2]
     }
@@ -118,6 +146,7 @@ impl Configuration {
     pub fn pitch_stiffness_nm_per_rad(&self) -> f64 {
         self.bedspring.stiffness_n_per_m3 * self.planform.moment(2, 0)
     }
+    /// K_φ = k_a ∫∫ y² dA.
     pub fn roll_stiffness_nm_per_rad(&self) -> f64 {
         self.bedspring.stiffness_n_per_m3 * self.planform.moment(0, 2)
     }

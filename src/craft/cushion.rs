@@ -1,6 +1,7 @@
 //! The `cushion` section: the rectangular planform L × B and the skirt depth (seed 000's
 //! rectangular cushion; docs/input-format.md "cushion").
 
+use super::bounds;
 use crate::error::Result;
 use crate::units::Dim;
 use crate::validate::{Fields, Q};
@@ -33,14 +34,30 @@ pub(crate) struct Cushion {
 
 impl Cushion {
     pub fn from_input(raw: &CushionIn, v: &Fields) -> Result<Cushion> {
-        let length_m = v.positive(&raw.length, Dim::Length, "cushion.length")?;
-        let beam_m = v.positive(&raw.beam, Dim::Length, "cushion.beam")?;
-        let skirt_depth_m = v.positive(&raw.depth, Dim::Length, "cushion.depth")?;
-        let volume_m3 = v.opt(
+        let length_m = v.positive_within(
+            &raw.length,
+            Dim::Length,
+            "cushion.length",
+            &bounds::CUSHION_LENGTH,
+        )?;
+        let beam_m = v.positive_within(
+            &raw.beam,
+            Dim::Length,
+            "cushion.beam",
+            &bounds::CUSHION_BEAM,
+        )?;
+        let skirt_depth_m = v.positive_within(
+            &raw.depth,
+            Dim::Length,
+            "cushion.depth",
+            &bounds::CUSHION_DEPTH,
+        )?;
+        let volume_m3 = v.opt_within(
             &raw.volume,
             Dim::Volume,
             "cushion.volume",
             length_m * beam_m * skirt_depth_m,
+            &bounds::CUSHION_VOLUME,
         )?;
         Ok(Cushion {
             length_m,

@@ -2,6 +2,7 @@
 //! whose clearance above the water sets the slam (DESIGN §6), each with the footprint over
 //! which the relative motion is averaged; docs/input-format.md "hard_structure".
 
+use super::bounds;
 use super::cushion::Cushion;
 use crate::error::Result;
 use crate::units::Dim;
@@ -89,16 +90,23 @@ impl HardPoint {
             name: h.name.clone(),
             x_from_aft_m: x,
             y_m: y,
-            height_m: v.positive(&h.height, Dim::Length, &f("height"))?,
-            footprint_length_m: v.positive(
+            height_m: v.positive_within(
+                &h.height,
+                Dim::Length,
+                &f("height"),
+                &bounds::HARD_POINT_HEIGHT,
+            )?,
+            footprint_length_m: v.positive_within(
                 &h.footprint_length,
                 Dim::Length,
                 &f("footprint_length"),
+                &bounds::FOOTPRINT,
             )?,
-            footprint_width_m: v.positive(
+            footprint_width_m: v.positive_within(
                 &h.footprint_width,
                 Dim::Length,
                 &f("footprint_width"),
+                &bounds::FOOTPRINT,
             )?,
         })
     }

@@ -1,6 +1,7 @@
 //! The `hull_beam` section: the uniform hull girder of the structural-dynamic slam (free-free
 //! Euler–Bernoulli bending and St Venant torsion); docs/input-format.md "hull_beam".
 
+use super::bounds;
 use crate::error::Result;
 use crate::units::Dim;
 use crate::validate::{Fields, Q};
@@ -35,21 +36,39 @@ pub struct HullBeam {
 impl HullBeam {
     pub(crate) fn from_input(b: &HullBeamIn, v: &Fields) -> Result<HullBeam> {
         Ok(HullBeam {
-            ei_nm2: v.positive(&b.ei, Dim::FlexuralRigidity, "hull_beam.ei")?,
-            gj_nm2_per_rad: v.positive(&b.gj, Dim::FlexuralRigidity, "hull_beam.gj")?,
+            ei_nm2: v.positive_within(
+                &b.ei,
+                Dim::FlexuralRigidity,
+                "hull_beam.ei",
+                &bounds::HULL_EI_GJ,
+            )?,
+            gj_nm2_per_rad: v.positive_within(
+                &b.gj,
+                Dim::FlexuralRigidity,
+                "hull_beam.gj",
+                &bounds::HULL_EI_GJ,
+            )?,
             mass_per_length_kg_per_m: b
                 .mass_per_length
                 .as_ref()
-                .map(|q| v.positive(q, Dim::MassPerLength, "hull_beam.mass_per_length"))
+                .map(|q| {
+                    v.positive_within(
+                        q,
+                        Dim::MassPerLength,
+                        "hull_beam.mass_per_length",
+                        &bounds::HULL_MASS_PER_LENGTH,
+                    )
+                })
                 .transpose()?,
             polar_inertia_per_length_kgm: b
                 .polar_inertia_per_length
                 .as_ref()
                 .map(|q| {
-                    v.positive(
+                    v.positive_within(
                         q,
                         Dim::InertiaPerLength,
                         "hull_beam.polar_inertia_per_length",
+                        &bounds::HULL_POLAR_INERTIA_PER_LENGTH,
                     )
                 })
                 .transpose()?,

@@ -3,6 +3,7 @@
 //! point; leakage through the effective perimeter C whose hover gap varies with heave
 //! (Eq. A12); docs/input-format.md "lift".
 
+use super::bounds;
 use super::cushion::Cushion;
 use super::mass::{total_mass_kg, Mass};
 use crate::error::Result;
@@ -153,15 +154,17 @@ impl Lift {
         g_mps2: f64,
     ) -> Result<Lift> {
         let atmosphere = atmosphere(raw.atmosphere.as_ref(), v)?;
-        let leakage_discharge_coefficient = v.positive(
+        let leakage_discharge_coefficient = v.positive_within(
             &raw.leakage.discharge_coefficient,
             Dim::Dimensionless,
             "lift.leakage.discharge_coefficient",
+            &bounds::LEAKAGE_DISCHARGE_COEFFICIENT,
         )?;
-        let leakage_perimeter_m = v.non_negative(
+        let leakage_perimeter_m = v.non_negative_within(
             &raw.leakage.perimeter,
             Dim::Length,
             "lift.leakage.perimeter",
+            &bounds::LEAKAGE_PERIMETER,
         )?;
         let design_pressure_pa = |condition: usize| {
             let m = mass.uniform_mass_per_length_kg_per_m;
@@ -193,11 +196,12 @@ impl Lift {
 
 fn atmosphere(atm: Option<&AtmosphereIn>, v: &Fields) -> Result<Atmosphere> {
     let atmosphere = Atmosphere {
-        pressure_pa: v.opt(
+        pressure_pa: v.opt_within(
             &atm.and_then(|a| a.pressure.clone()),
             Dim::Pressure,
             "lift.atmosphere.pressure",
             101_325.0,
+            &bounds::ATMOSPHERE_PRESSURE,
         )?,
         density_kg_m3: v.opt(
             &atm.and_then(|a| a.density.clone()),
@@ -205,11 +209,12 @@ fn atmosphere(atm: Option<&AtmosphereIn>, v: &Fields) -> Result<Atmosphere> {
             "lift.atmosphere.density",
             1.225,
         )?,
-        gamma: v.opt(
+        gamma: v.opt_within(
             &atm.and_then(|a| a.gamma.clone()),
             Dim::Dimensionless,
             "lift.atmosphere.gamma",
             1.4,
+            &bounds::ATMOSPHERE_GAMMA,
         )?,
     };
     if let Some(q) = atm.and_then(|a| a.density.as_ref()) {
@@ -234,10 +239,25 @@ fn fan(
 ) -> Result<FanCurve> {
     Ok(match raw {
         FanIn::Coefficients { f1, f2, f3 } => FanCurve {
-            f1_m3_s: v.q(f1, Dim::VolumeFlow, "lift.fan.coefficients.f1")?,
-            f2_m5_per_ns: v.q(f2, Dim::FlowPerPressure, "lift.fan.coefficients.f2")?,
+            f1_m3_s: v.q_within(
+                f1,
+                Dim::VolumeFlow,
+                "lift.fan.coefficients.f1",
+                &bounds::FAN_F1,
+            )?,
+            f2_m5_per_ns: v.q_within(
+                f2,
+                Dim::FlowPerPressure,
+                "lift.fan.coefficients.f2",
+                &bounds::FAN_F2,
+            )?,
             f3_m7_per_n2s: match f3 {
-                Some(q) => v.q(q, Dim::FlowPerPressureSquared, "lift.fan.coefficients.f3")?,
+                Some(q) => v.q_within(
+                    q,
+                    Dim::FlowPerPressureSquared,
+                    "lift.fan.coefficients.f3",
+                    &bounds::FAN_F3,
+                )?,
                 None => 0.0,
             },
         },
@@ -247,15 +267,17 @@ fn fan(
             shape,
             design_condition,
         } => {
-            let q_design = v.positive(
+            let q_design = v.positive_within(
                 design_flow,
                 Dim::VolumeFlow,
                 "lift.fan.design_point.design_flow",
+                &bounds::FAN_DESIGN_FLOW,
             )?;
-            let ratio = v.positive(
+            let ratio = v.positive_within(
                 cutoff_pressure_ratio,
                 Dim::Dimensionless,
                 "lift.fan.design_point.cutoff_pressure_ratio",
+                &bounds::FAN_CUTOFF_RATIO,
             )?;
             if ratio <= 1.0 {
                 return Err(v.src.invalid(

@@ -2,6 +2,7 @@
 //! discrete weights, each either the same in every condition or given per condition
 //! (docs/input-format.md "mass"). Mass properties follow seed 000 Eq. 33.
 
+use super::bounds;
 use super::cushion::Cushion;
 use super::input::CraftFile;
 use crate::error::{Result, Source};
@@ -71,10 +72,11 @@ impl Mass {
     /// `raw` is the whole file: the planform message quotes the cushion as written.
     pub fn from_input(raw: &CraftFile, v: &Fields, cushion: &Cushion, g_mps2: f64) -> Result<Mass> {
         let conditions = conditions(&raw.mass.conditions, v.src)?;
-        let per_length_weight = v.non_negative(
+        let per_length_weight = v.non_negative_within(
             &raw.mass.uniform_weight_per_length,
             Dim::ForcePerLength,
             "mass.uniform_weight_per_length",
+            &bounds::UNIFORM_WEIGHT_PER_LENGTH,
         )?;
         let items = raw
             .mass
@@ -184,7 +186,7 @@ fn weights_n(
 ) -> Result<Vec<f64>> {
     match &it.weight {
         WeightIn::Same(q) => {
-            let w = v.non_negative(q, Dim::Force, &f("weight"))?;
+            let w = v.non_negative_within(q, Dim::Force, &f("weight"), &bounds::ITEM_WEIGHT)?;
             Ok(vec![w; conditions.len()])
         }
         WeightIn::PerCondition(map) => {
@@ -203,7 +205,12 @@ fn weights_n(
             conditions
                 .iter()
                 .map(|c| match map.get(c) {
-                    Some(q) => v.non_negative(q, Dim::Force, &f(&format!("weight.{c}"))),
+                    Some(q) => v.non_negative_within(
+                        q,
+                        Dim::Force,
+                        &f(&format!("weight.{c}")),
+                        &bounds::ITEM_WEIGHT,
+                    ),
                     None => Err(v.src.invalid(
                         &it.x,
                         &f("weight"),

@@ -18,6 +18,7 @@
 //! `dynamics` layer completes it (`dynamics::calibrate`, or `acv_loads::read_craft` in one
 //! call). [`CraftBuilder`] builds the same spec in code.
 
+mod bounds;
 mod builder;
 mod configuration;
 mod cushion;

@@ -4,6 +4,7 @@
 //! only the dynamic model can turn into k_a and c_a (`dynamics::calibrate`);
 //! docs/input-format.md "skirt".
 
+use super::bounds;
 use crate::error::{Place, Result};
 use crate::units::Dim;
 use crate::validate::{Fields, Q};
@@ -103,18 +104,29 @@ impl Skirt {
     pub fn from_input(raw: &SkirtIn, v: &Fields, conditions: &[String]) -> Result<Skirt> {
         let measured_at =
             v.condition_index(conditions, raw.measured_at.as_ref(), "skirt.measured_at")?;
-        let pitch_damping_ratio = v.positive(
+        let pitch_damping_ratio = v.positive_within(
             &raw.pitch_damping_ratio,
             Dim::Dimensionless,
             "skirt.pitch_damping_ratio",
+            &bounds::PITCH_DAMPING_RATIO,
         )?;
         let pitch = match (&raw.pitch_natural_frequency, &raw.pitch_stiffness) {
             (Some(wq), None) => Pitch::NaturalFrequency {
-                omega_rad_s: v.positive(wq, Dim::Frequency, "skirt.pitch_natural_frequency")?,
+                omega_rad_s: v.positive_within(
+                    wq,
+                    Dim::Frequency,
+                    "skirt.pitch_natural_frequency",
+                    &bounds::PITCH_NATURAL_FREQUENCY,
+                )?,
                 at: v.src.place_of(wq),
             },
             (None, Some(kq)) => Pitch::Stiffness {
-                nm_per_rad: v.positive(kq, Dim::RotationalStiffness, "skirt.pitch_stiffness")?,
+                nm_per_rad: v.positive_within(
+                    kq,
+                    Dim::RotationalStiffness,
+                    "skirt.pitch_stiffness",
+                    &bounds::PITCH_STIFFNESS,
+                )?,
             },
             _ => {
                 return Err(v.src.invalid(

@@ -2,6 +2,7 @@
 //! structural-dynamic slam (half-sine pulse, shock spectrum of seed 003); docs/input-format.md
 //! "slam".
 
+use super::bounds;
 use crate::error::Result;
 use crate::units::Dim;
 use crate::validate::{Fields, Q};
@@ -68,11 +69,12 @@ pub struct SlamSpec {
 impl SlamSpec {
     pub(crate) fn from_input(s: &SlamIn, v: &Fields) -> Result<SlamSpec> {
         Ok(SlamSpec {
-            pulse_duration_s: v.opt(
+            pulse_duration_s: v.opt_within(
                 &s.pulse_duration,
                 Dim::Time,
                 "slam.pulse_duration",
                 DEFAULT_PULSE_DURATION_S,
+                &bounds::SLAM_PULSE_DURATION,
             )?,
             modal_damping_ratio: match &s.modal_damping_ratio {
                 None => 0.0,
@@ -81,15 +83,17 @@ impl SlamSpec {
             law: match &s.force_law {
                 SlamLawIn::PressureCoefficient { coefficient, area } => {
                     SlamLaw::PressureCoefficient {
-                        coefficient: v.positive(
+                        coefficient: v.positive_within(
                             coefficient,
                             Dim::Dimensionless,
                             "slam.force_law.pressure_coefficient.coefficient",
+                            &bounds::SLAM_PRESSURE_COEFFICIENT,
                         )?,
-                        area_m2: v.positive(
+                        area_m2: v.positive_within(
                             area,
                             Dim::Area,
                             "slam.force_law.pressure_coefficient.area",
+                            &bounds::SLAM_AREA,
                         )?,
                     }
                 }
@@ -121,11 +125,25 @@ fn table(velocity: &[Q], force: &[Q], v: &Fields) -> Result<SlamLaw> {
     }
     let vel = velocity
         .iter()
-        .map(|q| v.non_negative(q, Dim::Speed, "slam.force_law.table.velocity"))
+        .map(|q| {
+            v.non_negative_within(
+                q,
+                Dim::Speed,
+                "slam.force_law.table.velocity",
+                &bounds::SLAM_VELOCITY,
+            )
+        })
         .collect::<Result<Vec<_>>>()?;
     let frc = force
         .iter()
-        .map(|q| v.non_negative(q, Dim::Force, "slam.force_law.table.force"))
+        .map(|q| {
+            v.non_negative_within(
+                q,
+                Dim::Force,
+                "slam.force_law.table.force",
+                &bounds::SLAM_FORCE,
+            )
+        })
         .collect::<Result<Vec<_>>>()?;
     for i in 1..vel.len() {
         if vel[i] <= vel[i - 1] {
