@@ -30,12 +30,12 @@ bounds! {
     ATMOSPHERE_GAMMA: 1.0, 5.0 / 3.0, "γ of any gas lies between 1 (isothermal) and 5/3 (monatomic)";
     PITCH_NATURAL_FREQUENCY: 0.0, 50.0, "a pitch period under 0.13 s is no skirt's";
     PITCH_DAMPING_RATIO: 0.0, 10.0, "a skirt damped ten times critically does not oscillate at all";
-    PITCH_STIFFNESS: 0.0, 1e13, "a thousand times the pitch stiffness of the largest craft";
+    PITCH_STIFFNESS: 0.0, 1e13, "nearly a million times the AALC's (1.5e7 N·m/rad)";
     HARD_POINT_HEIGHT: 0.0, 50.0, "hard structure 50 m above the skirt hem never slams";
     FOOTPRINT: 0.0, 1000.0, "a footprint larger than any cushion";
-    HULL_EI_GJ: 0.0, 1e16, "a thousand times the girder stiffness of the largest ships";
+    HULL_EI_GJ: 0.0, 1e16, "far beyond the girder stiffness of the largest ships";
     HULL_MASS_PER_LENGTH: 0.0, 1e7, "10 000 t per metre of hull";
-    HULL_POLAR_INERTIA_PER_LENGTH: 0.0, 1e9, "10 000 t per metre at a 300 m radius of gyration";
+    HULL_POLAR_INERTIA_PER_LENGTH: 0.0, 1e9, "10 000 t per metre at a 10 m radius of gyration";
     SLAM_PULSE_DURATION: 0.0, 10.0, "a 10 s impact is a grounding, not a slam";
     SLAM_PRESSURE_COEFFICIENT: 0.0, 100.0, "flat-bottom impact coefficients are of order 1 to 10";
     SLAM_AREA: 0.0, 1e6, "a slam area larger than any cushion";

@@ -18,6 +18,8 @@
 //! `dynamics` layer completes it (`dynamics::calibrate`, or `acv_loads::read_craft` in one
 //! call). [`CraftBuilder`] builds the same spec in code.
 
+#![warn(missing_docs)]
+
 mod bounds;
 mod builder;
 mod configuration;
