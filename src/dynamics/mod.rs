@@ -14,6 +14,7 @@
 
 mod calibrate;
 pub mod integrals;
+pub mod step;
 
 use crate::craft::{Bedspring, Configuration, Craft, SkirtDamping};
 use crate::error::{Error, Result};
