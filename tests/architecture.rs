@@ -167,7 +167,7 @@ fn graph() -> BTreeMap<Vec<String>, BTreeSet<Vec<String>>> {
 
 /// Upward imports that a refactor in progress still has to remove. Each entry is a debt:
 /// the test fails when one disappears (so the list shrinks) and when a new one appears.
-const KNOWN_UPWARD: &[(&str, &str)] = &[("craft", "dynamics")];
+const KNOWN_UPWARD: &[(&str, &str)] = &[];
 
 #[test]
 fn no_module_imports_from_a_layer_above_it() {
@@ -208,7 +208,6 @@ fn no_module_imports_from_a_layer_above_it() {
 
 /// Cycles between files that a refactor in progress still has to break (same rules).
 const KNOWN_CYCLES: &[(&str, &str)] = &[
-    ("craft", "dynamics"),
     ("environment::grid", "environment::sea"),
     ("report::mission", "report::plot"),
 ];

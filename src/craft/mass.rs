@@ -3,8 +3,7 @@
 //! (docs/input-format.md "mass"). Mass properties follow seed 000 Eq. 33.
 
 use super::bounds;
-use super::cushion::Cushion;
-use super::input::CraftFile;
+use super::cushion::{Cushion, CushionIn};
 use crate::error::{Result, Source};
 use crate::units::Dim;
 use crate::validate::{Fields, Q};
@@ -69,21 +68,26 @@ pub(crate) struct Mass {
 }
 
 impl Mass {
-    /// `raw` is the whole file: the planform message quotes the cushion as written.
-    pub fn from_input(raw: &CraftFile, v: &Fields, cushion: &Cushion, g_mps2: f64) -> Result<Mass> {
-        let conditions = conditions(&raw.mass.conditions, v.src)?;
+    /// `cushion_in` is the cushion as written: the planform message quotes it.
+    pub fn from_input(
+        raw: &MassIn,
+        cushion_in: &CushionIn,
+        v: &Fields,
+        cushion: &Cushion,
+        g_mps2: f64,
+    ) -> Result<Mass> {
+        let conditions = conditions(&raw.conditions, v.src)?;
         let per_length_weight = v.non_negative_within(
-            &raw.mass.uniform_weight_per_length,
+            &raw.uniform_weight_per_length,
             Dim::ForcePerLength,
             "mass.uniform_weight_per_length",
             &bounds::UNIFORM_WEIGHT_PER_LENGTH,
         )?;
         let items = raw
-            .mass
             .items
             .iter()
             .enumerate()
-            .map(|(i, it)| item(raw, v, cushion, &conditions, i, it, g_mps2))
+            .map(|(i, it)| item(cushion_in, v, cushion, &conditions, (i, it), g_mps2))
             .collect::<Result<Vec<_>>>()?;
         let mass = Mass {
             conditions,
@@ -141,12 +145,11 @@ fn conditions(names: &[Spanned<String>], src: &Source) -> Result<Vec<String>> {
 }
 
 fn item(
-    raw: &CraftFile,
+    cushion_in: &CushionIn,
     v: &Fields,
     cushion: &Cushion,
     conditions: &[String],
-    i: usize,
-    it: &MassItemIn,
+    (i, it): (usize, &MassItemIn),
     g_mps2: f64,
 ) -> Result<MassItem> {
     let f = |s: &str| format!("mass.items[{i}] ({}).{s}", it.name);
@@ -163,8 +166,8 @@ fn item(
                 "the weight at x = {}, y = {} lies outside the {} × {} cushion planform (x from the aft edge, y from the centreline)",
                 it.x.value,
                 it.y.as_ref().map(|q| q.value.to_string()).unwrap_or("0".into()),
-                raw.cushion.length.value,
-                raw.cushion.beam.value
+                cushion_in.length.value,
+                cushion_in.beam.value
             ),
         ));
     }

@@ -131,7 +131,7 @@ impl CraftSpec {
         };
         let g = G_STANDARD_MPS2;
         let cushion = Cushion::from_input(&raw.cushion, &v)?;
-        let mass = Mass::from_input(raw, &v, &cushion, g)?;
+        let mass = Mass::from_input(&raw.mass, &raw.cushion, &v, &cushion, g)?;
         let lift = Lift::from_input(&raw.lift, &v, &cushion, &mass, g)?;
         let water_density_kg_m3 = water::density_kg_m3(raw.water.as_ref(), &v)?;
         let hard_points = (raw.hard_structure.iter().enumerate())
