@@ -57,6 +57,21 @@ impl Fields<'_> {
             ),
         ))
     }
+    /// A position in user axes, m: x forward of the aft edge, y to starboard (none: on the
+    /// centreline); `field` names the entry's `x` and `y`.
+    pub fn position(
+        &self,
+        x: &Q,
+        y: Option<&Q>,
+        field: &dyn Fn(&str) -> String,
+    ) -> Result<(f64, f64)> {
+        let x_m = self.q(x, Dim::Length, &field("x"))?;
+        let y_m = match y {
+            Some(q) => self.q(q, Dim::Length, &field("y"))?,
+            None => 0.0,
+        };
+        Ok((x_m, y_m))
+    }
     /// A positive value within the hard bound `b`.
     pub fn positive_within(&self, q: &Q, dim: Dim, field: &str, b: &Bound) -> Result<f64> {
         let v = self.positive(q, dim, field)?;

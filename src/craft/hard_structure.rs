@@ -50,11 +50,7 @@ impl HardPoint {
         cushion: &Cushion,
     ) -> Result<HardPoint> {
         let f = |s: &str| format!("hard_structure[{i}] ({}).{s}", h.name);
-        let x = v.q(&h.x, Dim::Length, &f("x"))?;
-        let y = match &h.y {
-            Some(q) => v.q(q, Dim::Length, &f("y"))?,
-            None => 0.0,
-        };
+        let (x, y) = v.position(&h.x, h.y.as_ref(), &f)?;
         let u = v.units;
         let show = |x: f64| {
             format!(

@@ -153,11 +153,7 @@ fn item(
     g_mps2: f64,
 ) -> Result<MassItem> {
     let f = |s: &str| format!("mass.items[{i}] ({}).{s}", it.name);
-    let x = v.q(&it.x, Dim::Length, &f("x"))?;
-    let y = match &it.y {
-        Some(q) => v.q(q, Dim::Length, &f("y"))?,
-        None => 0.0,
-    };
+    let (x, y) = v.position(&it.x, it.y.as_ref(), &f)?;
     if !(0.0..=cushion.length_m).contains(&x) || y.abs() > cushion.beam_m / 2.0 {
         return Err(v.src.invalid(
             &it.x,
