@@ -14,10 +14,93 @@ pub(crate) struct Fields<'a> {
     pub units: UnitSystem,
 }
 
-/// A number with an optional unit, with its place in the file (as serde reads it).
+/// A number of an input file as written, with its place.
 pub(crate) type Q = Spanned<RawQuantity>;
 
+/// A plain number with no place in any file: what a craft built in code validates, in SI.
+pub(crate) fn si(value: f64) -> Q {
+    Spanned::new(
+        RawQuantity::Plain(value),
+        serde_saphyr::Location::UNKNOWN,
+        serde_saphyr::Location::UNKNOWN,
+    )
+}
+
+/// A hard bound on a physical input, SI, and why a value beyond it is no craft's.
+pub(crate) struct Bound {
+    pub lo_si: f64,
+    pub hi_si: f64,
+    pub why: &'static str,
+}
+
 impl Fields<'_> {
+    /// `value` (the SI value of `q`) within the hard bound `b`.
+    pub fn within(&self, value: f64, q: &Q, dim: Dim, field: &str, b: &Bound) -> Result<f64> {
+        if (b.lo_si..=b.hi_si).contains(&value) {
+            return Ok(value);
+        }
+        let u = self.units;
+        let show = |x: f64| crate::fmt::fmt_sig(dim.from_si(x, u));
+        let unit = match dim.label(u) {
+            "" | "-" => String::new(),
+            l => format!(" {l}"),
+        };
+        Err(self.src.invalid(
+            q,
+            field,
+            format!(
+                "{}{unit} lies outside the hard bound {} to {}{unit} ({})",
+                show(value),
+                show(b.lo_si),
+                show(b.hi_si),
+                b.why
+            ),
+        ))
+    }
+    /// A position in user axes, m: x forward of the aft edge, y to starboard (none: on the
+    /// centreline); `field` names the entry's `x` and `y`.
+    pub fn position(
+        &self,
+        x: &Q,
+        y: Option<&Q>,
+        field: &dyn Fn(&str) -> String,
+    ) -> Result<(f64, f64)> {
+        let x_m = self.q(x, Dim::Length, &field("x"))?;
+        let y_m = match y {
+            Some(q) => self.q(q, Dim::Length, &field("y"))?,
+            None => 0.0,
+        };
+        Ok((x_m, y_m))
+    }
+    /// A positive value within the hard bound `b`.
+    pub fn positive_within(&self, q: &Q, dim: Dim, field: &str, b: &Bound) -> Result<f64> {
+        let v = self.positive(q, dim, field)?;
+        self.within(v, q, dim, field, b)
+    }
+    /// A non-negative value within the hard bound `b`.
+    pub fn non_negative_within(&self, q: &Q, dim: Dim, field: &str, b: &Bound) -> Result<f64> {
+        let v = self.non_negative(q, dim, field)?;
+        self.within(v, q, dim, field, b)
+    }
+    /// Any finite value within the hard bound `b`.
+    pub fn q_within(&self, q: &Q, dim: Dim, field: &str, b: &Bound) -> Result<f64> {
+        let v = self.q(q, dim, field)?;
+        self.within(v, q, dim, field, b)
+    }
+    /// A positive optional value within the hard bound `b`, or its default (SI).
+    pub fn opt_within(
+        &self,
+        q: &Option<Q>,
+        dim: Dim,
+        field: &str,
+        default_si: f64,
+        b: &Bound,
+    ) -> Result<f64> {
+        match q {
+            Some(q) => self.positive_within(q, dim, field, b),
+            None => Ok(default_si),
+        }
+    }
     pub fn q(&self, q: &Q, dim: Dim, field: &str) -> Result<f64> {
         q.value
             .to_si(dim, self.units)
@@ -60,6 +143,60 @@ impl Fields<'_> {
             ));
         }
         Ok(v)
+    }
+    /// A density checked against the plausible range of `what`, so that a density in the
+    /// other unit system (1025 in a US file, 500× sea water) is caught rather than scaling
+    /// every hydrostatic term.
+    pub fn density_in_range(
+        &self,
+        value: f64,
+        q: &Q,
+        field: &str,
+        lo: f64,
+        hi: f64,
+        what: &str,
+    ) -> Result<f64> {
+        if (lo..=hi).contains(&value) {
+            return Ok(value);
+        }
+        let u = self.units;
+        let show = |x: f64| crate::fmt::fmt_sig(Dim::Density.from_si(x, u));
+        Err(self.src.invalid(
+            q,
+            field,
+            format!(
+                "{} {l} is not the density of {what} ({} to {} {l}); is the value in the other unit system?",
+                show(value),
+                show(lo),
+                show(hi),
+                l = Dim::Density.label(u)
+            ),
+        ))
+    }
+    /// The index of a named weight condition among `conditions`; none named: the first.
+    pub fn condition_index(
+        &self,
+        conditions: &[String],
+        name: Option<&Spanned<String>>,
+        field: &str,
+    ) -> Result<usize> {
+        match name {
+            None => Ok(0),
+            Some(n) => conditions
+                .iter()
+                .position(|c| *c == n.value)
+                .ok_or_else(|| {
+                    self.src.invalid(
+                        n,
+                        field,
+                        format!(
+                            "`{}` is not a weight condition; the craft defines {}",
+                            n.value,
+                            conditions.join(", ")
+                        ),
+                    )
+                }),
+        }
     }
     pub fn sums_to_one(&self, at: &Q, field: &str, sum: f64) -> Result<()> {
         if (sum - 1.0).abs() > PROBABILITY_TOLERANCE {

@@ -93,7 +93,7 @@ impl Mission {
                 format!("cannot read the craft file `{}`: {e}", raw.craft.value),
             )
         })?;
-        let craft = Craft::from_yaml(&craft_name, &craft_text)?;
+        let craft = crate::read_craft(&craft_name, &craft_text)?;
         let units = raw.units.unwrap_or(craft.units);
         let v = crate::validate::Fields { src: &src, units };
         let return_period_h = options::return_period_h(&v, raw.return_period.as_ref())?;
