@@ -15,6 +15,14 @@ use std::process::ExitCode;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Replace an existing output file, or an output directory holding files acv-loads did
+    /// not write (those are kept, moved into the new directory; never deleted).
+    #[arg(long, global = true)]
+    force: bool,
+    /// No progress, run-time estimate or `wrote …` notes on standard error (warnings and
+    /// errors are still printed).
+    #[arg(short, long, global = true)]
+    quiet: bool,
 }
 
 #[derive(Subcommand)]
@@ -37,6 +45,7 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    cli::set_flags(cli.force, cli.quiet);
     let result = match cli.command {
         Command::Craft(a) => cli::craft(a),
         Command::Rao(a) => cli::rao(a),

@@ -1,6 +1,8 @@
 //! `acv-loads mission` and `acv-loads compare`.
 
-use super::Units;
+use super::output::{self, write_dir_atomic};
+use super::provenance::Input;
+use super::{force, Units};
 use acv_loads::mission::Mission;
 use acv_loads::report::mission as mreport;
 use acv_loads::units::UnitSystem;
@@ -23,7 +25,9 @@ pub struct MissionArgs {
 
 #[derive(Args)]
 pub struct CompareArgs {
+    /// First mission file (YAML); its craft's units are the default of the comparison.
     pub first: PathBuf,
+    /// Second mission file (YAML).
     pub second: PathBuf,
     /// Output directory (default out/compare/).
     #[arg(short, long)]
@@ -33,22 +37,43 @@ pub struct CompareArgs {
     pub units: Option<Units>,
 }
 
-/// Reads a mission file; files it names are resolved relative to it.
-pub fn load_mission(path: &Path) -> Result<Mission> {
+/// Reads a mission file; files it names are resolved relative to it. Returns the mission
+/// with every file read (the mission first), as the run's inputs.
+pub fn load_mission(path: &Path) -> Result<(Mission, Vec<Input>)> {
     let text = std::fs::read_to_string(path)
         .with_context(|| format!("cannot read mission file {}", path.display()))?;
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    let mut inputs = vec![Input::new(path.to_path_buf(), text.as_bytes())];
     let mut resolve = |rel: &str| {
         let p = dir.join(rel);
         std::fs::read_to_string(&p)
-            .map(|t| (p.display().to_string(), t))
+            .map(|t| {
+                inputs.push(Input::new(p.clone(), t.as_bytes()));
+                (p.display().to_string(), t)
+            })
             .map_err(|e| format!("{} ({e})", p.display()))
     };
-    Ok(Mission::from_yaml(
-        &path.display().to_string(),
-        &text,
-        &mut resolve,
-    )?)
+    let m = Mission::from_yaml(&path.display().to_string(), &text, &mut resolve)?;
+    Ok((m, inputs))
+}
+
+fn paths(inputs: &[Input]) -> Vec<PathBuf> {
+    inputs.iter().map(|i| i.path.clone()).collect()
+}
+
+/// Says which user files were kept in a replaced output directory.
+fn report_kept(out: &Path, kept: &[(String, String)]) {
+    for (old, new) in kept {
+        if old == new {
+            eprintln!("kept your file {}", out.join(new).display());
+        } else {
+            eprintln!(
+                "kept your file {} as {} (acv-loads writes a file of that name)",
+                out.join(old).display(),
+                out.join(new).display()
+            );
+        }
+    }
 }
 
 /// A progress bar on stderr when it is a terminal and the run takes more than a moment.
@@ -77,69 +102,6 @@ fn progress_observer() -> impl Fn(usize, usize) + Sync {
     }
 }
 
-/// Marks a directory as acv-loads output, which a later run may replace as a whole.
-const MARKER: &str = ".acv-loads-output";
-
-/// Writes all files into `dir` atomically: a temporary sibling directory, then a rename.
-/// An existing `dir` is replaced only if it is empty or an earlier acv-loads output (it
-/// holds the marker file): `-o docs` must not throw a user's directory away.
-pub fn write_dir_atomic(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<()> {
-    if dir.exists() {
-        let ours = dir.join(MARKER).is_file();
-        let empty = std::fs::read_dir(dir)
-            .map(|mut d| d.next().is_none())
-            .unwrap_or(false);
-        if !(dir.is_dir() && (ours || empty)) {
-            anyhow::bail!(
-                "output directory {} exists and was not written by acv-loads (no {MARKER} in it); give another with -o, or remove it",
-                dir.display()
-            );
-        }
-    }
-    let parent = dir
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    std::fs::create_dir_all(parent)
-        .with_context(|| format!("cannot create output directory {}", parent.display()))?;
-    let name = dir
-        .file_name()
-        .context("output directory has no name")?
-        .to_string_lossy()
-        .into_owned();
-    let tmp = parent.join(format!(".{name}.tmp-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&tmp);
-    let write_all = || -> Result<()> {
-        std::fs::create_dir(&tmp).with_context(|| format!("cannot create {}", tmp.display()))?;
-        std::fs::write(
-            tmp.join(MARKER),
-            "written by acv-loads; the next run into this directory replaces it as a whole\n",
-        )
-        .with_context(|| format!("cannot write {}", tmp.join(MARKER).display()))?;
-        for (f, bytes) in files {
-            std::fs::write(tmp.join(f), bytes)
-                .with_context(|| format!("cannot write {}", tmp.join(f).display()))?;
-        }
-        Ok(())
-    };
-    if let Err(e) = write_all() {
-        let _ = std::fs::remove_dir_all(&tmp);
-        return Err(e);
-    }
-    let old = parent.join(format!(".{name}.old-{}", std::process::id()));
-    if dir.exists() {
-        std::fs::rename(dir, &old)
-            .with_context(|| format!("cannot move the previous {} aside", dir.display()))?;
-    }
-    if let Err(e) = std::fs::rename(&tmp, dir) {
-        let _ = std::fs::rename(&old, dir);
-        let _ = std::fs::remove_dir_all(&tmp);
-        return Err(e).with_context(|| format!("cannot move results into {}", dir.display()));
-    }
-    let _ = std::fs::remove_dir_all(&old);
-    Ok(())
-}
-
 /// The mission name as the default output directory `out/<name>`: one plain path
 /// component (regression: `name: ""` or `"."` made the output directory `out/` itself).
 fn plain_name(name: &str) -> Result<&str> {
@@ -153,35 +115,40 @@ fn plain_name(name: &str) -> Result<&str> {
 }
 
 pub fn mission(a: MissionArgs) -> Result<()> {
-    let m = load_mission(&a.mission)?;
+    let (m, inputs) = load_mission(&a.mission)?;
     let u = a.units.map(UnitSystem::from).unwrap_or(m.craft.units);
     let out = match &a.output {
         Some(o) => o.clone(),
         None => PathBuf::from("out").join(plain_name(&m.name)?),
     };
+    output::check_dir(&out, &paths(&inputs), force())?;
     let result = m.run(&progress_observer())?;
     let report = mreport::MissionReport::new(&m, &result, u)?;
-    write_dir_atomic(&out, &report.files())?;
+    let kept = write_dir_atomic(&out, &report.files(), force())?;
+    report_kept(&out, &kept);
     say!("{}", report.summary_text());
     sayln!("wrote {}/", out.display());
     Ok(())
 }
 
 pub fn compare(a: CompareArgs) -> Result<()> {
-    let m1 = load_mission(&a.first)?;
-    let m2 = load_mission(&a.second)?;
+    let (m1, mut inputs) = load_mission(&a.first)?;
+    let (m2, inputs2) = load_mission(&a.second)?;
+    inputs.extend(inputs2);
     let u = a.units.map(UnitSystem::from).unwrap_or(m1.craft.units);
     let out = a
         .output
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join("compare"));
+    output::check_dir(&out, &paths(&inputs), force())?;
     let obs = progress_observer();
     let r1 = m1.run(&obs)?;
     let r2 = m2.run(&obs)?;
     let rep1 = mreport::MissionReport::new(&m1, &r1, u)?;
     let rep2 = mreport::MissionReport::new(&m2, &r2, u)?;
     let cmp = mreport::Comparison::new(&rep1, &rep2);
-    write_dir_atomic(&out, &cmp.files())?;
+    let kept = write_dir_atomic(&out, &cmp.files(), force())?;
+    report_kept(&out, &kept);
     say!("{}", cmp.table());
     sayln!("wrote {}/", out.display());
     Ok(())

@@ -27,7 +27,58 @@ macro_rules! sayln {
 }
 
 mod mission;
+pub mod output;
+#[allow(dead_code)] // wired into every written file in the provenance milestone
+pub mod provenance;
 pub use mission::{compare, mission, CompareArgs, MissionArgs};
+use provenance::Input;
+
+static FORCE: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+static QUIET: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Sets the global `--force` and `--quiet` flags.
+pub fn set_flags(force: bool, quiet: bool) {
+    FORCE.store(force, std::sync::atomic::Ordering::Relaxed);
+    QUIET.store(quiet, std::sync::atomic::Ordering::Relaxed);
+}
+
+/// `--force`: an existing output may be replaced (user files in an output directory are
+/// still kept).
+pub fn force() -> bool {
+    FORCE.load(std::sync::atomic::Ordering::Relaxed)
+}
+
+/// `--quiet`: no progress and no notes on standard error (warnings and errors still).
+pub fn quiet() -> bool {
+    QUIET.load(std::sync::atomic::Ordering::Relaxed)
+}
+
+/// A note on standard error (what was written, progress), unless `--quiet`.
+macro_rules! note {
+    ($($t:tt)*) => {{
+        if !$crate::cli::quiet() {
+            eprintln!($($t)*);
+        }
+    }};
+}
+pub(crate) use note;
+
+fn input_paths(inputs: &[Input]) -> Vec<PathBuf> {
+    inputs.iter().map(|i| i.path.clone()).collect()
+}
+
+/// Checks `-o` (and, for a pair, the `_transverse` file beside it) before anything is
+/// computed: not an input, not existing unless `--force`, in a writable place.
+fn check_output(output: &Option<PathBuf>, pair: bool, inputs: &[Input]) -> Result<()> {
+    if let Some(p) = output {
+        let mut paths = vec![p.clone()];
+        if pair {
+            paths.push(beside(p, "_transverse"));
+        }
+        output::check_files(&paths, &input_paths(inputs), force())?;
+    }
+    Ok(())
+}
 
 #[derive(Args)]
 pub struct CraftArgs {
@@ -58,11 +109,11 @@ impl From<Units> for UnitSystem {
 pub struct Condition {
     /// Craft file (YAML).
     pub craft: PathBuf,
-    /// Craft speed with unit: 35kn, 50ft/s, 18m/s.
-    #[arg(long, value_parser = parse_speed)]
+    /// Craft speed with unit: 35kn, 50ft/s, 18m/s (0 to 150 kn).
+    #[arg(long, value_parser = parse_speed, allow_hyphen_values = true)]
     pub speed: f64,
     /// Heading in degrees: 180 head seas, 90 beam, 0 following.
-    #[arg(long, default_value_t = 180.0)]
+    #[arg(long, default_value_t = 180.0, value_parser = parse_number, allow_hyphen_values = true)]
     pub heading: f64,
     /// Weight condition (default: the craft file's first).
     #[arg(long)]
@@ -76,14 +127,16 @@ pub struct Condition {
 pub struct RaoArgs {
     #[command(flatten)]
     pub cond: Condition,
-    /// Lowest and highest wave frequency, rad/s, and the number of frequencies.
-    #[arg(long, default_value_t = 0.05)]
+    /// Lowest wave frequency, rad/s.
+    #[arg(long, default_value_t = 0.05, value_parser = parse_number, allow_hyphen_values = true)]
     pub omega_min: f64,
-    #[arg(long, default_value_t = 4.0)]
+    /// Highest wave frequency, rad/s.
+    #[arg(long, default_value_t = 4.0, value_parser = parse_number, allow_hyphen_values = true)]
     pub omega_max: f64,
-    #[arg(long, default_value_t = 160)]
+    /// Number of wave frequencies, evenly spaced from --omega-min to --omega-max (2 to 100000).
+    #[arg(long, default_value_t = 160, value_parser = parse_count, allow_hyphen_values = true)]
     pub count: usize,
-    /// Output CSV (default: standard output).
+    /// Output CSV (default: standard output). An existing file is replaced only with --force.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
 }
@@ -97,17 +150,17 @@ pub enum Family {
 
 #[derive(Args)]
 pub struct SeaArgs {
-    /// Significant wave height with unit: 4ft, 1.2m.
-    #[arg(long, value_parser = parse_length)]
+    /// Significant wave height with unit: 4ft, 1.2m (above 0, at most 20 m = 65.6 ft).
+    #[arg(long, value_parser = parse_hs, allow_hyphen_values = true)]
     pub hs: f64,
     /// Spectrum family (Pierson–Moskowitz by significant height alone, as in the papers).
     #[arg(long, value_enum, default_value_t = Family::Pm)]
     pub spectrum: Family,
-    /// Peak period, s (Bretschneider, JONSWAP).
-    #[arg(long)]
+    /// Peak period, s (Bretschneider, JONSWAP): e.g. `--spectrum jonswap --tp 7`.
+    #[arg(long, value_parser = parse_positive, allow_hyphen_values = true)]
     pub tp: Option<f64>,
     /// JONSWAP peak enhancement.
-    #[arg(long, default_value_t = 3.3)]
+    #[arg(long, default_value_t = 3.3, value_parser = parse_positive, allow_hyphen_values = true)]
     pub gamma: f64,
 }
 
@@ -134,6 +187,7 @@ pub struct ResponseArgs {
     #[command(flatten)]
     pub stations: StationArgs,
     /// Write the rms load distributions here (longitudinal; `_transverse` beside it).
+    /// Existing files are replaced only with --force.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
 }
@@ -143,10 +197,14 @@ pub struct ResponseArgs {
 #[derive(Args)]
 pub struct StationArgs {
     /// Number of evenly spaced stations along the hull, both ends included [default: 41].
-    #[arg(long, conflicts_with = "stations_at")]
+    #[arg(long, conflicts_with = "stations_at", allow_hyphen_values = true)]
     pub stations: Option<usize>,
     /// Number of evenly spaced stations across the hull, both sides included [default: 21].
-    #[arg(long, conflicts_with = "transverse_stations_at")]
+    #[arg(
+        long,
+        conflicts_with = "transverse_stations_at",
+        allow_hyphen_values = true
+    )]
     pub transverse_stations: Option<usize>,
     /// Stations along the hull at these x from the aft edge, comma-separated: `10ft,20.5ft,30`
     /// (a plain number is in the craft file's units).
@@ -243,13 +301,16 @@ impl StationArgs {
 pub struct StaticArgs {
     /// Craft file (YAML).
     pub craft: PathBuf,
+    /// Weight condition (default: the craft file's first).
     #[arg(long)]
     pub weight: Option<String>,
+    /// Unit system of the output (default: the craft file's).
     #[arg(long, value_enum)]
     pub units: Option<Units>,
     #[command(flatten)]
     pub stations: StationArgs,
     /// Write the longitudinal CSV here and the transverse one beside it (`_transverse`).
+    /// Existing files are replaced only with --force.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
 }
@@ -259,7 +320,7 @@ pub struct TfArgs {
     #[command(flatten)]
     pub cond: Condition,
     /// Station: `mid`, `cg`, or x from the aft edge with unit (41ft, 12.5m).
-    #[arg(long, default_value = "mid")]
+    #[arg(long, default_value = "mid", allow_hyphen_values = true)]
     pub station: String,
     /// Every station, long format (omega, load, station, amplitude, phase).
     #[arg(long)]
@@ -267,76 +328,108 @@ pub struct TfArgs {
     /// The stations of --all-stations.
     #[command(flatten)]
     pub stations: StationArgs,
-    #[arg(long, default_value_t = 0.05)]
+    /// Lowest wave frequency, rad/s.
+    #[arg(long, default_value_t = 0.05, value_parser = parse_number, allow_hyphen_values = true)]
     pub omega_min: f64,
-    #[arg(long, default_value_t = 4.0)]
+    /// Highest wave frequency, rad/s.
+    #[arg(long, default_value_t = 4.0, value_parser = parse_number, allow_hyphen_values = true)]
     pub omega_max: f64,
-    #[arg(long, default_value_t = 160)]
+    /// Number of wave frequencies, evenly spaced from --omega-min to --omega-max (2 to 100000).
+    #[arg(long, default_value_t = 160, value_parser = parse_count, allow_hyphen_values = true)]
     pub count: usize,
+    /// Output CSV (default: standard output). An existing file is replaced only with --force.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
 }
 
+/// The highest speed the command line accepts: well above any air cushion vehicle built
+/// (the fastest, about 100 kn); beyond it the linear model's encounter frequencies mean
+/// nothing.
+pub const MAX_SPEED_KN: f64 = 150.0;
+
+/// The highest significant wave height accepted: above the largest recorded open-ocean
+/// seas (about 19 m), so any larger value is a unit mix-up or a typing error.
+pub const MAX_HS_M: f64 = 20.0;
+
+/// The most wave frequencies a frequency command computes (memory and run time).
+pub const MAX_COUNT: usize = 100_000;
+
 fn parse_speed(s: &str) -> std::result::Result<f64, String> {
     let v = units::parse_speed_mps(s)?;
+    if !v.is_finite() {
+        return Err(format!("`{s}` is not a finite speed"));
+    }
     if v < 0.0 {
         // The heading carries the direction: 0 deg is following seas.
-        return Err(format!("`{s}`: a speed is not negative; give the direction with --heading (0 following, 180 head seas)"));
+        return Err(format!("speed must be ≥ 0, not `{s}`: a speed is not negative; give the direction with --heading (0 following, 180 head seas)"));
+    }
+    if v > MAX_SPEED_KN * units::KNOT_MPS {
+        return Err(format!(
+            "`{s}` is {:.0} kn; speed must be at most {MAX_SPEED_KN} kn (beyond any air cushion vehicle, and beyond where the linear model means anything)",
+            v / units::KNOT_MPS
+        ));
     }
     Ok(v)
 }
 
-fn parse_length(s: &str) -> std::result::Result<f64, String> {
-    units::parse_length_m(s)
+fn parse_hs(s: &str) -> std::result::Result<f64, String> {
+    let v = units::parse_length_m(s)?;
+    if !(v.is_finite() && v > 0.0) {
+        return Err(format!("`{s}`: a significant wave height must be above 0"));
+    }
+    if v > MAX_HS_M {
+        return Err(format!(
+            "`{s}` is {} m; a significant wave height must be at most {MAX_HS_M} m ({} ft), above the largest seas recorded (check the unit: ft or m)",
+            report::num(v),
+            report::num(MAX_HS_M / 0.3048)
+        ));
+    }
+    Ok(v)
 }
 
-/// Reads and validates a craft file.
-pub fn load_craft(path: &Path) -> Result<Craft> {
+/// A finite number (negative ones reach the command's own range check).
+fn parse_number(s: &str) -> std::result::Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) => Err(format!("`{s}` is not a finite number")),
+        Err(_) => Err(format!("`{s}` is not a number")),
+    }
+}
+
+fn parse_positive(s: &str) -> std::result::Result<f64, String> {
+    let v = parse_number(s)?;
+    if v <= 0.0 {
+        return Err(format!("`{s}`: must be above 0"));
+    }
+    Ok(v)
+}
+
+fn parse_count(s: &str) -> std::result::Result<usize, String> {
+    let bad =
+        || format!("`{s}`: the number of frequencies is a whole number from 2 to {MAX_COUNT}");
+    let v: i128 = s.trim().parse().map_err(|_| bad())?;
+    if !(2..=MAX_COUNT as i128).contains(&v) {
+        return Err(bad());
+    }
+    Ok(v as usize)
+}
+
+/// Reads and validates a craft file; returns it with the input record of what was read.
+pub fn load_craft(path: &Path) -> Result<(Craft, Input)> {
     let text = std::fs::read_to_string(path)
         .with_context(|| format!("cannot read craft file {}", path.display()))?;
-    Ok(Craft::from_yaml(&path.display().to_string(), &text)?)
+    let craft = Craft::from_yaml(&path.display().to_string(), &text)?;
+    Ok((craft, Input::new(path.to_path_buf(), text.as_bytes())))
 }
 
-/// Writes files atomically: every one to a temporary name beside it first, then the
-/// renames, so a failure leaves none of them half-written (or the old set unchanged).
-pub fn write_files_atomic(files: &[(PathBuf, Vec<u8>)]) -> Result<()> {
-    let mut temps: Vec<PathBuf> = Vec::new();
-    let result = (|| -> Result<()> {
-        for (path, bytes) in files {
-            let dir = path
-                .parent()
-                .filter(|p| !p.as_os_str().is_empty())
-                .unwrap_or(Path::new("."));
-            let name = path.file_name().context("output path has no file name")?;
-            let tmp = dir.join(format!(
-                ".{}.tmp-{}",
-                name.to_string_lossy(),
-                std::process::id()
-            ));
-            std::fs::write(&tmp, bytes)
-                .with_context(|| format!("cannot write {}", path.display()))?;
-            temps.push(tmp);
-        }
-        for ((path, _), tmp) in files.iter().zip(&temps) {
-            std::fs::rename(tmp, path)
-                .with_context(|| format!("cannot move {} into place", path.display()))?;
-        }
-        Ok(())
-    })();
-    if result.is_err() {
-        for t in &temps {
-            let _ = std::fs::remove_file(t);
-        }
-    }
-    result
-}
+use output::write_files_atomic;
 
 /// Standard output, or a file.
 fn emit(output: &Option<PathBuf>, csv: &Csv) -> Result<()> {
     match output {
         Some(p) => {
             write_files_atomic(&[(p.clone(), csv.to_bytes())])?;
-            eprintln!("wrote {}", p.display());
+            note!("wrote {}", p.display());
             Ok(())
         }
         None => {
@@ -361,13 +454,14 @@ fn beside(path: &Path, suffix: &str) -> PathBuf {
 
 struct Setup {
     craft: Craft,
+    inputs: Vec<Input>,
     cfg: Configuration,
     model: Model,
     units: UnitSystem,
 }
 
 fn setup(craft_path: &Path, weight: &Option<String>, units: Option<Units>) -> Result<Setup> {
-    let craft = load_craft(craft_path)?;
+    let (craft, input) = load_craft(craft_path)?;
     let idx = match weight {
         Some(w) => craft.condition_index(w)?,
         None => 0,
@@ -377,6 +471,7 @@ fn setup(craft_path: &Path, weight: &Option<String>, units: Option<Units>) -> Re
     let units = units.map(UnitSystem::from).unwrap_or(craft.units);
     Ok(Setup {
         craft,
+        inputs: vec![input],
         cfg,
         model,
         units,
@@ -446,7 +541,7 @@ fn condition_lines(s: &Setup, speed: f64, heading_deg: f64) -> Vec<String> {
 }
 
 pub fn craft(a: CraftArgs) -> Result<()> {
-    let craft = load_craft(&a.craft)?;
+    let (craft, _) = load_craft(&a.craft)?;
     let u = a.units.map(UnitSystem::from).unwrap_or(craft.units);
     say!("{}", tables::craft_particulars(&craft, u));
     Ok(())
@@ -454,6 +549,7 @@ pub fn craft(a: CraftArgs) -> Result<()> {
 
 pub fn rao(a: RaoArgs) -> Result<()> {
     let s = setup(&a.cond.craft, &a.cond.weight, a.cond.units)?;
+    check_output(&a.output, false, &s.inputs)?;
     let heading = check_heading(a.cond.heading)?;
     let channels = motion_channels(&s.craft, &s.cfg);
     let mut rows = Vec::new();
@@ -474,6 +570,7 @@ pub fn rao(a: RaoArgs) -> Result<()> {
 
 pub fn response(a: ResponseArgs) -> Result<()> {
     let s = setup(&a.cond.craft, &a.cond.weight, a.cond.units)?;
+    check_output(&a.output, true, &s.inputs)?;
     let heading = check_heading(a.cond.heading)?;
     let env = Environment::Sea(a.sea.spectrum()?);
     let st = Stations::new(&s.cfg, &a.stations.spec(&s)?)?;
@@ -582,13 +679,14 @@ pub fn response(a: ResponseArgs) -> Result<()> {
         );
         let pt = beside(p, "_transverse");
         write_files_atomic(&[(p.clone(), lon.to_bytes()), (pt.clone(), tra.to_bytes())])?;
-        eprintln!("wrote {} and {}", p.display(), pt.display());
+        note!("wrote {} and {}", p.display(), pt.display());
     }
     Ok(())
 }
 
 pub fn static_loads(a: StaticArgs) -> Result<()> {
     let s = setup(&a.craft, &a.weight, a.units)?;
+    check_output(&a.output, true, &s.inputs)?;
     let st = Stations::new(&s.cfg, &a.stations.spec(&s)?)?;
     let sec = loads::static_loads(&s.model, &st)?;
     let (lon, tra) = tables::distribution_csv(
@@ -602,7 +700,7 @@ pub fn static_loads(a: StaticArgs) -> Result<()> {
         Some(p) => {
             let pt = beside(p, "_transverse");
             write_files_atomic(&[(p.clone(), lon.to_bytes()), (pt.clone(), tra.to_bytes())])?;
-            eprintln!("wrote {} and {}", p.display(), pt.display());
+            note!("wrote {} and {}", p.display(), pt.display());
         }
         None => {
             use std::io::Write;
@@ -617,6 +715,7 @@ pub fn static_loads(a: StaticArgs) -> Result<()> {
 
 pub fn tf(a: TfArgs) -> Result<()> {
     let s = setup(&a.cond.craft, &a.cond.weight, a.cond.units)?;
+    check_output(&a.output, false, &s.inputs)?;
     let heading = check_heading(a.cond.heading)?;
     let omegas = omega_grid(a.omega_min, a.omega_max, a.count)?;
     let lines = condition_lines(&s, a.cond.speed, a.cond.heading);
