@@ -2,7 +2,7 @@
 
 use super::output::{self, write_dir_atomic};
 use super::provenance::Input;
-use super::{force, Units};
+use super::{force, quiet, Units};
 use acv_loads::mission::Mission;
 use acv_loads::report::mission as mreport;
 use acv_loads::units::UnitSystem;
@@ -10,12 +10,14 @@ use anyhow::{Context, Result};
 use clap::Args;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 
 #[derive(Args)]
 pub struct MissionArgs {
     /// Mission file (YAML).
     pub mission: PathBuf,
-    /// Output directory (default out/<mission name>/).
+    /// Output directory (default out/<mission name>/). An existing one is replaced only
+    /// while every file in it is one acv-loads wrote (see --force).
     #[arg(short, long)]
     pub output: Option<PathBuf>,
     /// Unit system of the outputs (default: the craft file's).
@@ -29,7 +31,7 @@ pub struct CompareArgs {
     pub first: PathBuf,
     /// Second mission file (YAML).
     pub second: PathBuf,
-    /// Output directory (default out/compare/).
+    /// Output directory (default out/compare/), replaced as for `mission -o`.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
     /// Unit system of the comparison (default: the first mission's craft).
@@ -76,13 +78,82 @@ fn report_kept(out: &Path, kept: &[(String, String)]) {
     }
 }
 
-/// A progress bar on stderr when it is a terminal and the run takes more than a moment.
+/// How often a progress line is printed when standard error is not a terminal.
+const PROGRESS_EVERY: Duration = Duration::from_secs(5);
+
+/// The run time of one condition, roughly (the shipped missions' default stations on a
+/// 2-core machine; 480,000 conditions take about 40 minutes): for the estimate only.
+const SECONDS_PER_CONDITION: f64 = 0.005;
+
+/// An estimate at or above this is a long mission, announced before it starts.
+const LONG_RUN_S: f64 = 10.0;
+
+/// `12 s`, `3.5 min`, `1.2 h`.
+fn duration_text(s: f64) -> String {
+    if s < 90.0 {
+        format!("{s:.0} s")
+    } else if s < 5400.0 {
+        format!("{:.1} min", s / 60.0)
+    } else {
+        format!("{:.1} h", s / 3600.0)
+    }
+}
+
+/// Before a long mission: its condition count and an estimated run time, on stderr.
+fn announce(m: &Mission) {
+    if quiet() {
+        return;
+    }
+    let n = m.conditions().len();
+    let est = n as f64 * SECONDS_PER_CONDITION;
+    if est >= LONG_RUN_S {
+        eprintln!(
+            "mission `{}`: {n} conditions, estimated run time about {} (at roughly {} ms a condition; it depends on the machine)",
+            m.name,
+            duration_text(est),
+            SECONDS_PER_CONDITION * 1000.0
+        );
+    }
+}
+
+/// Progress on stderr, unless `--quiet`: a bar when stderr is a terminal and the run takes
+/// more than a moment; otherwise (a log file, CI) a line every few seconds.
 fn progress_observer() -> impl Fn(usize, usize) + Sync {
     let bar = std::sync::Mutex::new(None::<indicatif::ProgressBar>);
-    let start = std::time::Instant::now();
+    let last_line = std::sync::Mutex::new(None::<Instant>);
+    let start = Instant::now();
     let tty = std::io::stderr().is_terminal();
+    let quiet = quiet();
     move |done: usize, total: usize| {
-        if !tty || start.elapsed().as_secs_f64() < 0.8 {
+        if quiet {
+            return;
+        }
+        let elapsed = start.elapsed();
+        if !tty {
+            if elapsed < PROGRESS_EVERY || done == total {
+                return;
+            }
+            let mut last = last_line.lock().unwrap_or_else(|e| e.into_inner());
+            if last.is_some_and(|t| t.elapsed() < PROGRESS_EVERY) {
+                return;
+            }
+            *last = Some(Instant::now());
+            let left = if done > 0 {
+                format!(
+                    ", about {} left",
+                    duration_text(elapsed.as_secs_f64() * (total - done) as f64 / done as f64)
+                )
+            } else {
+                String::new()
+            };
+            eprintln!(
+                "mission: {done}/{total} conditions ({:.0} %), {} elapsed{left}",
+                100.0 * done as f64 / total.max(1) as f64,
+                duration_text(elapsed.as_secs_f64())
+            );
+            return;
+        }
+        if elapsed.as_secs_f64() < 0.8 {
             return;
         }
         let mut b = bar.lock().unwrap_or_else(|e| e.into_inner());
@@ -122,6 +193,7 @@ pub fn mission(a: MissionArgs) -> Result<()> {
         None => PathBuf::from("out").join(plain_name(&m.name)?),
     };
     output::check_dir(&out, &paths(&inputs), force())?;
+    announce(&m);
     let result = m.run(&progress_observer())?;
     let report = mreport::MissionReport::new(&m, &result, u)?;
     let kept = write_dir_atomic(&out, &report.files(), force())?;
@@ -141,9 +213,10 @@ pub fn compare(a: CompareArgs) -> Result<()> {
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join("compare"));
     output::check_dir(&out, &paths(&inputs), force())?;
-    let obs = progress_observer();
-    let r1 = m1.run(&obs)?;
-    let r2 = m2.run(&obs)?;
+    announce(&m1);
+    let r1 = m1.run(&progress_observer())?;
+    announce(&m2);
+    let r2 = m2.run(&progress_observer())?;
     let rep1 = mreport::MissionReport::new(&m1, &r1, u)?;
     let rep2 = mreport::MissionReport::new(&m2, &r2, u)?;
     let cmp = mreport::Comparison::new(&rep1, &rep2);

@@ -61,7 +61,6 @@ macro_rules! note {
         }
     }};
 }
-pub(crate) use note;
 
 fn input_paths(inputs: &[Input]) -> Vec<PathBuf> {
     inputs.iter().map(|i| i.path.clone()).collect()
@@ -600,7 +599,7 @@ pub fn response(a: ResponseArgs) -> Result<()> {
         100.0 * conv.relative_change
     );
     if !res.failed_abs_freq.is_empty() {
-        sayln!(
+        eprintln!(
             "warning: the model could not be solved at {} wave frequencies; they are left out",
             res.failed_abs_freq.len()
         );
