@@ -6,6 +6,14 @@ fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_acv-loads"))
 }
 
+/// A file without its provenance command line (CSV comment or JSON key).
+fn without_command(text: &str) -> String {
+    text.lines()
+        .filter(|l| !l.starts_with("# command:") && !l.trim_start().starts_with("\"command\":"))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
 #[test]
 fn mission_runs_and_reruns_byte_identical() {
     let dir = tempfile::tempdir().unwrap();
@@ -26,8 +34,10 @@ fn mission_runs_and_reruns_byte_identical() {
         "slam.csv",
         "seaway_limit_longitudinal.csv",
     ] {
-        let x = std::fs::read(a.join(f)).unwrap();
-        let y = std::fs::read(b.join(f)).unwrap();
+        // The two runs differ only in their command lines (`-o a`, `-o b`).
+        let x = without_command(&std::fs::read_to_string(a.join(f)).unwrap());
+        let y = without_command(&std::fs::read_to_string(b.join(f)).unwrap());
+        assert!(x.len() > 100, "{f}");
         assert_eq!(x, y, "{f} differs between runs");
     }
     let env = std::fs::read_to_string(a.join("envelopes_longitudinal.csv")).unwrap();

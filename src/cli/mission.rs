@@ -1,7 +1,7 @@
 //! `acv-loads mission` and `acv-loads compare`.
 
 use super::output::{self, write_dir_atomic};
-use super::provenance::Input;
+use super::provenance::{Input, Provenance};
 use super::{force, quiet, Units};
 use acv_loads::mission::Mission;
 use acv_loads::report::mission as mreport;
@@ -57,6 +57,18 @@ pub fn load_mission(path: &Path) -> Result<(Mission, Vec<Input>)> {
     };
     let m = Mission::from_yaml(&path.display().to_string(), &text, &mut resolve)?;
     Ok((m, inputs))
+}
+
+/// Every file with the version, command line and inputs it came from.
+fn with_provenance(files: Vec<(String, Vec<u8>)>, inputs: Vec<Input>) -> Vec<(String, Vec<u8>)> {
+    let prov = Provenance::new(inputs, None);
+    files
+        .into_iter()
+        .map(|(name, bytes)| {
+            let bytes = prov.apply(&name, bytes);
+            (name, bytes)
+        })
+        .collect()
 }
 
 fn paths(inputs: &[Input]) -> Vec<PathBuf> {
@@ -196,7 +208,7 @@ pub fn mission(a: MissionArgs) -> Result<()> {
     announce(&m);
     let result = m.run(&progress_observer())?;
     let report = mreport::MissionReport::new(&m, &result, u)?;
-    let kept = write_dir_atomic(&out, &report.files(), force())?;
+    let kept = write_dir_atomic(&out, &with_provenance(report.files(), inputs), force())?;
     report_kept(&out, &kept);
     say!("{}", report.summary_text());
     sayln!("wrote {}/", out.display());
@@ -220,7 +232,7 @@ pub fn compare(a: CompareArgs) -> Result<()> {
     let rep1 = mreport::MissionReport::new(&m1, &r1, u)?;
     let rep2 = mreport::MissionReport::new(&m2, &r2, u)?;
     let cmp = mreport::Comparison::new(&rep1, &rep2);
-    let kept = write_dir_atomic(&out, &cmp.files(), force())?;
+    let kept = write_dir_atomic(&out, &with_provenance(cmp.files(), inputs), force())?;
     report_kept(&out, &kept);
     say!("{}", cmp.table());
     sayln!("wrote {}/", out.display());

@@ -28,10 +28,9 @@ macro_rules! sayln {
 
 mod mission;
 pub mod output;
-#[allow(dead_code)] // wired into every written file in the provenance milestone
 pub mod provenance;
 pub use mission::{compare, mission, CompareArgs, MissionArgs};
-use provenance::Input;
+use provenance::{Input, Provenance};
 
 static FORCE: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 static QUIET: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
@@ -424,16 +423,17 @@ pub fn load_craft(path: &Path) -> Result<(Craft, Input)> {
 use output::write_files_atomic;
 
 /// Standard output, or a file.
-fn emit(output: &Option<PathBuf>, csv: &Csv) -> Result<()> {
+fn emit(output: &Option<PathBuf>, csv: &Csv, prov: &Provenance) -> Result<()> {
+    let bytes = prov.csv(&csv.to_bytes());
     match output {
         Some(p) => {
-            write_files_atomic(&[(p.clone(), csv.to_bytes())])?;
+            write_files_atomic(&[(p.clone(), bytes)])?;
             note!("wrote {}", p.display());
             Ok(())
         }
         None => {
             use std::io::Write;
-            std::io::stdout().write_all(&csv.to_bytes())?;
+            std::io::stdout().write_all(&bytes)?;
             Ok(())
         }
     }
@@ -475,6 +475,45 @@ fn setup(craft_path: &Path, weight: &Option<String>, units: Option<Units>) -> Re
         model,
         units,
     })
+}
+
+impl Setup {
+    fn provenance(&self, condition: Option<String>) -> Provenance {
+        Provenance::new(self.inputs.clone(), condition)
+    }
+}
+
+/// The condition a frequency command computed, for its output's provenance.
+fn condition_text(s: &Setup, speed: f64, heading_deg: f64, sea: Option<&SeaArgs>) -> String {
+    let u = s.units;
+    let mut t = format!(
+        "speed {} {} ({:.2} kn), heading {heading_deg} deg, weight condition `{}`",
+        report::num(Dim::Speed.from_si(speed, u)),
+        Dim::Speed.label(u),
+        speed / units::KNOT_MPS,
+        s.cfg.condition
+    );
+    if let Some(sea) = sea {
+        let name = match sea.spectrum {
+            Family::Pm => "Pierson-Moskowitz",
+            Family::Bretschneider => "Bretschneider",
+            Family::Jonswap => "JONSWAP",
+        };
+        t.push_str(&format!(
+            ", sea state {name} Hs {} {}",
+            report::num(Dim::Length.from_si(sea.hs, u)),
+            Dim::Length.label(u)
+        ));
+        if sea.spectrum != Family::Pm {
+            if let Some(tp) = sea.tp {
+                t.push_str(&format!(" Tp {tp} s"));
+            }
+        }
+        if sea.spectrum == Family::Jonswap {
+            t.push_str(&format!(" gamma {}", sea.gamma));
+        }
+    }
+    t
 }
 
 fn check_heading(h: f64) -> Result<f64> {
@@ -564,7 +603,8 @@ pub fn rao(a: RaoArgs) -> Result<()> {
         s.units,
         &condition_lines(&s, a.cond.speed, a.cond.heading),
     );
-    emit(&a.output, &csv)
+    let prov = s.provenance(Some(condition_text(&s, a.cond.speed, a.cond.heading, None)));
+    emit(&a.output, &csv, &prov)
 }
 
 pub fn response(a: ResponseArgs) -> Result<()> {
@@ -677,7 +717,16 @@ pub fn response(a: ResponseArgs) -> Result<()> {
             "rms seaway loads (standard deviation, not a peak)",
         );
         let pt = beside(p, "_transverse");
-        write_files_atomic(&[(p.clone(), lon.to_bytes()), (pt.clone(), tra.to_bytes())])?;
+        let prov = s.provenance(Some(condition_text(
+            &s,
+            a.cond.speed,
+            a.cond.heading,
+            Some(&a.sea),
+        )));
+        write_files_atomic(&[
+            (p.clone(), prov.csv(&lon.to_bytes())),
+            (pt.clone(), prov.csv(&tra.to_bytes())),
+        ])?;
         note!("wrote {} and {}", p.display(), pt.display());
     }
     Ok(())
@@ -695,18 +744,20 @@ pub fn static_loads(a: StaticArgs) -> Result<()> {
         s.units,
         &format!("static loads of craft `{}` (weight on the nominal cushion pressure, trim/heel from the linear model)", s.craft.name),
     );
+    let prov = s.provenance(Some(format!("weight condition `{}`", s.cfg.condition)));
+    let (lon, tra) = (prov.csv(&lon.to_bytes()), prov.csv(&tra.to_bytes()));
     match &a.output {
         Some(p) => {
             let pt = beside(p, "_transverse");
-            write_files_atomic(&[(p.clone(), lon.to_bytes()), (pt.clone(), tra.to_bytes())])?;
+            write_files_atomic(&[(p.clone(), lon), (pt.clone(), tra)])?;
             note!("wrote {} and {}", p.display(), pt.display());
         }
         None => {
             use std::io::Write;
             let mut o = std::io::stdout();
-            o.write_all(&lon.to_bytes())?;
+            o.write_all(&lon)?;
             o.write_all(b"\n")?;
-            o.write_all(&tra.to_bytes())?;
+            o.write_all(&tra)?;
         }
     }
     Ok(())
@@ -718,6 +769,7 @@ pub fn tf(a: TfArgs) -> Result<()> {
     let heading = check_heading(a.cond.heading)?;
     let omegas = omega_grid(a.omega_min, a.omega_max, a.count)?;
     let lines = condition_lines(&s, a.cond.speed, a.cond.heading);
+    let prov = s.provenance(Some(condition_text(&s, a.cond.speed, a.cond.heading, None)));
     if a.all_stations {
         let st = Stations::new(&s.cfg, &a.stations.spec(&s)?)?;
         let mut rows = Vec::new();
@@ -733,6 +785,7 @@ pub fn tf(a: TfArgs) -> Result<()> {
         return emit(
             &a.output,
             &tables::tf_long_csv(&s.cfg, &st, &rows, s.units, &lines),
+            &prov,
         );
     }
     if a.stations.given() {
@@ -787,5 +840,9 @@ pub fn tf(a: TfArgs) -> Result<()> {
         report::num(Dim::Length.from_si(x_from_aft, s.units)),
         Dim::Length.label(s.units)
     ));
-    emit(&a.output, &tables::tf_station_csv(&rows, s.units, &lines))
+    emit(
+        &a.output,
+        &tables::tf_station_csv(&rows, s.units, &lines),
+        &prov,
+    )
 }
