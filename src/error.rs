@@ -100,9 +100,102 @@ impl Source {
             };
             Error::Syntax {
                 place,
-                message: first_message_line(&e.to_string()),
+                message: user_message(&e, text, line as usize, column as usize),
             }
         })
+    }
+}
+
+/// The error serde-saphyr wraps in alias and snippet context.
+fn original(mut e: &serde_saphyr::Error) -> &serde_saphyr::Error {
+    loop {
+        match e {
+            serde_saphyr::Error::AliasError { error, .. }
+            | serde_saphyr::Error::WithSnippet { error, .. } => e = error,
+            other => return other,
+        }
+    }
+}
+
+/// The key whose value starts at `line:column` (1-based) of `text`: the last `key:` before
+/// the column on that line, else the key that opens the block the line belongs to. Best
+/// effort, for naming the field in a parse error; `None` when none is found.
+fn key_at(text: &str, line: usize, column: usize) -> Option<String> {
+    let lines: Vec<&str> = text.lines().collect();
+    let here = *lines.get(line.checked_sub(1)?)?;
+    let before: String = here.chars().take(column.saturating_sub(1)).collect();
+    let last_key = |s: &str| -> Option<String> {
+        let s = s.split('#').next().unwrap_or("");
+        let i = s.rfind(':')?;
+        let k = s[..i]
+            .trim_end()
+            .rsplit(|c: char| c.is_whitespace() || "{[,".contains(c))
+            .next()?
+            .trim_matches(|c| c == '"' || c == '\'');
+        (!k.is_empty()).then(|| k.to_string())
+    };
+    if let Some(k) = last_key(&before) {
+        return Some(k);
+    }
+    // A block value: the nearest line above, less indented, ending in `key:`.
+    let indent = here.len() - here.trim_start().len();
+    lines[..line - 1]
+        .iter()
+        .rev()
+        .filter(|l| !l.trim().is_empty() && !l.trim_start().starts_with('#'))
+        .find(|l| l.len() - l.trim_start().len() < indent || l.trim_start().starts_with("- "))
+        .and_then(|l| last_key(l))
+}
+
+/// serde-saphyr's and serde's wording, translated into the user's: what is wrong and what
+/// to do, naming the field where it can be found.
+fn user_message(e: &serde_saphyr::Error, text: &str, line: usize, column: usize) -> String {
+    use serde_saphyr::budget::BudgetBreach;
+    use serde_saphyr::Error as E;
+    let field = || key_at(text, line, column).map(|k| format!("`{k}`: "));
+    let too_big = "the file is too large or expands too far: an alias (`*name`) repeated many times over, or a list of millions of entries. A craft or mission file needs neither; write the values out, or split the list";
+    match original(e) {
+        E::MultipleDocuments { .. } => "the file holds more than one YAML document (a second `---` line); give one craft or mission per file, or remove the `---`".to_string(),
+        E::DuplicateMappingKey { key, .. } => match key {
+            Some(k) => format!("`{k}` is given twice in the same section; keep one of them"),
+            None => "a key is given twice in the same section; keep one of them".to_string(),
+        },
+        E::Budget { breach, .. } => {
+            let what = match breach {
+                BudgetBreach::Depth { .. } => "nested too deeply".to_string(),
+                BudgetBreach::Documents { .. } => "too many documents".to_string(),
+                BudgetBreach::Nodes { .. } | BudgetBreach::Events { .. } => {
+                    "too many values".to_string()
+                }
+                BudgetBreach::Aliases { .. } | BudgetBreach::Anchors { .. } => {
+                    "too many aliases".to_string()
+                }
+                BudgetBreach::ScalarBytes { .. } => "too much text".to_string(),
+                other => format!("{other:?}")
+                    .split([' ', '{'])
+                    .next()
+                    .unwrap_or("")
+                    .to_lowercase(),
+            };
+            format!("{too_big} (limit reached: {what})")
+        }
+        E::AliasReplayLimitExceeded { .. }
+        | E::AliasExpansionLimitExceeded { .. }
+        | E::AliasReplayStackDepthExceeded { .. }
+        | E::AliasReplayCounterOverflow { .. } => too_big.to_string(),
+        // serde's untagged-enum error has no structured form: serde builds it with
+        // `Error::custom`, which serde-saphyr keeps as a free-form message.
+        E::Message { msg, .. } if msg.contains("untagged enum RawQuantity") => format!(
+            "{}a number belongs here (plain, or quoted with its unit like \"82.2 ft\"), not a list or a section",
+            field().unwrap_or_default()
+        ),
+        E::Message { msg, .. } if msg.contains("did not match any variant of untagged enum") => {
+            format!(
+                "{}this value does not have any of the forms accepted here (see docs/input-format.md)",
+                field().unwrap_or_default()
+            )
+        }
+        _ => first_message_line(&e.to_string()),
     }
 }
 
