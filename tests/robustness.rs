@@ -238,3 +238,143 @@ fn the_scanner_finds_the_numbers_of_a_line() {
         .collect();
     assert_eq!(got, ["12", "1.5", "-2e3", "0", "0.35", "180", "\"55 kn\""]);
 }
+
+/// Hostile command-line values: huge, negative, tiny, NaN, infinite, unit-less, wrong
+/// unit, empty, not a number.
+const HOSTILE_ARGS: &[&str] = &[
+    "0",
+    "-1",
+    "-35kn",
+    "-0",
+    "1e308",
+    "1e308kn",
+    "1e308ft",
+    "1e6kn",
+    "nan",
+    "NaN kn",
+    "nanft",
+    "inf",
+    "-inf",
+    "infm",
+    "35",
+    "4",
+    "1e-300",
+    "1e-300m",
+    "1e-300kn",
+    "0.5",
+    "3",
+    "100001",
+    "99999999999999999999",
+    "",
+    "abc",
+    "35 parsec",
+    "20m",
+    "150kn",
+    "-4ft",
+    "2",
+    "mid",
+    "cg",
+    "-10ft,5ft",
+    "1e308ft,2ft",
+];
+
+/// A command with sensible arguments, and the options a fuzz case may replace.
+fn base_command(which: usize) -> (&'static str, Vec<(&'static str, &'static str)>) {
+    match which {
+        0 => (
+            "rao",
+            vec![
+                ("--speed", "35kn"),
+                ("--heading", "135"),
+                ("--omega-min", "0.05"),
+                ("--omega-max", "4"),
+                ("--count", "24"),
+            ],
+        ),
+        1 => (
+            "tf",
+            vec![
+                ("--speed", "35kn"),
+                ("--heading", "135"),
+                ("--station", "mid"),
+                ("--omega-min", "0.05"),
+                ("--omega-max", "4"),
+                ("--count", "24"),
+            ],
+        ),
+        2 => (
+            "response",
+            vec![
+                ("--speed", "35kn"),
+                ("--hs", "4ft"),
+                ("--heading", "180"),
+                ("--spectrum", "jonswap"),
+                ("--tp", "7"),
+                ("--gamma", "3.3"),
+                ("--stations", "5"),
+                ("--transverse-stations", "3"),
+            ],
+        ),
+        _ => (
+            "static",
+            vec![
+                ("--weight", "heavy"),
+                ("--stations", "5"),
+                ("--stations-at", "10ft,20ft"),
+            ],
+        ),
+    }
+}
+
+/// Every number-looking field of the text is finite (no NaN or infinity printed).
+fn assert_finite_output(text: &str, ctx: &str) {
+    for line in text.lines().filter(|l| !l.starts_with('#')) {
+        for tok in line.split([',', ' ', '(', ')']) {
+            let t = tok.trim();
+            let lower = t.to_ascii_lowercase();
+            assert!(
+                !(lower == "nan"
+                    || lower == "inf"
+                    || lower == "-inf"
+                    || lower.contains("nan") && t.parse::<f64>().is_ok()),
+                "{ctx}: non-finite value `{t}` in `{line}`"
+            );
+            if let Ok(v) = t.parse::<f64>() {
+                assert!(v.is_finite(), "{ctx}: `{t}` in `{line}`");
+            }
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(proptest_config(120))]
+
+    /// Any one argument of `rao`, `tf`, `response` or `static` replaced by a hostile value:
+    /// a run whose output is finite, or a refusal naming the argument, never a panic.
+    #[test]
+    fn any_command_line_value_is_accepted_or_refused_naming_it(
+        which in 0usize..4,
+        arg in 0usize..100,
+        value in 0usize..HOSTILE_ARGS.len(),
+    ) {
+        let (cmd, mut args) = base_command(which);
+        let k = arg % args.len();
+        let v = HOSTILE_ARGS[value];
+        args[k].1 = v;
+        let flag = args[k].0;
+        let ctx = format!("{cmd} {flag} `{v}`");
+        let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_acv-loads"));
+        c.arg(cmd).arg(root().join("data/craft/aalc-150.yaml"));
+        for (f, val) in &args {
+            c.arg(f).arg(val);
+        }
+        let o = c.output().map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let err = String::from_utf8_lossy(&o.stderr);
+        prop_assert!(o.status.code() != Some(101) && !err.contains("panicked"), "{ctx}: {err}");
+        if o.status.success() {
+            assert_finite_output(&String::from_utf8_lossy(&o.stdout), &ctx);
+        } else {
+            prop_assert!(err.contains(flag), "{ctx}: the refusal does not name {flag}: {err}");
+        }
+    }
+}

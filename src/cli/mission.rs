@@ -21,7 +21,7 @@ pub struct MissionArgs {
     #[arg(short, long)]
     pub output: Option<PathBuf>,
     /// Unit system of the outputs (default: the craft file's).
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, allow_hyphen_values = true)]
     pub units: Option<Units>,
 }
 
@@ -35,7 +35,7 @@ pub struct CompareArgs {
     #[arg(short, long)]
     pub output: Option<PathBuf>,
     /// Unit system of the comparison (default: the first mission's craft).
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, allow_hyphen_values = true)]
     pub units: Option<Units>,
 }
 

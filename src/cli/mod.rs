@@ -83,7 +83,7 @@ pub struct CraftArgs {
     /// Craft file (YAML).
     pub craft: PathBuf,
     /// Unit system of the printout (default: the craft file's).
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, allow_hyphen_values = true)]
     pub units: Option<Units>,
 }
 
@@ -114,10 +114,10 @@ pub struct Condition {
     #[arg(long, default_value_t = 180.0, value_parser = parse_number, allow_hyphen_values = true)]
     pub heading: f64,
     /// Weight condition (default: the craft file's first).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub weight: Option<String>,
     /// Unit system of the output (default: the craft file's).
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, allow_hyphen_values = true)]
     pub units: Option<Units>,
 }
 
@@ -152,7 +152,7 @@ pub struct SeaArgs {
     #[arg(long, value_parser = parse_hs, allow_hyphen_values = true)]
     pub hs: f64,
     /// Spectrum family (Pierson–Moskowitz by significant height alone, as in the papers).
-    #[arg(long, value_enum, default_value_t = Family::Pm)]
+    #[arg(long, value_enum, default_value_t = Family::Pm, allow_hyphen_values = true)]
     pub spectrum: Family,
     /// Peak period, s (Bretschneider, JONSWAP): e.g. `--spectrum jonswap --tp 7`.
     #[arg(long, value_parser = parse_positive, allow_hyphen_values = true)]
@@ -168,11 +168,20 @@ impl SeaArgs {
             self.tp
                 .context("--tp (peak period, s) is needed for this spectrum family")
         };
-        Ok(match self.spectrum {
-            Family::Pm => SeaSpectrum::pierson_moskowitz(self.hs)?,
-            Family::Bretschneider => SeaSpectrum::bretschneider(self.hs, need_tp()?)?,
-            Family::Jonswap => SeaSpectrum::jonswap(self.hs, need_tp()?, self.gamma)?,
-        })
+        // The library's message names its parameter (gamma, peak period); say which option.
+        let sea =
+            |r: std::result::Result<SeaSpectrum, acv_loads::environment::SpectrumError>,
+             flags: &str| { r.map_err(|e| anyhow::anyhow!("{flags}: {e}")) };
+        match self.spectrum {
+            Family::Pm => sea(SeaSpectrum::pierson_moskowitz(self.hs), "--hs"),
+            Family::Bretschneider => {
+                sea(SeaSpectrum::bretschneider(self.hs, need_tp()?), "--hs/--tp")
+            }
+            Family::Jonswap => sea(
+                SeaSpectrum::jonswap(self.hs, need_tp()?, self.gamma),
+                "--hs/--tp/--gamma",
+            ),
+        }
     }
 }
 
@@ -229,6 +238,14 @@ impl StationArgs {
             self.transverse_stations.unwrap_or(21),
         );
         if self.stations_at.is_none() && self.transverse_stations_at.is_none() {
+            for (flag, n) in [("--stations", along), ("--transverse-stations", across)] {
+                if !loads::STATION_COUNTS.contains(&n) {
+                    bail!(
+                        "{flag} {n}: a count of stations is from 2 (both ends) to {}",
+                        loads::STATION_COUNTS.end()
+                    );
+                }
+            }
             return Ok(StationSpec::Count { along, across });
         }
         let (l, b) = (s.craft.length_m, s.craft.beam_m);
@@ -300,10 +317,10 @@ pub struct StaticArgs {
     /// Craft file (YAML).
     pub craft: PathBuf,
     /// Weight condition (default: the craft file's first).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub weight: Option<String>,
     /// Unit system of the output (default: the craft file's).
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, allow_hyphen_values = true)]
     pub units: Option<Units>,
     #[command(flatten)]
     pub stations: StationArgs,
@@ -518,12 +535,25 @@ fn condition_text(s: &Setup, speed: f64, heading_deg: f64, sea: Option<&SeaArgs>
 
 fn check_heading(h: f64) -> Result<f64> {
     if !(0.0..=180.0).contains(&h) {
-        bail!("heading {h}° is outside 0–180° (180 head seas, 90 beam, 0 following; the craft is symmetric about its course)");
+        bail!("--heading {h}: a heading of {h}° is outside 0–180° (180 head seas, 90 beam, 0 following; the craft is symmetric about its course)");
     }
     Ok(h.to_radians())
 }
 
+/// Wave frequencies the frequency commands accept, rad/s: from a 62 km wave to a 6 mm
+/// ripple, far beyond any sea; outside, the wavelength overflows or means nothing.
+const OMEGA_RANGE: std::ops::RangeInclusive<f64> = 1e-3..=100.0;
+
 fn omega_grid(min: f64, max: f64, count: usize) -> Result<Vec<f64>> {
+    for (flag, v) in [("--omega-min", min), ("--omega-max", max)] {
+        if !OMEGA_RANGE.contains(&v) {
+            bail!(
+                "{flag} {v}: a wave frequency must lie from {} to {} rad/s (wavelengths from 62 km to 6 mm)",
+                OMEGA_RANGE.start(),
+                OMEGA_RANGE.end()
+            );
+        }
+    }
     if !(min > 0.0 && max > min && count >= 2) {
         bail!("frequency range must satisfy 0 < --omega-min < --omega-max with --count ≥ 2 (got {min}, {max}, {count})");
     }
