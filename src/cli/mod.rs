@@ -533,6 +533,41 @@ fn condition_text(s: &Setup, speed: f64, heading_deg: f64, sea: Option<&SeaArgs>
     t
 }
 
+/// Where the rms responses of one sea state put the linear model out of its range: the
+/// mission's criterion for the relative motion (4 σ above the skirt depth, seed 002), and
+/// the cushion pressure swinging to atmospheric (3 σ above the mean cushion pressure p̄).
+/// `motions` are in the order of [`motion_channels`].
+fn linear_model_warnings(s: &Setup, motions: &[stats::Moments]) -> Vec<String> {
+    let u = s.units;
+    let (l, p) = (Dim::Length, Dim::Pressure);
+    let mut out = Vec::new();
+    if let Some(rel) = motions.get(6).map(|m| m.rms()) {
+        let depth = s.craft.skirt_depth_m;
+        if 4.0 * rel > depth {
+            out.push(format!(
+                "the rms bow relative motion {} {} exceeds a quarter of the skirt depth {} {}: the skirt contacts the water often and the linear model is doubtful here (seed 002)",
+                tables::fmt_sig(l.from_si(rel, u)),
+                l.label(u),
+                report::num(l.from_si(depth, u)),
+                l.label(u)
+            ));
+        }
+    }
+    if let Some(pr) = motions.get(3).map(|m| m.rms()) {
+        let mean = s.cfg.pressure_pa;
+        if 3.0 * pr > mean {
+            out.push(format!(
+                "the rms cushion pressure {} {} exceeds a third of the mean cushion pressure {} {}: 3-sigma excursions empty the cushion, beyond the linear model's small perturbations",
+                tables::fmt_sig(p.from_si(pr, u)),
+                p.label(u),
+                tables::fmt_sig(p.from_si(mean, u)),
+                p.label(u)
+            ));
+        }
+    }
+    out
+}
+
 fn check_heading(h: f64) -> Result<f64> {
     if !(0.0..=180.0).contains(&h) {
         bail!("--heading {h}: a heading of {h}° is outside 0–180° (180 head seas, 90 beam, 0 following; the craft is symmetric about its course)");
@@ -694,6 +729,9 @@ pub fn response(a: ResponseArgs) -> Result<()> {
         ),
     ];
     say!("{}", tables::response_summary(&names, &res.motions));
+    for w in linear_model_warnings(&s, &res.motions) {
+        eprintln!("warning: {w}");
+    }
     let mid = st.mid_index(&s.cfg);
     let cl = st.centreline_index(&s.cfg);
     for kind in LoadKind::ALL {
