@@ -47,7 +47,12 @@ fn run(args: &[&str], out: &Path) -> String {
 
 fn is_provenance_line(line: &str) -> bool {
     let l = line.trim_start_matches('#').trim_start();
-    line.starts_with('#') && (l.starts_with("command:") || l.starts_with("input"))
+    // `acv-loads version:` too: it repeats the version of each file's first line, and
+    // would make every release a golden update.
+    line.starts_with('#')
+        && (l.starts_with("command:")
+            || l.starts_with("input")
+            || l.starts_with("acv-loads version:"))
 }
 
 /// A token of a file: a number (with its printed resolution) or a run of other text.
@@ -165,19 +170,28 @@ fn compare_text(name: &str, want: &str, got: &str) -> Vec<String> {
         FileKind::Text
     };
     let keep = |text: &str| -> Vec<String> {
-        let mut in_provenance = false;
+        // Open braces and brackets of a `"provenance"` value still being skipped (it
+        // nests: `inputs` is a list of objects).
+        let mut depth = 0i64;
+        let opens = |l: &str| {
+            l.chars()
+                .map(|c| match c {
+                    '{' | '[' => 1,
+                    '}' | ']' => -1,
+                    _ => 0,
+                })
+                .sum::<i64>()
+        };
         text.lines()
             .filter(|l| {
                 if kind == FileKind::Json {
                     // Skip a `"provenance": { … }` object (or scalar) whole.
-                    if l.trim_start().starts_with("\"provenance\"") {
-                        in_provenance = !l.trim_end().ends_with(',') && l.contains('{');
+                    if depth == 0 && l.trim_start().starts_with("\"provenance\"") {
+                        depth = opens(l).max(0);
                         return false;
                     }
-                    if in_provenance {
-                        if l.trim_start().starts_with('}') {
-                            in_provenance = false;
-                        }
+                    if depth > 0 {
+                        depth += opens(l);
                         return false;
                     }
                 }
