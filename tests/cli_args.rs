@@ -108,59 +108,52 @@ fn the_frequency_count_is_bounded() {
 /// Values beyond a physical bound, and non-finite ones, are refused naming the argument.
 #[test]
 fn implausible_command_line_values_are_refused_naming_the_argument() {
-    let resp = |extra: &[&str]| {
-        let mut a = vec!["response", CRAFT];
-        a.extend(extra);
-        a.iter().map(|s| s.to_string()).collect::<Vec<_>>()
-    };
-    let cases: Vec<(Vec<String>, &str)> = vec![
-        (resp(&["--speed", "35kn", "--hs", "1e308ft"]), "--hs"),
-        (resp(&["--speed", "35kn", "--hs", "21m"]), "--hs"),
-        (resp(&["--speed", "35kn", "--hs", "66ft"]), "--hs"),
-        (resp(&["--speed", "35kn", "--hs", "nanft"]), "--hs"),
-        (resp(&["--speed", "35kn", "--hs", "0ft"]), "--hs"),
-        (resp(&["--speed", "1e6kn", "--hs", "4ft"]), "--speed"),
-        (resp(&["--speed", "151kn", "--hs", "4ft"]), "--speed"),
-        (resp(&["--speed", "infkn", "--hs", "4ft"]), "--speed"),
-        (
-            resp(&["--speed", "35kn", "--hs", "4ft", "--heading", "nan"]),
-            "--heading",
-        ),
-        (
-            resp(&[
-                "--speed",
-                "35kn",
-                "--hs",
-                "4ft",
-                "--spectrum",
-                "jonswap",
-                "--tp",
-                "-7",
-            ]),
+    // `response` at 35 kn in Hs 4 ft (JONSWAP, Tp 7 s), one option replaced.
+    let resp = |flag: &str, value: &str| {
+        let mut a: Vec<String> = [
+            "response",
+            CRAFT,
+            "--speed",
+            "35kn",
+            "--hs",
+            "4ft",
+            "--spectrum",
+            "jonswap",
             "--tp",
-        ),
-        (
-            resp(&[
-                "--speed",
-                "35kn",
-                "--hs",
-                "4ft",
-                "--spectrum",
-                "jonswap",
-                "--tp",
-                "7",
-                "--gamma",
-                "nan",
-            ]),
+            "7",
             "--gamma",
-        ),
-        (
-            ["rao", CRAFT, "--speed", "35kn", "--omega-max", "inf"]
-                .map(String::from)
-                .to_vec(),
-            "--omega-max",
-        ),
-    ];
+            "3.3",
+        ]
+        .map(String::from)
+        .to_vec();
+        match a.iter().position(|x| x == flag) {
+            Some(i) => a[i + 1] = value.to_string(),
+            None => a.extend([flag.to_string(), value.to_string()]),
+        }
+        a
+    };
+    let mut cases: Vec<(Vec<String>, &str)> = [
+        ("--hs", "1e308ft"),
+        ("--hs", "21m"),
+        ("--hs", "66ft"),
+        ("--hs", "nanft"),
+        ("--hs", "0ft"),
+        ("--speed", "1e6kn"),
+        ("--speed", "151kn"),
+        ("--speed", "infkn"),
+        ("--heading", "nan"),
+        ("--tp", "-7"),
+        ("--gamma", "nan"),
+    ]
+    .iter()
+    .map(|&(f, v)| (resp(f, v), f))
+    .collect();
+    cases.push((
+        ["rao", CRAFT, "--speed", "35kn", "--omega-max", "inf"]
+            .map(String::from)
+            .to_vec(),
+        "--omega-max",
+    ));
     for (args, name) in cases {
         let a: Vec<&str> = args.iter().map(String::as_str).collect();
         let e = refusal(&a);

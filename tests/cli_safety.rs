@@ -42,6 +42,15 @@ fn mission(m: &Path, out: &Path, extra: &[&str]) -> Output {
         .unwrap()
 }
 
+/// A temporary directory holding a one-cell mission and its output `name/`, written once.
+fn earlier_output(name: &str) -> (tempfile::TempDir, PathBuf, PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    let m = one_cell(dir.path());
+    let out = dir.path().join(name);
+    ok(&mission(&m, &out, &[]));
+    (dir, m, out)
+}
+
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
@@ -62,10 +71,7 @@ fn refused(o: &Output) -> String {
 /// as the user's too.
 #[test]
 fn a_user_file_in_an_output_directory_survives_a_rerun() {
-    let dir = tempfile::tempdir().unwrap();
-    let m = one_cell(dir.path());
-    let out = dir.path().join("out");
-    ok(&mission(&m, &out, &[]));
+    let (dir, m, out) = earlier_output("out");
     let marker = std::fs::read_to_string(out.join(".acv-loads-output")).unwrap();
     assert!(
         marker
@@ -214,10 +220,7 @@ fn an_existing_output_file_or_its_pair_is_replaced_only_with_force() {
 /// `.res.tmp-PID/` behind.
 #[test]
 fn a_failed_write_leaves_no_temporary_directory() {
-    let dir = tempfile::tempdir().unwrap();
-    let m = one_cell(dir.path());
-    let out = dir.path().join("res");
-    ok(&mission(&m, &out, &[]));
+    let (dir, m, out) = earlier_output("res");
     let immutable = Command::new("chattr").arg("+i").arg(&out).status();
     if !immutable.is_ok_and(|s| s.success()) {
         eprintln!("skipped: chattr +i is not available here");

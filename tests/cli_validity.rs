@@ -36,7 +36,10 @@ fn response_warns_where_the_linear_model_is_doubtful() {
     );
     // A higher sea also breaks the relative-motion criterion the mission uses.
     let (_, err) = response("12ft");
-    assert!(err.contains("quarter of the skirt depth"), "{err}");
+    assert!(
+        err.contains("a quarter of the skirt depth (5.000 ft / 4 = 1.250 ft)"),
+        "{err}"
+    );
     // A low sea passes silently.
     let (_, err) = response("0.5ft");
     assert!(err.is_empty(), "{err}");

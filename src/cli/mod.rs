@@ -539,33 +539,41 @@ fn condition_text(s: &Setup, speed: f64, heading_deg: f64, sea: Option<&SeaArgs>
 /// `motions` are in the order of [`motion_channels`].
 fn linear_model_warnings(s: &Setup, motions: &[stats::Moments]) -> Vec<String> {
     let u = s.units;
-    let (l, p) = (Dim::Length, Dim::Pressure);
-    let mut out = Vec::new();
-    if let Some(rel) = motions.get(6).map(|m| m.rms()) {
-        let depth = s.craft.skirt_depth_m;
-        if 4.0 * rel > depth {
-            out.push(format!(
-                "the rms bow relative motion {} {} exceeds a quarter of the skirt depth {} {}: the skirt contacts the water often and the linear model is doubtful here (seed 002)",
-                tables::fmt_sig(l.from_si(rel, u)),
-                l.label(u),
-                report::num(l.from_si(depth, u)),
-                l.label(u)
-            ));
-        }
-    }
-    if let Some(pr) = motions.get(3).map(|m| m.rms()) {
-        let mean = s.cfg.pressure_pa;
-        if 3.0 * pr > mean {
-            out.push(format!(
-                "the rms cushion pressure {} {} exceeds a third of the mean cushion pressure {} {}: 3-sigma excursions empty the cushion, beyond the linear model's small perturbations",
-                tables::fmt_sig(p.from_si(pr, u)),
-                p.label(u),
-                tables::fmt_sig(p.from_si(mean, u)),
-                p.label(u)
-            ));
-        }
-    }
-    out
+    // (channel, dimension, what, bound, the bound's divisor and name, what follows)
+    let checks = [
+        (
+            6,
+            Dim::Length,
+            "bow relative motion",
+            s.craft.skirt_depth_m,
+            (4.0, "a quarter of the skirt depth"),
+            "the skirt contacts the water often and the linear model is doubtful here (seed 002)",
+        ),
+        (
+            3,
+            Dim::Pressure,
+            "cushion pressure",
+            s.cfg.pressure_pa,
+            (3.0, "a third of the mean cushion pressure"),
+            "3-sigma excursions empty the cushion, beyond the linear model's small perturbations",
+        ),
+    ];
+    let show =
+        |dim: Dim, v: f64| format!("{} {}", tables::fmt_sig(dim.from_si(v, u)), dim.label(u));
+    checks
+        .iter()
+        .filter_map(|&(channel, dim, what, bound, (div, bound_name), why)| {
+            let rms = motions.get(channel)?.rms();
+            (div * rms > bound).then(|| {
+                format!(
+                    "the rms {what} {} exceeds {bound_name} ({} / {div} = {}): {why}",
+                    show(dim, rms),
+                    show(dim, bound),
+                    show(dim, bound / div)
+                )
+            })
+        })
+        .collect()
 }
 
 fn check_heading(h: f64) -> Result<f64> {
