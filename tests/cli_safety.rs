@@ -71,7 +71,7 @@ fn refused(o: &Output) -> String {
 /// as the user's too.
 #[test]
 fn a_user_file_in_an_output_directory_survives_a_rerun() {
-    let (dir, m, out) = earlier_output("out");
+    let (_dir, m, out) = earlier_output("out");
     let marker = std::fs::read_to_string(out.join(".acv-loads-output")).unwrap();
     assert!(
         marker
