@@ -266,3 +266,20 @@ fn the_output_location_is_checked_before_computing() {
     ]));
     assert!(e.contains("/proc/x.csv"), "{e}");
 }
+
+/// `-o new/dir/res.csv` passed the check (the parent is creatable) but then failed to write:
+/// the parent directories are made.
+#[test]
+fn an_output_file_in_a_new_directory_is_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let res = dir.path().join("new/dir/res.csv");
+    let o = bin()
+        .arg("static")
+        .arg(craft())
+        .arg("-o")
+        .arg(&res)
+        .output()
+        .unwrap();
+    ok(&o);
+    assert!(res.is_file() && dir.path().join("new/dir/res_transverse.csv").is_file());
+}

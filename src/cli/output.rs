@@ -190,6 +190,17 @@ pub fn write_files_atomic(files: &[(PathBuf, Vec<u8>)]) -> Result<()> {
     let mut backups: Vec<(PathBuf, PathBuf)> = Vec::new();
     let mut placed: Vec<PathBuf> = Vec::new();
     let result = (|| -> Result<()> {
+        for (path, _) in files {
+            // Checked creatable before the computation; made now.
+            let parent = parent_of(path);
+            std::fs::create_dir_all(parent).with_context(|| {
+                format!(
+                    "cannot create the directory {} of {}",
+                    parent.display(),
+                    path.display()
+                )
+            })?;
+        }
         for (path, bytes) in files {
             let tmp = beside_tmp(path, "tmp")?;
             temps.push(tmp.clone());
