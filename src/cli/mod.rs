@@ -433,7 +433,7 @@ fn parse_count(s: &str) -> std::result::Result<usize, String> {
 pub fn load_craft(path: &Path) -> Result<(Craft, Input)> {
     let text = std::fs::read_to_string(path)
         .with_context(|| format!("cannot read craft file {}", path.display()))?;
-    let craft = Craft::from_yaml(&path.display().to_string(), &text)?;
+    let craft = acv_loads::read_craft(&path.display().to_string(), &text)?;
     Ok((craft, Input::new(path.to_path_buf(), text.as_bytes())))
 }
 
