@@ -2,8 +2,6 @@
 //! place (`data did not match any variant of untagged enum RawQuantity`, `budget breached:
 //! Nodes`, `use from_str_multiple`, `set DuplicateKeyPolicy in Options`).
 
-use acv_loads::craft::Craft;
-
 fn craft() -> String {
     std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -13,7 +11,7 @@ fn craft() -> String {
 }
 
 fn refusal(text: &str) -> String {
-    match Craft::from_yaml("c.yaml", text) {
+    match acv_loads::read_craft("c.yaml", text) {
         Ok(_) => panic!("accepted"),
         Err(e) => e.to_string(),
     }
