@@ -1444,3 +1444,54 @@ fn headings_that_are_the_same_angle_are_refused() {
         "{e}"
     );
 }
+
+// Regression (issue 9): a `units: si` mission whose numbers are feet ran, reading Hs 8.2 ft
+// as 8.2 m, and doubled the slam force without a word.
+#[test]
+fn mission_in_feet_declared_si_is_refused_at_its_wave_heights() {
+    let text = shipped_text("aalc.yaml").replacen("units: us", "units: si", 1);
+    let e = parse("aalc.yaml", &text).unwrap_err().to_string();
+    assert!(
+        e.contains("regimes.on_cushion_water.envelope.wave_height_edges"),
+        "{e}"
+    );
+    assert!(
+        e.contains("8.200 m") && e.contains("skirt depths (4.572 m)"),
+        "{e}"
+    );
+    assert!(e.contains("are these feet or knots?"), "{e}");
+    // It points at the edge as written: line and column of `8.20`.
+    let line = text
+        .lines()
+        .position(|l| l.contains("wave_height_edges: [0, 1.64, 4.10, 8.20]   # ft"))
+        .unwrap()
+        + 1;
+    assert!(e.starts_with(&format!("aalc.yaml:{line}:")), "{e}");
+}
+
+#[test]
+fn significant_wave_height_above_any_measured_sea_is_refused() {
+    // Hull-borne (no skirt-depth rule): 70 ft = 21.3 m is above the 20 m bound.
+    let text = shipped_text("aalc.yaml").replacen(
+        "      wave_height_edges: [0, 1.64, 4.10, 8.20]\n",
+        "      wave_height_edges: [0, 1.64, 4.10, 70]\n",
+        1,
+    );
+    let e = parse("aalc.yaml", &text).unwrap_err().to_string();
+    assert!(
+        e.contains("regimes.off_cushion_water.envelope.wave_height_edges"),
+        "{e}"
+    );
+    assert!(e.contains("above any measured sea (65.62 ft)"), "{e}");
+}
+
+#[test]
+fn speed_above_any_acv_is_refused() {
+    let text = shipped_text("aalc.yaml").replacen("\"50 kn\"]", "\"200 kn\"]", 1);
+    let e = parse("aalc.yaml", &text).unwrap_err().to_string();
+    assert!(
+        e.contains("regimes.on_cushion_water.envelope.speed_edges"),
+        "{e}"
+    );
+    assert!(e.contains("(200 kn) is above any ACV's (150 kn)"), "{e}");
+}

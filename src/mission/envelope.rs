@@ -30,6 +30,21 @@ pub struct EnvelopeIn {
     pub csv: Option<Spanned<String>>,
 }
 
+/// The largest significant wave height a mission may hold, m: above the highest measured
+/// (about 18–20 m in the North Atlantic); a larger value is a unit mix-up (feet read as
+/// metres), not a sea state.
+pub const HS_HARD_BOUND_M: f64 = 20.0;
+
+/// The highest speed a mission may hold, m/s (150 kn): beyond any ACV built; a larger value
+/// is a unit mix-up.
+pub const SPEED_HARD_BOUND_MPS: f64 = 150.0 * crate::units::KNOT_MPS;
+
+/// On cushion, the significant wave height may reach this many skirt depths: the linear
+/// model is doubtful from about one (Ochi & Moran 1979 found non-linear response from Hs
+/// of 1.3–1.4 skirt depths), and at three the craft would be off cushion; a value there is
+/// taken for a unit mix-up.
+pub const ON_CUSHION_HS_PER_SKIRT_DEPTH: f64 = 3.0;
+
 /// One envelope cell, evaluated at its upper-right corner.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Cell {
@@ -139,6 +154,94 @@ pub(crate) fn envelope(
         }
     }
     Ok(cells)
+}
+
+/// Refuses sea states no craft meets, which are unit mix-ups (a `units: si` mission written
+/// in feet doubles its slam force): Hs above [`HS_HARD_BOUND_M`], a speed above
+/// [`SPEED_HARD_BOUND_MPS`], and on cushion an Hs above [`ON_CUSHION_HS_PER_SKIRT_DEPTH`]
+/// skirt depths. Only cells of non-zero probability count; the error points at the edge.
+pub(crate) fn check_sea_states(
+    v: &Fields,
+    e: &EnvelopeIn,
+    cells: &[Cell],
+    regime: &str,
+    on_cushion_skirt_depth_m: Option<f64>,
+) -> Result<()> {
+    let field = format!("regimes.{regime}.envelope");
+    let u = v.units;
+    let show = |x_si: f64, dim: Dim| {
+        format!(
+            "{} {}",
+            crate::fmt::fmt_sig(dim.from_si(x_si, u)),
+            dim.label(u)
+        )
+    };
+    let hint = match u {
+        crate::units::UnitSystem::Si => "the mission reads plain numbers as SI (`units: si`); are these feet or knots?",
+        crate::units::UnitSystem::Us => "plain numbers are read in ft and ft/s here; give units (`\"8 ft\"`, `\"35 kn\"`) if they are not",
+    };
+    // The written edge with this SI value, to point at; the CSV (or the whole envelope) otherwise.
+    let at = |edges: &[Q], value_si: f64, dim: Dim, what: &str, message: String| {
+        let f = format!("{field}.{what}");
+        match edges
+            .iter()
+            .find(|q| v.non_negative(q, dim, &f).ok() == Some(value_si))
+        {
+            Some(q) => v.src.invalid(q, &f, message),
+            None => match &e.csv {
+                Some(path) => v.src.invalid(path, &format!("{field}.csv"), message),
+                None => v.src.invalid_file(&f, message),
+            },
+        }
+    };
+    for c in cells {
+        if c.hs_hi_m > HS_HARD_BOUND_M {
+            let msg = format!(
+                "a significant wave height of {} is above any measured sea ({}): {hint}",
+                show(c.hs_hi_m, Dim::Length),
+                show(HS_HARD_BOUND_M, Dim::Length)
+            );
+            return Err(at(
+                &e.wave_height_edges,
+                c.hs_hi_m,
+                Dim::Length,
+                "wave_height_edges",
+                msg,
+            ));
+        }
+        if let Some(skirt_m) = on_cushion_skirt_depth_m {
+            let limit = ON_CUSHION_HS_PER_SKIRT_DEPTH * skirt_m;
+            if c.hs_hi_m > limit {
+                let msg = format!(
+                    "on cushion at a significant wave height of {}, more than {ON_CUSHION_HS_PER_SKIRT_DEPTH} skirt depths ({}): no craft stays on cushion there and the linear model does not hold; {hint}",
+                    show(c.hs_hi_m, Dim::Length),
+                    show(limit, Dim::Length)
+                );
+                return Err(at(
+                    &e.wave_height_edges,
+                    c.hs_hi_m,
+                    Dim::Length,
+                    "wave_height_edges",
+                    msg,
+                ));
+            }
+        }
+        if c.speed_hi_mps > SPEED_HARD_BOUND_MPS {
+            let msg = format!(
+                "a speed of {} ({:.0} kn) is above any ACV's (150 kn): {hint}",
+                show(c.speed_hi_mps, Dim::Speed),
+                c.speed_hi_mps / crate::units::KNOT_MPS
+            );
+            return Err(at(
+                &e.speed_edges,
+                c.speed_hi_mps,
+                Dim::Speed,
+                "speed_edges",
+                msg,
+            ));
+        }
+    }
+    Ok(())
 }
 
 fn envelope_csv(

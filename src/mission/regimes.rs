@@ -309,6 +309,8 @@ fn water_regime(
     let name = regime.name();
     let rule = sea_rule(v, &w.spectrum, name)?;
     let cells = envelope(v, &w.envelope, name, resolve)?;
+    let on_cushion_skirt_m = (regime == Regime::OnCushionWater).then_some(craft.skirt_depth_m);
+    super::envelope::check_sea_states(v, &w.envelope, &cells, name, on_cushion_skirt_m)?;
     let heave_damping_ratio = match &w.heave_damping_ratio {
         Some(q) => v.positive(
             q,
