@@ -2,22 +2,10 @@
 //! condition's spectral integration. `cargo bench` prints conditions/s; the issue note
 //! reports conditions × frequencies × stations per second from these.
 
-use acv_loads::mission::Mission;
-use criterion::{criterion_group, criterion_main, Criterion};
-use std::path::Path;
+mod common;
 
-fn load(path: &str) -> Mission {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join(path);
-    let text = std::fs::read_to_string(&p).expect("shipped mission");
-    let dir = p.parent().expect("missions/").to_path_buf();
-    let mut resolve = |rel: &str| {
-        let f = dir.join(rel);
-        std::fs::read_to_string(&f)
-            .map(|t| (f.display().to_string(), t))
-            .map_err(|e| e.to_string())
-    };
-    Mission::from_yaml(path, &text, &mut resolve).expect("shipped mission validates")
-}
+use common::load;
+use criterion::{criterion_group, criterion_main, Criterion};
 
 fn missions(c: &mut Criterion) {
     let mut g = c.benchmark_group("mission");
@@ -44,5 +32,25 @@ fn one_thread(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, missions, one_thread);
+fn equal_work(c: &mut Criterion) {
+    // Issue 12: the equal-work mission (360 conditions x 396 frequencies x 61 stations), its
+    // seaway part and the full run, one thread; `benches/compare-main.sh` puts the same
+    // numbers side by side with main, `benches/callgrind.sh` counts instructions.
+    let m = load(common::EQUAL_WORK);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("pool");
+    let mut g = c.benchmark_group("equal_work_one_core");
+    g.sample_size(10);
+    g.bench_function("seaway", |b| {
+        b.iter(|| pool.install(|| common::seaway_part(&m)))
+    });
+    g.bench_function("full", |b| {
+        b.iter(|| pool.install(|| m.run(&|_, _| {}).expect("runs")))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, missions, one_thread, equal_work);
 criterion_main!(benches);

@@ -74,9 +74,13 @@ impl Motion {
     /// Surface elevation at (x, y) per unit η0, averaged over a footprint l × b centred there.
     pub fn surface(&self, x_m: f64, y_m: f64, footprint: (f64, f64)) -> Complex64 {
         let e = &self.encounter;
-        Complex64::from_polar(1.0, -(e.kx_rad_per_m * x_m + e.ky_rad_per_m * y_m))
-            * sinc(e.kx_rad_per_m * footprint.0 / 2.0)
-            * sinc(e.ky_rad_per_m * footprint.1 / 2.0)
+        let (kx, ky) = (e.kx_rad_per_m, e.ky_rad_per_m);
+        footprint_surface(
+            Complex64::from_polar(1.0, -(kx * x_m + ky * y_m)),
+            kx,
+            ky,
+            footprint,
+        )
     }
     /// Relative submergence s = η + w at (x, y) (positive: surface closing on the hull),
     /// averaged over a footprint (l, b); (0, 0) is the point value.
@@ -88,6 +92,11 @@ impl Motion {
         self.relative_submergence(x_m, y_m, footprint)
             * Complex64::new(0.0, self.encounter.omega_e_rad_s)
     }
+}
+
+/// The surface elevation averaged over a footprint l × b, given its phase at the centre.
+pub fn footprint_surface(phase: Complex64, kx: f64, ky: f64, footprint: (f64, f64)) -> Complex64 {
+    phase * sinc(kx * footprint.0 / 2.0) * sinc(ky * footprint.1 / 2.0)
 }
 
 fn sinc(t: f64) -> f64 {
@@ -217,7 +226,13 @@ impl Model {
 
     /// Solves for the motion in one surface component.
     pub fn solve(&self, e: Encounter) -> Result<Motion> {
-        let w = self.integrals(e.kx_rad_per_m, e.ky_rad_per_m);
+        self.solve_with(e, self.integrals(e.kx_rad_per_m, e.ky_rad_per_m))
+    }
+
+    /// [`Model::solve`] with the planform integrals of the encounter's wave numbers given
+    /// (`self.integrals(k_x, k_y)`: they do not depend on speed, so the conditions of one sea
+    /// state and heading share them).
+    pub fn solve_with(&self, e: Encounter, w: WaveIntegrals) -> Result<Motion> {
         let d = self.forcing(&w, &e);
         let z = self.impedance(e.omega_e_rad_s);
         let x = z.lu().solve(&d).ok_or_else(|| {

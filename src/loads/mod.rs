@@ -55,7 +55,7 @@ pub struct LoadField {
 }
 
 /// The five distributions at the requested stations.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Sectional {
     pub shear_n: Vec<Complex64>,
     pub bending_nm: Vec<Complex64>,
@@ -260,90 +260,272 @@ fn nearest(v: &[f64], t: f64) -> usize {
 
 /// The one integrator: a load field → V, M, T along and V, M across, at the stations.
 pub fn integrate(field: &LoadField, pf: &Planform, st: &Stations) -> Sectional {
-    let (x0, x1, y0, y1) = (pf.x_aft_m, pf.x_fwd_m, pf.y_port_m, pf.y_stbd_m);
-    let [c0, cx, cy] = field.poly;
-    let (bw, lw) = (y1 - y0, x1 - x0);
-    let sy1 = (y1 * y1 - y0 * y0) / 2.0;
-    let sy2 = (y1.powi(3) - y0.powi(3)) / 3.0;
-    let sx1 = (x1 * x1 - x0 * x0) / 2.0;
-    // Factors of each wave term across the other direction: Y0, Y1 and X0.
-    let wave_y: Vec<(Complex64, Complex64, Complex64)> = field
-        .waves
-        .iter()
-        .map(|w| {
-            let y0f = f0(w.ky_rad_per_m, y0, y1);
-            let y1f = f0(w.ky_rad_per_m, y0, y1) * y1 - f1(w.ky_rad_per_m, y0, y1);
-            let x0f = f0(w.kx_rad_per_m, x0, x1);
-            (y0f, y1f, x0f)
-        })
-        .collect();
+    let mut integrator = Integrator::new(pf, st);
+    integrator.integrate_into(field, None);
+    integrator.out.to_sectional()
+}
 
-    // The phase at each segment start, once per wave term rather than per station.
-    let phase_x: Vec<Complex64> = field
-        .waves
-        .iter()
-        .map(|w| Complex64::from_polar(1.0, -w.kx_rad_per_m * x0))
-        .collect();
-    let phase_y: Vec<Complex64> = field
-        .waves
-        .iter()
-        .map(|w| Complex64::from_polar(1.0, -w.ky_rad_per_m * y0))
-        .collect();
-    let n = st.x_m.len();
-    let mut shear = Vec::with_capacity(n);
-    let mut bending = Vec::with_capacity(n);
-    let mut torsion = Vec::with_capacity(n);
-    for &x in &st.x_m {
-        let d = x - x0;
+/// The factors of one plane-wave term e^{−i(k_x x + k_y y)} at the stations of an
+/// [`Integrator`]: F0 = ∫_{x0}^{x} e^{−ik_x ξ} dξ and F1 = ∫_{x0}^{x} (x − ξ) e^{−ik_x ξ} dξ at each
+/// longitudinal station (likewise across with k_y), and the factors across the other
+/// direction, Y0, Y1 (about the c.g.) and X0. They depend on the wave numbers and the
+/// geometry only, not on speed, so the conditions of one sea state, heading and weight share
+/// them.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct WaveFactors {
+    along: Soa2,
+    across: Soa2,
+    yf0: Complex64,
+    yf1: Complex64,
+    xf0: Complex64,
+}
+
+/// (F0, F1) per station, structure of arrays.
+#[derive(Debug, Clone, Default, PartialEq)]
+struct Soa2 {
+    f0_re: Vec<f64>,
+    f0_im: Vec<f64>,
+    f1_re: Vec<f64>,
+    f1_im: Vec<f64>,
+}
+
+impl Soa2 {
+    fn fill(&mut self, k: f64, s0: f64, d: &[f64]) {
+        // The phase at the segment start, once per wave term rather than per station.
+        let phase0 = Complex64::from_polar(1.0, -k * s0);
+        for v in [
+            &mut self.f0_re,
+            &mut self.f0_im,
+            &mut self.f1_re,
+            &mut self.f1_im,
+        ] {
+            v.clear();
+        }
+        for &d in d {
+            let (e0, e1) = f01_from(phase0, k, d);
+            self.f0_re.push(e0.re);
+            self.f0_im.push(e0.im);
+            self.f1_re.push(e1.re);
+            self.f1_im.push(e1.im);
+        }
+    }
+}
+
+impl WaveFactors {
+    /// The factors of wave numbers (k_x, k_y) at the integrator's stations.
+    pub fn new(integrator: &Integrator, kx: f64, ky: f64) -> WaveFactors {
+        let pf = &integrator.pf;
+        let (x0, x1, y0, y1) = (pf.x_aft_m, pf.x_fwd_m, pf.y_port_m, pf.y_stbd_m);
+        let mut w = WaveFactors::default();
+        w.along.fill(kx, x0, &integrator.dx);
+        w.across.fill(ky, y0, &integrator.dy);
+        w.yf0 = f0(ky, y0, y1);
+        w.yf1 = w.yf0 * y1 - f1(ky, y0, y1);
+        w.xf0 = f0(kx, x0, x1);
+        w
+    }
+}
+
+/// The five distributions as structure of arrays (real and imaginary parts apart), indexed
+/// like [`LoadKind::ALL`].
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SectionalSoa {
+    pub re: [Vec<f64>; 5],
+    pub im: [Vec<f64>; 5],
+}
+
+impl SectionalSoa {
+    pub fn to_sectional(&self) -> Sectional {
+        let c = |k: usize| -> Vec<Complex64> {
+            self.re[k]
+                .iter()
+                .zip(&self.im[k])
+                .map(|(&r, &i)| Complex64::new(r, i))
+                .collect()
+        };
+        Sectional {
+            shear_n: c(0),
+            bending_nm: c(1),
+            torsion_nm: c(2),
+            transverse_shear_n: c(3),
+            transverse_bending_nm: c(4),
+        }
+    }
+}
+
+/// The integrator prepared for one planform and one set of stations: the station distances
+/// from the edges and the sums that do not depend on the field, with the output buffers.
+/// [`integrate`] is this, built and run once; the spectral kernel keeps one per geometry and
+/// runs it once per frequency without allocating.
+///
+/// The arithmetic per station is the closed form term by term in a fixed order (polynomial,
+/// wave terms, point forces in field order), the same for every caller; only station-
+/// independent factors are hoisted, and the loops run over stations so they vectorise.
+#[derive(Debug, Clone)]
+pub struct Integrator {
+    pf: Planform,
+    x: Vec<f64>,
+    dx: Vec<f64>,
+    y: Vec<f64>,
+    dy: Vec<f64>,
+    /// x + x0, x + 2 x0 per longitudinal station; y + y0, y + 2 y0 per transverse one.
+    xp: [Vec<f64>; 2],
+    yp: [Vec<f64>; 2],
+    /// The result of the last `integrate_into`.
+    pub out: SectionalSoa,
+    own_factors: Vec<WaveFactors>,
+}
+
+impl Integrator {
+    pub fn new(pf: &Planform, st: &Stations) -> Integrator {
+        let (x0, y0) = (pf.x_aft_m, pf.y_port_m);
+        Integrator {
+            pf: *pf,
+            x: st.x_m.clone(),
+            dx: st.x_m.iter().map(|x| x - x0).collect(),
+            y: st.y_m.clone(),
+            dy: st.y_m.iter().map(|y| y - y0).collect(),
+            xp: [
+                st.x_m.iter().map(|x| x + x0).collect(),
+                st.x_m.iter().map(|x| x + 2.0 * x0).collect(),
+            ],
+            yp: [
+                st.y_m.iter().map(|y| y + y0).collect(),
+                st.y_m.iter().map(|y| y + 2.0 * y0).collect(),
+            ],
+            out: SectionalSoa::default(),
+            own_factors: Vec::new(),
+        }
+    }
+
+    /// Station counts (along, across).
+    pub fn len(&self) -> (usize, usize) {
+        (self.x.len(), self.y.len())
+    }
+
+    /// Integrates `field` into `self.out`. `factors`: the [`WaveFactors`] of each of the
+    /// field's wave terms for this integrator, if the caller holds them; otherwise they are
+    /// computed here.
+    pub fn integrate_into(&mut self, field: &LoadField, factors: Option<&[&WaveFactors]>) {
+        if factors.is_none() {
+            let own: Vec<WaveFactors> = field
+                .waves
+                .iter()
+                .map(|w| WaveFactors::new(self, w.kx_rad_per_m, w.ky_rad_per_m))
+                .collect();
+            self.own_factors = own;
+        }
+        let own: Vec<&WaveFactors>;
+        let factors = match factors {
+            Some(f) => f,
+            None => {
+                own = self.own_factors.iter().collect();
+                &own
+            }
+        };
+        assert_eq!(
+            factors.len(),
+            field.waves.len(),
+            "one factor table per wave"
+        );
+        let pf = self.pf;
+        let (x0, x1, y0, y1) = (pf.x_aft_m, pf.x_fwd_m, pf.y_port_m, pf.y_stbd_m);
+        let [c0, cx, cy] = field.poly;
+        let (bw, lw) = (y1 - y0, x1 - x0);
+        let sy1 = (y1 * y1 - y0 * y0) / 2.0;
+        let sy2 = (y1.powi(3) - y0.powi(3)) / 3.0;
+        let sx1 = (x1 * x1 - x0 * x0) / 2.0;
+        let (nx, ny) = self.len();
+        let out = &mut self.out;
+        for k in 0..5 {
+            let n = if k < 3 { nx } else { ny };
+            out.re[k].resize(n, 0.0);
+            out.im[k].resize(n, 0.0);
+        }
+        let [vr, mr, tr, svr, smr] = &mut out.re;
+        let [vi, mi, ti, svi, smi] = &mut out.im;
+
+        // Along: V = a0 d + c_x B d (x + x0)/2, M = a0 d²/2 + c_x B d² (x + 2x0)/6,
+        // T = (c0 S_y1 + c_y S_y2) d + c_x S_y1 d (x + x0)/2, a0 = c0 B + c_y S_y1.
         let a0 = c0 * bw + cy * sy1;
-        let mut v = a0 * d + cx * bw * d * (x + x0) / 2.0;
-        let mut m = a0 * d * d / 2.0 + cx * bw * d * d * (x + 2.0 * x0) / 6.0;
-        let mut t = (c0 * sy1 + cy * sy2) * d + cx * sy1 * d * (x + x0) / 2.0;
-        for (wi, (w, (yf0, yf1, _))) in field.waves.iter().zip(&wave_y).enumerate() {
-            let (e0, e1) = f01_from(phase_x[wi], w.kx_rad_per_m, d);
-            v += w.amplitude_pa * yf0 * e0;
-            m += w.amplitude_pa * yf0 * e1;
-            t += w.amplitude_pa * yf1 * e0;
+        let cxb = cx * bw;
+        let t0 = c0 * sy1 + cy * sy2;
+        let cxs = cx * sy1;
+        for s in 0..nx {
+            let (d, xp, x2) = (self.dx[s], self.xp[0][s], self.xp[1][s]);
+            let a0d = a0 * d;
+            let cxbd = cxb * d;
+            let v = a0d + cxbd * xp / 2.0;
+            let m = a0d * d / 2.0 + cxbd * d * x2 / 6.0;
+            let t = t0 * d + cxs * d * xp / 2.0;
+            (vr[s], vi[s], mr[s], mi[s], tr[s], ti[s]) = (v.re, v.im, m.re, m.im, t.re, t.im);
         }
-        for p in &field.points {
-            // At the aft end itself nothing lies aft, even a force standing on the edge.
-            if p.x_m <= x && x > x0 {
-                v += p.force_n;
-                m += p.force_n * (x - p.x_m);
-                t += p.force_n * p.y_m;
+        for (w, f) in field.waves.iter().zip(factors) {
+            let (a, b) = (w.amplitude_pa * f.yf0, w.amplitude_pa * f.yf1);
+            let e = &f.along;
+            for s in 0..nx {
+                let (e0r, e0i, e1r, e1i) = (e.f0_re[s], e.f0_im[s], e.f1_re[s], e.f1_im[s]);
+                vr[s] += a.re * e0r - a.im * e0i;
+                vi[s] += a.re * e0i + a.im * e0r;
+                mr[s] += a.re * e1r - a.im * e1i;
+                mi[s] += a.re * e1i + a.im * e1r;
+                tr[s] += b.re * e0r - b.im * e0i;
+                ti[s] += b.re * e0i + b.im * e0r;
             }
         }
-        shear.push(v);
-        bending.push(m);
-        torsion.push(t);
-    }
-    let mut tshear = Vec::with_capacity(st.y_m.len());
-    let mut tbending = Vec::with_capacity(st.y_m.len());
-    for &y in &st.y_m {
-        let d = y - y0;
+        // Point forces in field order; at the aft end itself nothing lies aft, even a force
+        // standing on the edge.
+        for p in &field.points {
+            let f = p.force_n;
+            for s in 0..nx {
+                let x = self.x[s];
+                if p.x_m <= x && x > x0 {
+                    let l = x - p.x_m;
+                    vr[s] += f.re;
+                    vi[s] += f.im;
+                    mr[s] += f.re * l;
+                    mi[s] += f.im * l;
+                    tr[s] += f.re * p.y_m;
+                    ti[s] += f.im * p.y_m;
+                }
+            }
+        }
+
+        // Across: V = a0 d + c_y L d (y + y0)/2, M = a0 d²/2 + c_y L d² (y + 2y0)/6.
         let a0 = c0 * lw + cx * sx1;
-        let mut v = a0 * d + cy * lw * d * (y + y0) / 2.0;
-        let mut m = a0 * d * d / 2.0 + cy * lw * d * d * (y + 2.0 * y0) / 6.0;
-        for (wi, (w, (_, _, xf0))) in field.waves.iter().zip(&wave_y).enumerate() {
-            let (e0, e1) = f01_from(phase_y[wi], w.ky_rad_per_m, d);
-            v += w.amplitude_pa * xf0 * e0;
-            m += w.amplitude_pa * xf0 * e1;
+        let cyl = cy * lw;
+        for s in 0..ny {
+            let (d, yp, y2) = (self.dy[s], self.yp[0][s], self.yp[1][s]);
+            let a0d = a0 * d;
+            let cyld = cyl * d;
+            let v = a0d + cyld * yp / 2.0;
+            let m = a0d * d / 2.0 + cyld * d * y2 / 6.0;
+            (svr[s], svi[s], smr[s], smi[s]) = (v.re, v.im, m.re, m.im);
         }
-        for p in &field.points {
-            if p.y_m <= y && y > y0 {
-                v += p.force_n;
-                m += p.force_n * (y - p.y_m);
+        for (w, f) in field.waves.iter().zip(factors) {
+            let a = w.amplitude_pa * f.xf0;
+            let e = &f.across;
+            for s in 0..ny {
+                let (e0r, e0i, e1r, e1i) = (e.f0_re[s], e.f0_im[s], e.f1_re[s], e.f1_im[s]);
+                svr[s] += a.re * e0r - a.im * e0i;
+                svi[s] += a.re * e0i + a.im * e0r;
+                smr[s] += a.re * e1r - a.im * e1i;
+                smi[s] += a.re * e1i + a.im * e1r;
             }
         }
-        tshear.push(v);
-        tbending.push(m);
-    }
-    Sectional {
-        shear_n: shear,
-        bending_nm: bending,
-        torsion_nm: torsion,
-        transverse_shear_n: tshear,
-        transverse_bending_nm: tbending,
+        for p in &field.points {
+            let f = p.force_n;
+            for s in 0..ny {
+                let y = self.y[s];
+                if p.y_m <= y && y > y0 {
+                    let l = y - p.y_m;
+                    svr[s] += f.re;
+                    svi[s] += f.im;
+                    smr[s] += f.re * l;
+                    smi[s] += f.im * l;
+                }
+            }
+        }
     }
 }
 
@@ -352,6 +534,12 @@ pub fn integrate(field: &LoadField, pf: &Planform, st: &Stations) -> Sectional {
 pub fn add_rigid_inertia(field: &mut LoadField, cfg: &Configuration, acc: [Complex64; 3]) {
     let mu = cfg.mass_per_area_kg_m2;
     field.gross_n += mu * abs_linear_integral(&cfg.planform, acc.map(|a| a.norm()));
+    rigid_inertia_terms(field, cfg, acc);
+}
+
+/// The terms of [`add_rigid_inertia`] without the gross-load bookkeeping.
+fn rigid_inertia_terms(field: &mut LoadField, cfg: &Configuration, acc: [Complex64; 3]) {
+    let mu = cfg.mass_per_area_kg_m2;
     field.poly[0] -= acc[0] * mu;
     field.poly[1] += acc[1] * mu;
     field.poly[2] -= acc[2] * mu;
@@ -369,6 +557,11 @@ pub fn add_rigid_inertia(field: &mut LoadField, cfg: &Configuration, acc: [Compl
 /// w = z − xθ + yφ with complex spring s (stiffness, damping, inertia per area).
 fn add_planform_reaction(field: &mut LoadField, pf: &Planform, s: Complex64, x: [Complex64; 3]) {
     field.gross_n += s.norm() * abs_linear_integral(pf, x.map(|v| v.norm()));
+    planform_reaction_terms(field, s, x);
+}
+
+/// The terms of [`add_planform_reaction`] without the gross-load bookkeeping.
+fn planform_reaction_terms(field: &mut LoadField, s: Complex64, x: [Complex64; 3]) {
     field.poly[0] -= s * x[0];
     field.poly[1] += s * x[1];
     field.poly[2] -= s * x[2];
@@ -379,28 +572,45 @@ fn add_planform_reaction(field: &mut LoadField, pf: &Planform, s: Complex64, x: 
 /// discrete masses' inertia ω_e² m_k w(x_k, y_k). Hull-borne, the same with P_B = 0, the
 /// added mass a_w on the relative motion and η attenuated to the draft.
 pub fn seaway_field(model: &Model, motion: &Motion) -> LoadField {
+    let mut field = LoadField::default();
+    seaway_field_into(model, motion, true, &mut field);
+    field
+}
+
+/// [`seaway_field`] written into `field` (its vectors reused: no allocation once sized);
+/// `gross`: whether to keep the gross-load bookkeeping (`gross_n`), which only the closure
+/// check reads (it is left 0 otherwise).
+pub fn seaway_field_into(model: &Model, motion: &Motion, gross: bool, field: &mut LoadField) {
     let cfg = &model.cfg;
     let we = motion.encounter.omega_e_rad_s;
-    let mut field = LoadField {
-        poly: [
-            -motion.pressure,
-            Complex64::new(0.0, 0.0),
-            Complex64::new(0.0, 0.0),
-        ],
-        ..Default::default()
-    };
+    field.poly = [
+        -motion.pressure,
+        Complex64::new(0.0, 0.0),
+        Complex64::new(0.0, 0.0),
+    ];
+    field.waves.clear();
+    field.points.clear();
     let x = [motion.heave, motion.pitch, motion.roll];
-    field.gross_n = motion.pressure.norm() * cfg.planform.area_m2();
-    add_planform_reaction(&mut field, &cfg.planform, hull_spring(cfg, we), x);
+    field.gross_n = if gross {
+        motion.pressure.norm() * cfg.planform.area_m2()
+    } else {
+        0.0
+    };
+    let s = hull_spring(cfg, we);
     // ẅ = −ω_e² w, so the inertia −μ ẅ is +ω_e² μ w.
     let acc = x.map(|v| -v * we * we);
-    add_rigid_inertia(&mut field, cfg, acc);
+    if gross {
+        add_planform_reaction(field, &cfg.planform, s, x);
+        add_rigid_inertia(field, cfg, acc);
+    } else {
+        planform_reaction_terms(field, s, x);
+        rigid_inertia_terms(field, cfg, acc);
+    }
     field.waves.push(WaveTerm {
         amplitude_pa: -surface_spring(cfg, &motion.encounter) * motion.integrals.attenuation,
         kx_rad_per_m: motion.encounter.kx_rad_per_m,
         ky_rad_per_m: motion.encounter.ky_rad_per_m,
     });
-    field
 }
 
 /// The static load field (seed 003 Eqs. 8–13, DESIGN §5): weight μg and W_k down, the

@@ -12,9 +12,11 @@ use crate::craft::Configuration;
 use crate::dynamics::Model;
 use crate::environment::{Environment, GridSpec};
 use crate::error::{Error, Result};
-use crate::loads::{LoadKind, StationSpec, Stations};
+use crate::loads::{Integrator, LoadKind, StationSpec, Stations};
 use crate::stats::longterm::{dominant_term, exceedance_rate_per_hour, level_at_rate, RateTerm};
-use crate::stats::{condition_moments, ConditionMoments, Moments, MotionChannel};
+use crate::stats::{
+    model_moments, ConditionMoments, GeometryTables, Moments, MotionChannel, WaveTables,
+};
 use crate::units::{Dim, KNOT_MPS};
 use rayon::prelude::*;
 
@@ -370,24 +372,12 @@ impl Mission {
     /// Runs every condition. `progress(done, total)` is called as conditions finish (from
     /// worker threads); the library itself never prints.
     pub fn run(&self, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<MissionResult> {
-        let conditions = self.conditions();
+        let conditions = self.condition_results(progress)?;
         let (xs, ys) = self.station_lists();
         let spec = StationSpec::List {
             x_from_aft_m: xs.clone(),
             y_m: ys.clone(),
         };
-        let total = conditions.len();
-        let done = std::sync::atomic::AtomicUsize::new(0);
-        let results: Vec<Result<ConditionResult>> = conditions
-            .par_iter()
-            .map(|c| {
-                let r = self.run_condition(c, &spec);
-                let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-                progress(n, total);
-                r
-            })
-            .collect();
-        let conditions: Vec<ConditionResult> = results.into_iter().collect::<Result<_>>()?;
         let target = 1.0 / self.return_period_h;
         let base = self.craft.configuration(0);
         let st = Stations::new(&base, &spec)?;
@@ -426,6 +416,132 @@ impl Mission {
             result.grid_check = Some((d, check));
         }
         Ok(result)
+    }
+
+    /// The seaway part of [`Mission::run`]: every condition's spectral moments, in
+    /// enumeration order. `progress(done, total)` as in `run`.
+    ///
+    /// Conditions whose input has the same wave numbers (one sea state and heading: every
+    /// speed, weight and regime of it) form a group that shares the station wave factors;
+    /// within a group, conditions of one geometry (weight and regime) also share the
+    /// planform integrals and the hard points' surface elevations. Groups run in parallel;
+    /// each condition's arithmetic is the same whatever the grouping and thread count, and
+    /// results are returned in enumeration order.
+    pub fn condition_results(
+        &self,
+        progress: &(dyn Fn(usize, usize) + Sync),
+    ) -> Result<Vec<ConditionResult>> {
+        let conditions = self.conditions();
+        let (xs, ys) = self.station_lists();
+        let spec = StationSpec::List {
+            x_from_aft_m: xs,
+            y_m: ys,
+        };
+        let total = conditions.len();
+        let mut slots: Vec<Option<Result<ConditionResult>>> = (0..total).map(|_| None).collect();
+        let prepared: Vec<Option<Prepared>> = conditions
+            .par_iter()
+            .map(|c| self.prepare(c, &spec))
+            .collect::<Vec<_>>()
+            .into_iter()
+            .zip(&mut slots)
+            .map(|(p, slot)| p.map_err(|e| *slot = Some(Err(e))).ok())
+            .collect();
+        // Groups in order of first appearance; a table regime stands alone.
+        let mut groups: Vec<Vec<usize>> = Vec::new();
+        let mut by_key: std::collections::HashMap<Vec<u64>, usize> = Default::default();
+        for (i, p) in prepared.iter().enumerate() {
+            let Some(p) = p else { continue };
+            if self.regimes[conditions[i].regime_index].table.is_some() {
+                groups.push(vec![i]);
+                continue;
+            }
+            let key: Vec<u64> = p
+                .comps
+                .iter()
+                .flat_map(|c| [c.kx_rad_per_m.to_bits(), c.ky_rad_per_m.to_bits()])
+                .collect();
+            match by_key.get(&key) {
+                Some(&g) => groups[g].push(i),
+                None => {
+                    by_key.insert(key, groups.len());
+                    groups.push(vec![i]);
+                }
+            }
+        }
+        let done = std::sync::atomic::AtomicUsize::new(0);
+        let tick = || {
+            let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            progress(n, total);
+        };
+        let ran: Vec<Vec<(usize, Result<ConditionResult>)>> = groups
+            .par_iter()
+            .map(|g| self.run_group(g, &conditions, &prepared, &tick))
+            .collect();
+        for (i, r) in ran.into_iter().flatten() {
+            slots[i] = Some(r);
+        }
+        slots
+            .into_iter()
+            .map(|r| r.expect("every condition ran"))
+            .collect()
+    }
+
+    /// A condition's configuration, stations and input components.
+    fn prepare(&self, c: &Condition, spec: &StationSpec) -> Result<Prepared> {
+        let cfg = self.configuration(c);
+        let st = Stations::new(&cfg, spec)?;
+        let (env, grid) = self.environment(c)?;
+        let comps = env
+            .components(c.speed_mps, c.heading_deg.to_radians(), &grid)
+            .map_err(|e| Error::Request(format!("condition {c:?}: {e}")))?;
+        Ok(Prepared { cfg, st, comps })
+    }
+
+    /// The conditions of one group (see [`Mission::condition_results`]).
+    fn run_group(
+        &self,
+        members: &[usize],
+        conditions: &[Condition],
+        prepared: &[Option<Prepared>],
+        tick: &(dyn Fn() + Sync),
+    ) -> Vec<(usize, Result<ConditionResult>)> {
+        let mut geometries: Vec<Geometry> = Vec::new();
+        let mut out = Vec::with_capacity(members.len());
+        for &i in members {
+            let c = &conditions[i];
+            let r = match &prepared[i] {
+                None => continue,
+                Some(p) => {
+                    let model = Model::new(&p.cfg);
+                    let channels = hard_point_channels(self, &p.cfg);
+                    let moments = match &self.regimes[c.regime_index].table {
+                        Some(t) => self.table_condition(t, c, p, channels.len()),
+                        None => {
+                            let g = match geometries.iter().position(|g| g.fits(p, &channels)) {
+                                Some(g) => g,
+                                None => {
+                                    geometries.push(Geometry::new(&model, p, channels));
+                                    geometries.len() - 1
+                                }
+                            };
+                            let g = &mut geometries[g];
+                            Ok(model_moments(
+                                &model,
+                                &p.comps,
+                                &g.channels,
+                                &g.tables,
+                                Some((&mut g.integrator, &g.waves)),
+                            ))
+                        }
+                    };
+                    moments.and_then(|m| self.checked(c, m))
+                }
+            };
+            tick();
+            out.push((i, r));
+        }
+        out
     }
 
     /// The environment of a condition and the grid the mission integrates it on.
@@ -467,34 +583,32 @@ impl Mission {
         .map(|(_, conv)| conv.relative_change)
     }
 
-    fn run_condition(&self, c: &Condition, spec: &StationSpec) -> Result<ConditionResult> {
-        let cfg = self.configuration(c);
-        let model = Model::new(&cfg);
-        let st = Stations::new(&cfg, spec)?;
-        let (env, grid) = self.environment(c)?;
-        let comps = env
-            .components(c.speed_mps, c.heading_deg.to_radians(), &grid)
-            .map_err(|e| Error::Request(format!("condition {c:?}: {e}")))?;
-        let channels = hard_point_channels(self, &cfg);
-        let moments = match &self.regimes[c.regime_index].table {
-            None => condition_moments(&model, &comps, &channels, Some(&st)),
-            Some(t) => {
-                // The table is not interpolated in speed: a condition needs its own speed
-                // tabulated (regression `a_table_without_the_condition_speed_is_refused`).
-                let near = t.nearest_speed_mps(c.heading_deg, c.speed_mps);
-                if near.is_none_or(|s| (s - c.speed_mps).abs() > 0.5 * KNOT_MPS) {
-                    return Err(Error::Request(format!(
-                        "{} at {} kn, heading {}°: the transfer-function table {} has no speed within 0.5 kn of it (nearest: {}); tabulate this speed",
-                        c.regime.name(),
-                        crate::fmt::fmt_sig(c.speed_mps / KNOT_MPS),
-                        c.heading_deg,
-                        t.source,
-                        near.map_or("none".into(), |s| format!("{} kn", crate::fmt::fmt_sig(s / KNOT_MPS))),
-                    )));
-                }
-                table_moments(t, c, &cfg, &st, &comps, channels.len())
-            }
-        };
+    /// A hull-borne condition from a user transfer-function table.
+    fn table_condition(
+        &self,
+        t: &super::tftable::TransferTable,
+        c: &Condition,
+        p: &Prepared,
+        n_motions: usize,
+    ) -> Result<ConditionMoments> {
+        // The table is not interpolated in speed: a condition needs its own speed
+        // tabulated (regression `a_table_without_the_condition_speed_is_refused`).
+        let near = t.nearest_speed_mps(c.heading_deg, c.speed_mps);
+        if near.is_none_or(|s| (s - c.speed_mps).abs() > 0.5 * KNOT_MPS) {
+            return Err(Error::Request(format!(
+                "{} at {} kn, heading {}°: the transfer-function table {} has no speed within 0.5 kn of it (nearest: {}); tabulate this speed",
+                c.regime.name(),
+                crate::fmt::fmt_sig(c.speed_mps / KNOT_MPS),
+                c.heading_deg,
+                t.source,
+                near.map_or("none".into(), |s| format!("{} kn", crate::fmt::fmt_sig(s / KNOT_MPS))),
+            )));
+        }
+        Ok(table_moments(t, c, &p.cfg, &p.st, &p.comps, n_motions))
+    }
+
+    /// The condition's moments, refused if not finite.
+    fn checked(&self, c: &Condition, moments: ConditionMoments) -> Result<ConditionResult> {
         // Capytaine records a failed frequency and goes on; a non-finite sum is no such
         // frequency but an input outside the model's range (a ridge spacing of 1e-300 ft, a
         // spectrum overflowing), and a NaN must not reach an envelope.
@@ -515,6 +629,54 @@ impl Mission {
             condition: c.clone(),
             moments,
         })
+    }
+}
+
+/// A condition ready to run.
+struct Prepared {
+    cfg: Configuration,
+    st: Stations,
+    comps: Vec<crate::environment::Component>,
+}
+
+/// What the conditions of one group and one geometry (planform in c.g. axes, surface depth,
+/// stations, hard points) share.
+struct Geometry {
+    planform: crate::craft::Planform,
+    surface_depth_m: f64,
+    st: Stations,
+    channels: Vec<MotionChannel>,
+    tables: GeometryTables,
+    waves: WaveTables,
+    integrator: Integrator,
+}
+
+impl Geometry {
+    fn new(model: &Model, p: &Prepared, channels: Vec<MotionChannel>) -> Self {
+        let pf = p.cfg.planform;
+        let integrator = Integrator::new(&pf, &p.st);
+        Geometry {
+            planform: pf,
+            surface_depth_m: p.cfg.surface_depth_m,
+            st: p.st.clone(),
+            tables: GeometryTables::new(model, &p.comps, &channels),
+            waves: WaveTables::new(&p.comps, &integrator),
+            channels,
+            integrator,
+        }
+    }
+
+    /// Whether a condition's geometry is this one, to the bit.
+    fn fits(&self, p: &Prepared, channels: &[MotionChannel]) -> bool {
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        let pf = |q: &crate::craft::Planform| {
+            [q.x_aft_m, q.x_fwd_m, q.y_port_m, q.y_stbd_m].map(f64::to_bits)
+        };
+        pf(&self.planform) == pf(&p.cfg.planform)
+            && self.surface_depth_m.to_bits() == p.cfg.surface_depth_m.to_bits()
+            && bits(&self.st.x_m) == bits(&p.st.x_m)
+            && bits(&self.st.y_m) == bits(&p.st.y_m)
+            && format!("{:?}", self.channels) == format!("{channels:?}")
     }
 }
 
@@ -597,7 +759,7 @@ fn table_moments(
         );
         sink(crate::stats::Response {
             motions: &zeros,
-            loads: Some(&s),
+            loads: Some(crate::stats::LoadValues::Complex(&s)),
         });
         true
     })

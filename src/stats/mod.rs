@@ -13,9 +13,10 @@
 pub mod extremes;
 pub mod longterm;
 
+use crate::dynamics::integrals::WaveIntegrals;
 use crate::dynamics::{Encounter, Model, Motion};
 use crate::environment::Component;
-use crate::loads::{self, LoadKind, Stations};
+use crate::loads::{self, Integrator, LoadKind, Stations};
 use num_complex::Complex64;
 
 /// Zeroth and second spectral moments of one response.
@@ -73,6 +74,38 @@ pub enum MotionChannel {
 }
 
 impl MotionChannel {
+    /// The point and footprint whose surface elevation the channel reads, if any.
+    pub fn surface_point(&self) -> Option<(f64, f64, (f64, f64))> {
+        match *self {
+            MotionChannel::RelativeSubmergence {
+                x_m,
+                y_m,
+                footprint_m,
+            }
+            | MotionChannel::RelativeVelocity {
+                x_m,
+                y_m,
+                footprint_m,
+            } => Some((x_m, y_m, footprint_m)),
+            _ => None,
+        }
+    }
+
+    /// [`MotionChannel::eval`] with the channel's surface elevation given
+    /// (`m.surface(x, y, footprint)` for the relative-motion channels; ignored by the others).
+    pub fn eval_on(&self, m: &Motion, surface: Complex64) -> Complex64 {
+        match *self {
+            MotionChannel::RelativeSubmergence { x_m, y_m, .. } => {
+                surface + m.displacement(x_m, y_m)
+            }
+            MotionChannel::RelativeVelocity { x_m, y_m, .. } => {
+                (surface + m.displacement(x_m, y_m))
+                    * Complex64::new(0.0, m.encounter.omega_e_rad_s)
+            }
+            _ => self.eval(m),
+        }
+    }
+
     pub fn eval(&self, m: &Motion) -> Complex64 {
         match *self {
             MotionChannel::Heave => m.heave,
@@ -119,7 +152,14 @@ impl ConditionMoments {
 /// channels and the five sectional loads at the stations (complex, per unit amplitude).
 pub struct Response<'a> {
     pub motions: &'a [Complex64],
-    pub loads: Option<&'a loads::Sectional>,
+    pub loads: Option<LoadValues<'a>>,
+}
+
+/// The sectional loads of a [`Response`], as complex vectors or as structure of arrays.
+#[derive(Clone, Copy)]
+pub enum LoadValues<'a> {
+    Complex(&'a loads::Sectional),
+    Split(&'a loads::SectionalSoa),
 }
 
 /// The one spectral integrator: for every input component asks `respond` for the transfer
@@ -151,12 +191,25 @@ pub fn accumulate_moments(
             for (m, h) in acc.motions.iter_mut().zip(r.motions) {
                 m.add(*h, w, we);
             }
-            if let Some(s) = r.loads {
-                for (k, kind) in LoadKind::ALL.iter().enumerate() {
-                    for (m, h) in acc.loads[k].iter_mut().zip(s.get(*kind)) {
-                        m.add(*h, w, we);
+            match r.loads {
+                Some(LoadValues::Complex(s)) => {
+                    for (k, kind) in LoadKind::ALL.iter().enumerate() {
+                        for (m, h) in acc.loads[k].iter_mut().zip(s.get(*kind)) {
+                            m.add(*h, w, we);
+                        }
                     }
                 }
+                Some(LoadValues::Split(s)) => {
+                    for (k, out) in acc.loads.iter_mut().enumerate() {
+                        for ((m, re), im) in out.iter_mut().zip(&s.re[k]).zip(&s.im[k]) {
+                            // Moments::add on (re, im), term for term.
+                            let p = (re * re + im * im) * w;
+                            m.m0 += p;
+                            m.m2 += p * we * we;
+                        }
+                    }
+                }
+                None => {}
             }
         });
         if solved {
@@ -176,25 +229,123 @@ pub fn condition_moments(
     motions: &[MotionChannel],
     loads_at: Option<&Stations>,
 ) -> ConditionMoments {
-    let nx = loads_at.map(|s| s.x_m.len()).unwrap_or(0);
-    let ny = loads_at.map(|s| s.y_m.len()).unwrap_or(0);
-    let mut values = vec![Complex64::new(0.0, 0.0); motions.len()];
-    accumulate_moments(components, motions.len(), (nx, ny), |c, sink| {
+    let mut integrator = loads_at.map(|st| Integrator::new(&model.cfg.planform, st));
+    let factors = integrator.as_ref().map(|i| WaveTables::new(components, i));
+    let shared = GeometryTables::new(model, components, motions);
+    model_moments(
+        model,
+        components,
+        motions,
+        &shared,
+        integrator.as_mut().zip(factors.as_ref()),
+    )
+}
+
+/// The station wave factors of every component of an input at an integrator's stations:
+/// they depend on the wave numbers and the geometry only, so every condition of one sea
+/// state, heading and geometry (all its speeds) shares one table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WaveTables {
+    pub factors: Vec<loads::WaveFactors>,
+}
+
+impl WaveTables {
+    pub fn new(components: &[Component], integrator: &Integrator) -> WaveTables {
+        WaveTables {
+            factors: components
+                .iter()
+                .map(|c| loads::WaveFactors::new(integrator, c.kx_rad_per_m, c.ky_rad_per_m))
+                .collect(),
+        }
+    }
+}
+
+/// What one geometry (planform in c.g. axes, surface depth, motion channels) needs per
+/// component whatever the speed: the planform integrals and each channel's footprint-averaged
+/// surface elevation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GeometryTables {
+    pub integrals: Vec<WaveIntegrals>,
+    /// Per component, per motion channel (0 for channels without a surface).
+    pub surfaces: Vec<Complex64>,
+}
+
+impl GeometryTables {
+    pub fn new(model: &Model, components: &[Component], motions: &[MotionChannel]) -> Self {
+        let mut surfaces = Vec::with_capacity(components.len() * motions.len());
+        for c in components {
+            let (kx, ky) = (c.kx_rad_per_m, c.ky_rad_per_m);
+            // The phase at a point is shared by its footprints, a footprint's surface by the
+            // submergence and the velocity channel.
+            let mut last: Option<((f64, f64), Complex64, (f64, f64), Complex64)> = None;
+            for ch in motions {
+                let Some((x, y, fp)) = ch.surface_point() else {
+                    surfaces.push(Complex64::new(0.0, 0.0));
+                    continue;
+                };
+                let phase = match last {
+                    Some((at, ph, _, _)) if at == (x, y) => ph,
+                    _ => Complex64::from_polar(1.0, -(kx * x + ky * y)),
+                };
+                let surface = match last {
+                    Some((at, _, f, s)) if at == (x, y) && f == fp => s,
+                    _ => crate::dynamics::footprint_surface(phase, kx, ky, fp),
+                };
+                last = Some(((x, y), phase, fp, surface));
+                surfaces.push(surface);
+            }
+        }
+        GeometryTables {
+            integrals: components
+                .iter()
+                .map(|c| model.integrals(c.kx_rad_per_m, c.ky_rad_per_m))
+                .collect(),
+            surfaces,
+        }
+    }
+}
+
+/// The model as the source of [`accumulate_moments`], with the speed-independent tables
+/// given: per component one solve, the motion channels, and (with `loads`) the seaway load
+/// field integrated at the integrator's stations. No allocation per component.
+pub fn model_moments(
+    model: &Model,
+    components: &[Component],
+    motions: &[MotionChannel],
+    shared: &GeometryTables,
+    mut loads: Option<(&mut Integrator, &WaveTables)>,
+) -> ConditionMoments {
+    let (nx, ny) = loads.as_ref().map(|(i, _)| i.len()).unwrap_or((0, 0));
+    let nm = motions.len();
+    let mut values = vec![Complex64::new(0.0, 0.0); nm];
+    let mut field = loads::LoadField::default();
+    let mut index = 0;
+    accumulate_moments(components, nm, (nx, ny), |c, sink| {
+        let j = index;
+        index += 1;
         let e = Encounter {
             kx_rad_per_m: c.kx_rad_per_m,
             ky_rad_per_m: c.ky_rad_per_m,
             omega_e_rad_s: c.omega_e_rad_s,
         };
-        let Ok(motion) = model.solve(e) else {
+        let Ok(motion) = model.solve_with(e, shared.integrals[j]) else {
             return false;
         };
-        for (v, ch) in values.iter_mut().zip(motions) {
-            *v = ch.eval(&motion);
+        let surfaces = &shared.surfaces[j * nm..(j + 1) * nm];
+        for ((v, ch), s) in values.iter_mut().zip(motions).zip(surfaces) {
+            *v = ch.eval_on(&motion, *s);
         }
-        let s = loads_at.map(|st| loads::transfer_functions(model, &motion, st));
+        let s = match loads.as_mut() {
+            Some((integrator, tables)) => {
+                loads::seaway_field_into(model, &motion, false, &mut field);
+                integrator.integrate_into(&field, Some(&[&tables.factors[j]]));
+                Some(LoadValues::Split(&integrator.out))
+            }
+            None => None,
+        };
         sink(Response {
             motions: &values,
-            loads: s.as_ref(),
+            loads: s,
         });
         true
     })
