@@ -270,6 +270,9 @@ pub struct GeometryTables {
     pub surfaces: Vec<Complex64>,
 }
 
+/// A channel's point, its phase there, its footprint and its surface elevation.
+type SurfaceAt = ((f64, f64), Complex64, (f64, f64), Complex64);
+
 impl GeometryTables {
     pub fn new(model: &Model, components: &[Component], motions: &[MotionChannel]) -> Self {
         let mut surfaces = Vec::with_capacity(components.len() * motions.len());
@@ -277,7 +280,7 @@ impl GeometryTables {
             let (kx, ky) = (c.kx_rad_per_m, c.ky_rad_per_m);
             // The phase at a point is shared by its footprints, a footprint's surface by the
             // submergence and the velocity channel.
-            let mut last: Option<((f64, f64), Complex64, (f64, f64), Complex64)> = None;
+            let mut last: Option<SurfaceAt> = None;
             for ch in motions {
                 let Some((x, y, fp)) = ch.surface_point() else {
                     surfaces.push(Complex64::new(0.0, 0.0));
