@@ -374,6 +374,8 @@ pub struct Integrator {
     /// The result of the last `integrate_into`.
     pub out: SectionalSoa,
     own_factors: Vec<WaveFactors>,
+    /// Whether the longitudinal stations increase (then each point's stations are a suffix).
+    x_sorted: bool,
 }
 
 impl Integrator {
@@ -395,6 +397,7 @@ impl Integrator {
             ],
             out: SectionalSoa::default(),
             own_factors: Vec::new(),
+            x_sorted: st.x_m.windows(2).all(|w| w[0] <= w[1]),
         }
     }
 
@@ -477,16 +480,30 @@ impl Integrator {
         // standing on the edge.
         for p in &field.points {
             let f = p.force_n;
-            for s in 0..nx {
-                let x = self.x[s];
-                if p.x_m <= x && x > x0 {
+            // Sorted stations: the ones aft of which the point lies are a suffix, so the
+            // loop runs without a test (the same additions, in the same order).
+            let from = if self.x_sorted {
+                self.x.partition_point(|&x| !(p.x_m <= x && x > x0))
+            } else {
+                0
+            };
+            let rows = self.x[from..]
+                .iter()
+                .zip(&mut vr[from..])
+                .zip(&mut vi[from..])
+                .zip(&mut mr[from..])
+                .zip(&mut mi[from..])
+                .zip(&mut tr[from..])
+                .zip(&mut ti[from..]);
+            for ((((((&x, vr), vi), mr), mi), tr), ti) in rows {
+                if self.x_sorted || (p.x_m <= x && x > x0) {
                     let l = x - p.x_m;
-                    vr[s] += f.re;
-                    vi[s] += f.im;
-                    mr[s] += f.re * l;
-                    mi[s] += f.im * l;
-                    tr[s] += f.re * p.y_m;
-                    ti[s] += f.im * p.y_m;
+                    *vr += f.re;
+                    *vi += f.im;
+                    *mr += f.re * l;
+                    *mi += f.im * l;
+                    *tr += f.re * p.y_m;
+                    *ti += f.im * p.y_m;
                 }
             }
         }
