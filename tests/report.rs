@@ -878,3 +878,45 @@ fn design_loads_from_the_library_are_what_the_report_writes() {
         }
     }
 }
+
+// Regression (issue 9): `return_period: 1e-9 h` gave seaway levels of 0 with no word.
+#[test]
+fn return_period_shorter_than_the_response_period_is_reported() {
+    let base = root().join("missions");
+    let t = std::fs::read_to_string(base.join("asev.yaml")).unwrap();
+    let t = t
+        .replace(
+            "stations: { along: 41, across: 21 }",
+            "stations: { along: 11, across: 5 }",
+        )
+        .replacen("return_period: 50 h", "return_period: 1e-6 h", 1);
+    assert!(
+        t.contains("1e-6 h"),
+        "asev.yaml no longer holds `return_period: 50 h`"
+    );
+    let mut resolve = move |rel: &str| {
+        let p = base.join(rel);
+        std::fs::read_to_string(&p)
+            .map(|t| (p.display().to_string(), t))
+            .map_err(|e| e.to_string())
+    };
+    let m = Mission::from_yaml("asev.yaml", &t, &mut resolve).unwrap();
+    let r = m.run(&|_, _| {}).unwrap();
+    let zero = r.stations_below_return_rate(LoadKind::Bending, m.return_period_h);
+    assert!(!zero.is_empty());
+    for &i in &zero {
+        assert_eq!(r.level(LoadKind::Bending)[i], 0.0);
+    }
+    let text = report(&m, &r, UnitSystem::Us).summary_text();
+    assert!(
+        text.contains("is 0 at") && text.contains("return period is shorter than the mean period"),
+        "{text}"
+    );
+    // The shipped 50 h has no such station.
+    let (m50, r50) = aalc();
+    for kind in LoadKind::ALL {
+        assert!(r50
+            .stations_below_return_rate(kind, m50.return_period_h)
+            .is_empty());
+    }
+}

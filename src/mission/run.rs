@@ -127,6 +127,19 @@ impl MissionResult {
         &self.limit_levels[kind_index(kind)]
     }
 
+    /// Stations where the seaway level of `kind` is zero only because the return period is
+    /// shorter than the response's mean period: the load crosses zero (f_L(0) > 0), but
+    /// less often than once per return period, so no level is exceeded that often.
+    pub fn stations_below_return_rate(&self, kind: LoadKind, return_period_h: f64) -> Vec<usize> {
+        (0..self.level(kind).len())
+            .filter(|&i| {
+                let f0 =
+                    crate::stats::longterm::exceedance_rate_per_hour(&self.terms(kind, i), 0.0);
+                f0 > 0.0 && f0 <= 1.0 / return_period_h
+            })
+            .collect()
+    }
+
     /// Long-term rate terms of one load at one station.
     pub fn terms(&self, kind: LoadKind, station: usize) -> Vec<RateTerm> {
         self.conditions

@@ -301,6 +301,20 @@ impl MissionReport<'_> {
     /// Notes and warnings on the seaway statistics and the structural-dynamic slam.
     fn seaway_notes(&self, s: &mut String) {
         let (r, lim) = (self.result, self.limits);
+        for kind in LoadKind::ALL {
+            let n = r
+                .stations_below_return_rate(kind, self.mission.return_period_h)
+                .len();
+            if n > 0 {
+                let _ = writeln!(
+                    s,
+                    "  warning: the 1/{}-hr seaway {} is 0 at {n} stations because the return period is shorter than the mean period of the response there (its zero crossings come less than once per {} h); a return period of hours is meant",
+                    num(self.mission.return_period_h),
+                    kind.name(),
+                    num(self.mission.return_period_h)
+                );
+            }
+        }
         let limited = r
             .conditions
             .iter()
