@@ -31,6 +31,8 @@ enum Command {
     Craft(cli::CraftArgs),
     /// Write motion RAOs (amplitude and phase per wave frequency) as CSV.
     Rao(cli::RaoArgs),
+    /// Response of heave, pitch, roll and cushion pressure to a sudden weight change (exact).
+    Step(cli::StepArgs),
     /// Print rms responses and loads in one sea state; -o writes the rms load distributions.
     Response(cli::ResponseArgs),
     /// Static shear, bending and torsion along and across the hull.
@@ -49,6 +51,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Craft(a) => cli::craft(a),
         Command::Rao(a) => cli::rao(a),
+        Command::Step(a) => cli::step(a),
         Command::Response(a) => cli::response(a),
         Command::Static(a) => cli::static_loads(a),
         Command::Tf(a) => cli::tf(a),

@@ -278,3 +278,73 @@ fn compare_converts_missions_in_different_unit_systems() {
     }
     assert!(checked > 100, "{checked} values compared");
 }
+
+#[test]
+fn step_writes_the_response_to_a_weight_change_and_its_static_limit() {
+    let o = bin()
+        .args([
+            "step",
+            "data/craft/aalc-150.yaml",
+            "--weight-change",
+            "-10000lb",
+            "--at",
+            "60ft,5ft",
+            "--duration",
+            "120s",
+            "--step",
+            "0.5s",
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8(o.stdout).unwrap();
+    let limit = text
+        .lines()
+        .find(|l| l.starts_with("# static limit"))
+        .unwrap();
+    let header = text.lines().find(|l| !l.starts_with('#')).unwrap();
+    assert_eq!(
+        header,
+        "time_s,heave_ft,pitch_deg,roll_deg,air_mass_slug,pressure_psf"
+    );
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 241);
+    // Removed forward and to starboard: the bow and the starboard side rise.
+    let last = rows.last().unwrap();
+    assert!(last[1] < 0.0 && last[2] > 0.0 && last[3] < 0.0, "{last:?}");
+    // After 2 minutes the response sits on its static limit (as printed, 10 digits).
+    let pitch_limit: f64 = limit
+        .split("pitch_deg = ")
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(
+        (last[2] - pitch_limit).abs() < 1e-8 * pitch_limit.abs(),
+        "{last:?} vs {limit}"
+    );
+    // A force without unit is refused, naming the option.
+    let o = bin()
+        .args([
+            "step",
+            "data/craft/aalc-150.yaml",
+            "--weight-change",
+            "-10000",
+        ])
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        e.contains("--weight-change") && e.contains("has no unit"),
+        "{e}"
+    );
+}

@@ -313,6 +313,36 @@ impl StationArgs {
 }
 
 #[derive(Args)]
+pub struct StepArgs {
+    /// Craft file (YAML).
+    pub craft: PathBuf,
+    /// Weight added at t = 0, with unit (negative removes it, as in the model tests of
+    /// Lavis, Bartholomew & Jones 1972): -10000lb, 5kN.
+    #[arg(long, value_parser = parse_force, allow_hyphen_values = true)]
+    pub weight_change: f64,
+    /// Where the weight changes, x forward of the cushion's aft edge and y to starboard,
+    /// with units: 60ft,5ft (default: the c.g. of the weight condition).
+    #[arg(long, allow_hyphen_values = true)]
+    pub at: Option<String>,
+    /// How long to follow the response, with unit: 5s.
+    #[arg(long, default_value = "5s", value_parser = parse_duration, allow_hyphen_values = true)]
+    pub duration: f64,
+    /// Time step of the rows written, with unit (the response is exact at each row, not
+    /// stepped): 0.01s.
+    #[arg(long, default_value = "0.01s", value_parser = parse_duration, allow_hyphen_values = true)]
+    pub step: f64,
+    /// Weight condition (default: the craft file's first).
+    #[arg(long, allow_hyphen_values = true)]
+    pub weight: Option<String>,
+    /// Unit system of the output (default: the craft file's).
+    #[arg(long, value_enum, allow_hyphen_values = true)]
+    pub units: Option<Units>,
+    /// Output CSV (default: standard output). An existing file is replaced only with --force.
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+}
+
+#[derive(Args)]
 pub struct StaticArgs {
     /// Craft file (YAML).
     pub craft: PathBuf,
@@ -403,6 +433,34 @@ fn parse_hs(s: &str) -> std::result::Result<f64, String> {
 }
 
 /// A finite number (negative ones reach the command's own range check).
+fn parse_force(s: &str) -> std::result::Result<f64, String> {
+    let t = s.trim();
+    if t.parse::<f64>().is_ok() {
+        return Err(format!(
+            "force `{t}` has no unit: write e.g. `{t}lb` or `{t}N`"
+        ));
+    }
+    let v = Dim::Force.parse_si(t)?;
+    if !v.is_finite() || v.abs() > 1e9 {
+        return Err(format!(
+            "`{s}` is not a plausible weight change (at most 1e9 N, 225,000 kip, either sign)"
+        ));
+    }
+    Ok(v)
+}
+
+fn parse_duration(s: &str) -> std::result::Result<f64, String> {
+    let t = s.trim();
+    if t.parse::<f64>().is_ok() {
+        return Err(format!("time `{t}` has no unit: write e.g. `{t}s`"));
+    }
+    let v = Dim::Time.parse_si(t)?;
+    if !(v.is_finite() && v > 0.0 && v <= 3600.0) {
+        return Err(format!("`{s}`: a time above 0 and at most 1 h"));
+    }
+    Ok(v)
+}
+
 fn parse_number(s: &str) -> std::result::Result<f64, String> {
     match s.trim().parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
@@ -677,6 +735,48 @@ pub fn rao(a: RaoArgs) -> Result<()> {
         &condition_lines(&s, a.cond.speed, a.cond.heading),
     );
     let prov = s.provenance(Some(condition_text(&s, a.cond.speed, a.cond.heading, None)));
+    emit(&a.output, &csv, &prov)
+}
+
+pub fn step(a: StepArgs) -> Result<()> {
+    let s = setup(&a.craft, &a.weight, a.units)?;
+    check_output(&a.output, false, &s.inputs)?;
+    let rows = (a.duration / a.step).round();
+    if rows > 100_000.0 {
+        bail!("--duration / --step gives {rows} rows; at most 100000 (raise --step)");
+    }
+    let (x_cg, y_cg) = match &a.at {
+        None => (0.0, 0.0),
+        Some(at) => {
+            let (x, y) = at
+                .split_once(',')
+                .with_context(|| format!("--at `{at}`: give x,y with units, e.g. 60ft,5ft"))?;
+            let x = units::parse_length_m(x).map_err(|e| anyhow::anyhow!("--at x: {e}"))?;
+            let y = units::parse_length_m(y).map_err(|e| anyhow::anyhow!("--at y: {e}"))?;
+            let (xc, yc) = s.cfg.to_cg_axes(x, y);
+            if !s.cfg.planform.contains(xc, yc) {
+                bail!("--at {at}: the point lies outside the cushion planform (x 0 to the cushion length forward of its aft edge, y within half the beam of the centreline)");
+            }
+            (xc, yc)
+        }
+    };
+    let times: Vec<f64> = (0..=rows as usize).map(|i| i as f64 * a.step).collect();
+    let r = s.model.step_response(a.weight_change, x_cg, y_cg, &times)?;
+    let u = s.units;
+    let lines = vec![
+        format!(
+            "step: weight change {} {} at x = {} {}, y = {} {} from the c.g. (c.g. axes), weight condition `{}`",
+            report::num(Dim::Force.from_si(a.weight_change, u)),
+            Dim::Force.label(u),
+            report::num(Dim::Length.from_si(x_cg, u)),
+            Dim::Length.label(u),
+            report::num(Dim::Length.from_si(y_cg, u)),
+            Dim::Length.label(u),
+            s.cfg.condition
+        ),
+    ];
+    let csv = tables::step_csv(&r, u, &lines);
+    let prov = s.provenance(Some(lines[0].clone()));
     emit(&a.output, &csv, &prov)
 }
 

@@ -317,6 +317,66 @@ pub fn amp_phase(h: Complex64) -> (f64, f64) {
     )
 }
 
+/// `acv-loads step`: the response to a sudden weight change, one row per time, and its
+/// static limit in a comment.
+pub fn step_csv(
+    r: &crate::dynamics::step::StepResponse,
+    u: UnitSystem,
+    header_lines: &[String],
+) -> Csv {
+    let header = vec![
+        "time_s".to_string(),
+        col("heave", Dim::Length, u),
+        "pitch_deg".into(),
+        "roll_deg".into(),
+        col("air_mass", Dim::Mass, u),
+        col("pressure", Dim::Pressure, u),
+    ];
+    let row = |p: &crate::dynamics::step::StepPoint| {
+        [
+            out(p.heave_m, Dim::Length, u),
+            p.pitch_rad.to_degrees(),
+            p.roll_rad.to_degrees(),
+            out(p.air_mass_kg, Dim::Mass, u),
+            out(p.pressure_pa, Dim::Pressure, u),
+        ]
+    };
+    let mut csv = Csv::new(header);
+    for l in header_lines {
+        csv.comment(l.clone());
+    }
+    csv.comment("exact response of the linear model (matrix exponential of its state matrix), Lavis, Bartholomew & Jones (1972) Eq. 6; heave positive down, pitch bow up, roll starboard down; perturbations from the static state");
+    let f = row(&r.final_value);
+    csv.comment(format!(
+        "static limit (C^-1 Q): {}",
+        csv_header_values(
+            &[
+                &col("heave", Dim::Length, u),
+                "pitch_deg",
+                "roll_deg",
+                &col("air_mass", Dim::Mass, u),
+                &col("pressure", Dim::Pressure, u),
+            ],
+            &f
+        )
+    ));
+    for p in &r.points {
+        let mut v = vec![p.time_s];
+        v.extend(row(p));
+        csv.push_numbers(&v);
+    }
+    csv
+}
+
+fn csv_header_values(names: &[&str; 5], values: &[f64]) -> String {
+    names
+        .iter()
+        .zip(values)
+        .map(|(n, v)| format!("{n} = {}", num(*v)))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// `acv-loads rao`: one row per wave frequency.
 pub fn rao_csv(
     rows: &[(f64, f64, f64, Vec<Complex64>)],
