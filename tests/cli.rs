@@ -348,3 +348,51 @@ fn step_writes_the_response_to_a_weight_change_and_its_static_limit() {
         "{e}"
     );
 }
+
+/// `response` by Bretschneider's Tz equals the same spectrum by its Tp = Tz / 0.7104
+/// (bretschneider_tz_over_tp), and an Ochi–Hubble member is named or refused.
+#[test]
+fn response_takes_bretschneider_by_tz_and_ochi_hubble_members() {
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "response",
+            "data/craft/aalc-150.yaml",
+            "--speed",
+            "35kn",
+            "--hs",
+            "4ft",
+        ];
+        args.extend_from_slice(extra);
+        bin().args(&args).output().unwrap()
+    };
+    let rms = |o: &std::process::Output| -> String {
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8_lossy(&o.stdout)
+            .lines()
+            .filter(|l| l.trim_start().starts_with("rms"))
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    let tp = 6.0 / acv_loads::environment::bretschneider_tz_over_tp();
+    let by_tz = rms(&run(&["--spectrum", "bretschneider", "--tz", "6"]));
+    let by_tp = rms(&run(&[
+        "--spectrum",
+        "bretschneider",
+        "--tp",
+        &format!("{tp:.15}"),
+    ]));
+    assert_eq!(by_tz, by_tp);
+    let mp = rms(&run(&["--spectrum", "ochi-hubble"]));
+    let b3 = rms(&run(&[
+        "--spectrum",
+        "ochi-hubble",
+        "--member",
+        "bounding_3",
+    ]));
+    assert_ne!(mp, b3);
+    let bad = run(&["--spectrum", "ochi-hubble", "--member", "bounding_12"]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--member"));
+    let two = run(&["--spectrum", "bretschneider", "--tp", "8", "--tz", "6"]);
+    assert!(String::from_utf8_lossy(&two.stderr).contains("not several"));
+}

@@ -144,6 +144,8 @@ pub enum Family {
     Pm,
     Bretschneider,
     Jonswap,
+    /// Ochi–Hubble six-parameter spectrum (a member of its family at --hs, see --member).
+    OchiHubble,
 }
 
 #[derive(Args)]
@@ -157,6 +159,16 @@ pub struct SeaArgs {
     /// Peak period, s (Bretschneider, JONSWAP): e.g. `--spectrum jonswap --tp 7`.
     #[arg(long, value_parser = parse_positive, allow_hyphen_values = true)]
     pub tp: Option<f64>,
+    /// Bretschneider by its mean period T1 = 2π m0/m1, s, instead of --tp.
+    #[arg(long, value_parser = parse_positive, allow_hyphen_values = true)]
+    pub t1: Option<f64>,
+    /// Bretschneider by its zero-crossing period Tz = 2π √(m0/m2), s, instead of --tp.
+    #[arg(long, value_parser = parse_positive, allow_hyphen_values = true)]
+    pub tz: Option<f64>,
+    /// Ochi–Hubble member: most_probable (default) or bounding_1 … bounding_10, the ten
+    /// that bound the measured spectra at that Hs with confidence 0.95 (Ochi & Hubble 1976).
+    #[arg(long, default_value = "most_probable", allow_hyphen_values = true)]
+    pub member: String,
     /// JONSWAP peak enhancement.
     #[arg(long, default_value_t = 3.3, value_parser = parse_positive, allow_hyphen_values = true)]
     pub gamma: f64,
@@ -174,8 +186,17 @@ impl SeaArgs {
              flags: &str| { r.map_err(|e| anyhow::anyhow!("{flags}: {e}")) };
         match self.spectrum {
             Family::Pm => sea(SeaSpectrum::pierson_moskowitz(self.hs), "--hs"),
-            Family::Bretschneider => {
-                sea(SeaSpectrum::bretschneider(self.hs, need_tp()?), "--hs/--tp")
+            Family::Bretschneider => match (self.tp, self.t1, self.tz) {
+                (Some(tp), None, None) => sea(SeaSpectrum::bretschneider(self.hs, tp), "--hs/--tp"),
+                (None, Some(t1), None) => sea(SeaSpectrum::bretschneider_from_t1(self.hs, t1), "--hs/--t1"),
+                (None, None, Some(tz)) => sea(SeaSpectrum::bretschneider_from_tz(self.hs, tz), "--hs/--tz"),
+                (None, None, None) => bail!("Bretschneider needs one period: --tp (peak), --t1 (mean) or --tz (zero-crossing), s"),
+                _ => bail!("give one of --tp, --t1, --tz for Bretschneider, not several"),
+            },
+            Family::OchiHubble => {
+                let member = acv_loads::environment::ochi_hubble::OchiHubbleMember::try_from(self.member.clone())
+                    .map_err(|e| anyhow::anyhow!("--member: {e}"))?;
+                sea(SeaSpectrum::ochi_hubble(self.hs, member), "--hs")
             }
             Family::Jonswap => sea(
                 SeaSpectrum::jonswap(self.hs, need_tp()?, self.gamma),
@@ -573,16 +594,22 @@ fn condition_text(s: &Setup, speed: f64, heading_deg: f64, sea: Option<&SeaArgs>
             Family::Pm => "Pierson-Moskowitz",
             Family::Bretschneider => "Bretschneider",
             Family::Jonswap => "JONSWAP",
+            Family::OchiHubble => "Ochi-Hubble",
         };
         t.push_str(&format!(
             ", sea state {name} Hs {} {}",
             report::num(Dim::Length.from_si(sea.hs, u)),
             Dim::Length.label(u)
         ));
-        if sea.spectrum != Family::Pm {
-            if let Some(tp) = sea.tp {
-                t.push_str(&format!(" Tp {tp} s"));
+        if matches!(sea.spectrum, Family::Bretschneider | Family::Jonswap) {
+            for (p, name) in [(sea.tp, "Tp"), (sea.t1, "T1"), (sea.tz, "Tz")] {
+                if let Some(v) = p {
+                    t.push_str(&format!(" {name} {v} s"));
+                }
             }
+        }
+        if sea.spectrum == Family::OchiHubble {
+            t.push_str(&format!(" member {}", sea.member));
         }
         if sea.spectrum == Family::Jonswap {
             t.push_str(&format!(" gamma {}", sea.gamma));
