@@ -33,6 +33,10 @@ enum Command {
     Mission(cli::MissionArgs),
     /// Run two missions and compare their load envelopes.
     Compare(cli::CompareArgs),
+    /// Beam-on plough-in/overturn run (Prasad 1978): roll and sideslip time history as CSV.
+    PloughIn(cli::PloughInArgs),
+    /// Neutral-stability lines of plough-in/overturn over two design parameters (CSV + SVG).
+    PloughInMap(cli::PloughInMapArgs),
 }
 
 fn main() -> ExitCode {
@@ -45,6 +49,8 @@ fn main() -> ExitCode {
         Command::Tf(a) => cli::tf(a),
         Command::Mission(a) => cli::mission(a),
         Command::Compare(a) => cli::compare(a),
+        Command::PloughIn(a) => cli::plough_in(a),
+        Command::PloughInMap(a) => cli::plough_in_map(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

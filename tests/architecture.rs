@@ -23,6 +23,7 @@ const LAYERS: &[(&str, usize)] = &[
     ("test_rng", 0),
     ("craft", 1),
     ("dynamics", 2),
+    ("plough_in", 2),
     ("environment", 3),
     ("loads", 4),
     ("stats", 5),

@@ -28,6 +28,8 @@ macro_rules! sayln {
 
 mod mission;
 pub use mission::{compare, mission, CompareArgs, MissionArgs};
+mod plough_in;
+pub use plough_in::{plough_in, plough_in_map, PloughInArgs, PloughInMapArgs};
 
 #[derive(Args)]
 pub struct CraftArgs {

@@ -28,6 +28,9 @@ pub struct CraftFile {
     pub hull_beam: Option<HullBeamIn>,
     #[serde(default)]
     pub slam: Option<SlamIn>,
+    /// Plough-in/overturn model inputs (seed 004); optional.
+    #[serde(default)]
+    pub plough_in: Option<super::plough_in::PloughInIn>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -13,6 +13,7 @@
 //! distribution, never typed in.
 
 pub mod input;
+pub mod plough_in;
 
 use crate::error::{Error, Result, Source};
 use crate::units::{Dim, UnitSystem, G_STANDARD_MPS2};
@@ -177,6 +178,8 @@ pub struct Craft {
     pub hard_points: Vec<HardPoint>,
     pub hull_beam: Option<HullBeam>,
     pub slam: Option<SlamSpec>,
+    /// Plough-in/overturn model inputs (seed 004), when the file has a `plough_in:` section.
+    pub plough_in: Option<plough_in::PloughInSpec>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -650,6 +653,10 @@ impl Craft {
             hard_points,
             hull_beam,
             slam,
+            plough_in: match &raw.plough_in {
+                Some(p) => Some(plough_in::validate(&v, p, beam_m, skirt_depth_m)?),
+                None => None,
+            },
         };
         for (i, c) in craft.conditions.iter().enumerate() {
             if craft.total_mass_kg(i) <= 0.0 {
