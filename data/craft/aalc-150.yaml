@@ -57,3 +57,11 @@ slam:
   force_law:
     # F = 1/2 rho_w C_s A v^2 over the bow footprint. ASSUMPTION: C_s = 4 (flat-bottom impact).
     pressure_coefficient: { coefficient: 4.0, area: 128 }
+plough_in:                     # beam-on plough-in/overturn model (seed 004, docs/plough-in.md)
+  hull_depth: 4 ft             # h_B. ASSUMPTION: buoyancy box depth (~0.095 B, near the thesis's 0.1 B)
+  vcg_height: 11 ft            # h_G above the skirt hem. ASSUMPTION (~0.26 B)
+  hull_angle: 30 deg           # theta. ASSUMPTION: a planing side face
+  attached_flow_below: 12 ft/s # ASSUMPTION: ~ sqrt(g h_S), as for the Prasad craft
+  aero_drag_coefficient: 1.0   # ASSUMPTION: bluff beam-on side
+  overturn_roll: 30 deg        # the model's limit (seed 004 §1.3.4)
+  # roll_inertia defaults to `craft`: the mass items above
