@@ -163,3 +163,6 @@ impl Params {
         .check_shape(self.beam_m)
     }
 }
+
+#[cfg(test)]
+mod tests;
