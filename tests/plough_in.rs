@@ -27,19 +27,28 @@ fn refused(text: &str) -> String {
 #[test]
 fn hull_angle_95_deg_is_refused_naming_the_field() {
     let e = refused(&prasad_text().replace("hull_angle: 21 deg", "hull_angle: 95 deg"));
-    assert!(e.contains("`plough_in.hull_angle`") && e.contains("bad.yaml:"), "{e}");
+    assert!(
+        e.contains("`plough_in.hull_angle`") && e.contains("bad.yaml:"),
+        "{e}"
+    );
 }
 
 #[test]
 fn hull_angle_leaving_no_bottom_is_refused() {
     let e = refused(&prasad_text().replace("hull_angle: 21 deg", "hull_angle: 5 deg"));
-    assert!(e.contains("`plough_in.hull_angle`") && e.contains("no hull bottom"), "{e}");
+    assert!(
+        e.contains("`plough_in.hull_angle`") && e.contains("no hull bottom"),
+        "{e}"
+    );
 }
 
 #[test]
 fn vcg_below_the_hull_bottom_is_refused_naming_the_field() {
     let e = refused(&prasad_text().replace("vcg_height: 0.4 m", "vcg_height: 0.25 m"));
-    assert!(e.contains("`plough_in.vcg_height`") && e.contains("below the hull bottom"), "{e}");
+    assert!(
+        e.contains("`plough_in.vcg_height`") && e.contains("below the hull bottom"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -51,7 +60,10 @@ fn unknown_field_in_the_section_is_refused() {
 #[test]
 fn empty_sweep_range_is_refused_naming_the_field() {
     let e = map::parse_vary("vcg_height=0.3..0.1,hull_angle=10..40deg", 2.0).unwrap_err();
-    assert!(e.to_string().contains("--vary vcg_height") && e.to_string().contains("empty"), "{e}");
+    assert!(
+        e.to_string().contains("--vary vcg_height") && e.to_string().contains("empty"),
+        "{e}"
+    );
     let e = map::parse_vary("vcg_height=0.1..0.3,hull_angle=40..40deg", 2.0).unwrap_err();
     assert!(e.to_string().contains("--vary hull_angle"), "{e}");
     let e = map::parse_vary("vcg_height=0.1..0.3,hull_angle=10..40", 2.0).unwrap_err();
@@ -86,8 +98,16 @@ fn the_section_is_optional_and_changes_nothing_else() {
 
 #[test]
 fn us_and_si_aalc_agree() {
-    let us = Craft::from_yaml("us", &std::fs::read_to_string("data/craft/aalc-150.yaml").unwrap()).unwrap();
-    let si = Craft::from_yaml("si", &std::fs::read_to_string("data/craft/aalc-150-si.yaml").unwrap()).unwrap();
+    let us = Craft::from_yaml(
+        "us",
+        &std::fs::read_to_string("data/craft/aalc-150.yaml").unwrap(),
+    )
+    .unwrap();
+    let si = Craft::from_yaml(
+        "si",
+        &std::fs::read_to_string("data/craft/aalc-150-si.yaml").unwrap(),
+    )
+    .unwrap();
     let (a, b) = (us.plough_in.unwrap(), si.plough_in.unwrap());
     for (x, y) in [
         (a.hull_depth_m, b.hull_depth_m),
@@ -108,7 +128,16 @@ fn same_inputs_same_bytes() {
     assert_eq!(a, b);
     let head = String::from_utf8(a).unwrap();
     let header = head.lines().next().unwrap();
-    for col in ["time_s", "roll_deg", "roll_rate_deg_s", "sideslip_m_s", "m_vcg_n_m", "m_buoyancy_n_m", "m_coupling_n_m", "d_wave_n"] {
+    for col in [
+        "time_s",
+        "roll_deg",
+        "roll_rate_deg_s",
+        "sideslip_m_s",
+        "m_vcg_n_m",
+        "m_buoyancy_n_m",
+        "m_coupling_n_m",
+        "d_wave_n",
+    ] {
         assert!(header.split(',').any(|c| c == col), "{col} in {header}");
     }
 }
@@ -118,7 +147,12 @@ fn classification_of_the_basic_craft() {
     let p = prasad();
     // On the cushion at speed the planing face holds the roll near φ_A: recovered.
     let r = plough_in::simulate(&p, 30.0 * KN, 0.0, false).unwrap();
-    assert_eq!(r.outcome, Outcome::Recovered, "{:?}", r.max_roll_rad.to_degrees());
+    assert_eq!(
+        r.outcome,
+        Outcome::Recovered,
+        "{:?}",
+        r.max_roll_rad.to_degrees()
+    );
     // Slow, the craft settles onto its hull with the gunwale under: ploughed in.
     let r = plough_in::simulate(&p, 10.0 * KN, 0.0, false).unwrap();
     assert_eq!(r.outcome, Outcome::PloughedIn);
@@ -142,7 +176,8 @@ fn halving_the_step_changes_a_run_by_less_than_one_percent() {
 }
 
 fn sweep(p: &Params, speeds: &[f64]) -> Sweep {
-    let (first, second) = map::parse_vary("vcg_height=0.2..0.4,hull_angle=10..60deg", p.beam_m).unwrap();
+    let (first, second) =
+        map::parse_vary("vcg_height=0.2..0.4,hull_angle=10..60deg", p.beam_m).unwrap();
     Sweep {
         first,
         second,
@@ -186,17 +221,30 @@ fn neutral_line_directions_and_determinism() {
     assert!(b[3] > b[0] && b[5] > b[2], "{b:?}");
     // Byte-identical on one thread and on many.
     let csv = map::neutral_csv(&p, &s, &lines);
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
     let one = pool.install(|| plough_in::neutral_lines(&p, &s).unwrap());
     assert_eq!(csv, map::neutral_csv(&p, &s, &one));
-    assert_eq!(map::neutral_svg(&p, &s, &lines, "t"), map::neutral_svg(&p, &s, &one, "t"));
+    assert_eq!(
+        map::neutral_svg(&p, &s, &lines, "t"),
+        map::neutral_svg(&p, &s, &one, "t")
+    );
 }
 
 #[test]
 fn sweep_outside_the_valid_shape_is_refused() {
     let p = prasad();
-    let (first, second) = map::parse_vary("vcg_height=0.1..0.3,hull_angle=0..40deg", p.beam_m).unwrap();
-    let s = Sweep { first, second, points: 3, sideslip_mps: vec![10.0], roll_rad: 0.0 };
+    let (first, second) =
+        map::parse_vary("vcg_height=0.1..0.3,hull_angle=0..40deg", p.beam_m).unwrap();
+    let s = Sweep {
+        first,
+        second,
+        points: 3,
+        sideslip_mps: vec![10.0],
+        roll_rad: 0.0,
+    };
     let e = plough_in::neutral_lines(&p, &s).unwrap_err().to_string();
     assert!(e.contains("plough_in."), "{e}");
 }
@@ -210,11 +258,23 @@ fn commands_write_their_files() {
     let dir = tempfile::tempdir().unwrap();
     let run = dir.path().join("run.csv");
     let out = bin()
-        .args(["plough-in", PRASAD, "--sideslip", "30kn", "--roll", "5deg", "-o"])
+        .args([
+            "plough-in",
+            PRASAD,
+            "--sideslip",
+            "30kn",
+            "--roll",
+            "5deg",
+            "-o",
+        ])
         .arg(&run)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(String::from_utf8_lossy(&out.stderr).contains("recovered"));
     let text = std::fs::read_to_string(&run).unwrap();
     assert!(text.starts_with("time_s,roll_deg,"));
@@ -236,14 +296,27 @@ fn commands_write_their_files() {
         .arg(&map_dir)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    assert!(std::fs::read_to_string(map_dir.join("neutral.csv")).unwrap().contains("boundary"));
-    assert!(std::fs::read_to_string(map_dir.join("neutral.svg")).unwrap().starts_with("<svg"));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(std::fs::read_to_string(map_dir.join("neutral.csv"))
+        .unwrap()
+        .contains("boundary"));
+    assert!(std::fs::read_to_string(map_dir.join("neutral.svg"))
+        .unwrap()
+        .starts_with("<svg"));
     // No temporary files left behind.
     assert_eq!(std::fs::read_dir(&map_dir).unwrap().count(), 2);
     // A craft without the section: an error naming it, no panic.
     let out = bin()
-        .args(["plough-in", "data/craft/asev-150.yaml", "--sideslip", "30kn"])
+        .args([
+            "plough-in",
+            "data/craft/asev-150.yaml",
+            "--sideslip",
+            "30kn",
+        ])
         .output()
         .unwrap();
     assert!(!out.status.success());

@@ -81,8 +81,7 @@ fn params(craft_path: &std::path::Path, weight: &Option<String>) -> Result<Param
 
 pub fn plough_in(a: PloughInArgs) -> Result<()> {
     let p = params(&a.craft, &a.weight)?;
-    let run = plough_in::simulate(&p, a.sideslip, a.roll, true)
-        .context("plough-in simulation")?;
+    let run = plough_in::simulate(&p, a.sideslip, a.roll, true).context("plough-in simulation")?;
     let bytes = sim::history_csv(&run);
     eprintln!(
         "{}: {} (max roll {:.2} deg; hull face meets the water at {:.2} deg, gunwale at {:.2} deg; overturn at {:.2} deg) after {:.3} s",

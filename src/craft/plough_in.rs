@@ -153,7 +153,8 @@ pub(crate) fn validate(
         Dim::Dimensionless,
         "plough_in.aero_drag_coefficient",
     )?;
-    let overturn_roll_rad = v.positive(&raw.overturn_roll, Dim::Angle, "plough_in.overturn_roll")?;
+    let overturn_roll_rad =
+        v.positive(&raw.overturn_roll, Dim::Angle, "plough_in.overturn_roll")?;
     if overturn_roll_rad >= std::f64::consts::FRAC_PI_2 {
         return Err(v.src.invalid(
             &raw.overturn_roll,

@@ -110,18 +110,31 @@ fn parse_end(param: SweepParam, text: &str, unit: &str, beam_m: f64) -> Result<f
     let t = text.trim();
     let plain = t.parse::<f64>().ok();
     match param {
-        SweepParam::FanSlope => plain.ok_or_else(|| bad(name, format!("`{t}`: a plain factor, e.g. 0.5..2"))),
+        SweepParam::FanSlope => {
+            plain.ok_or_else(|| bad(name, format!("`{t}`: a plain factor, e.g. 0.5..2")))
+        }
         SweepParam::HullAngle => {
-            let with_unit = if plain.is_some() { format!("{t}{unit}") } else { t.to_string() };
+            let with_unit = if plain.is_some() {
+                format!("{t}{unit}")
+            } else {
+                t.to_string()
+            };
             if with_unit.parse::<f64>().is_ok() {
-                return Err(bad(name, format!("`{t}` has no unit: write e.g. `10..40deg`")));
+                return Err(bad(
+                    name,
+                    format!("`{t}` has no unit: write e.g. `10..40deg`"),
+                ));
             }
             Dim::Angle.parse_si(&with_unit).map_err(|m| bad(name, m))
         }
         _ => match plain {
             Some(v) if unit.is_empty() => Ok(v * beam_m),
             _ => {
-                let with_unit = if plain.is_some() { format!("{t}{unit}") } else { t.to_string() };
+                let with_unit = if plain.is_some() {
+                    format!("{t}{unit}")
+                } else {
+                    t.to_string()
+                };
                 Dim::Length.parse_si(&with_unit).map_err(|m| bad(name, m))
             }
         },
@@ -144,7 +157,11 @@ fn unit_suffix(text: &str) -> &str {
 /// upper end applies to both); the fan slope as a factor. Refuses an empty range (lo ≥ hi),
 /// an unknown name, or the same name twice, naming the field.
 pub fn parse_vary(text: &str, beam_m: f64) -> Result<(SweepRange, SweepRange)> {
-    let parts: Vec<&str> = text.split(',').map(str::trim).filter(|s| !s.is_empty()).collect();
+    let parts: Vec<&str> = text
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .collect();
     if parts.len() != 2 {
         return Err(Error::Request(format!(
             "`--vary` needs two parameters, `a=lo..hi,b=lo..hi`, got `{text}` (parameters: {})",
@@ -153,9 +170,9 @@ pub fn parse_vary(text: &str, beam_m: f64) -> Result<(SweepRange, SweepRange)> {
     }
     let mut out = Vec::new();
     for part in parts {
-        let (name, range) = part.split_once('=').ok_or_else(|| {
-            Error::Request(format!("`--vary {part}`: write `name=lo..hi`"))
-        })?;
+        let (name, range) = part
+            .split_once('=')
+            .ok_or_else(|| Error::Request(format!("`--vary {part}`: write `name=lo..hi`")))?;
         let name = name.trim();
         let param = SweepParam::ALL
             .into_iter()
@@ -173,7 +190,11 @@ pub fn parse_vary(text: &str, beam_m: f64) -> Result<(SweepRange, SweepRange)> {
             .split_once("..")
             .ok_or_else(|| bad(name, format!("`{range}`: write the range as `lo..hi`")))?;
         let unit_hi = unit_suffix(hi);
-        let unit_lo = if unit_suffix(lo).is_empty() { unit_hi } else { "" };
+        let unit_lo = if unit_suffix(lo).is_empty() {
+            unit_hi
+        } else {
+            ""
+        };
         let lo_v = parse_end(param, lo, unit_lo, beam_m)?;
         let hi_v = parse_end(param, hi, "", beam_m)?;
         if !(lo_v.is_finite() && hi_v.is_finite() && lo_v < hi_v) {
@@ -185,7 +206,11 @@ pub fn parse_vary(text: &str, beam_m: f64) -> Result<(SweepRange, SweepRange)> {
         if out.iter().any(|r: &SweepRange| r.param == param) {
             return Err(bad(name, "given twice"));
         }
-        out.push(SweepRange { param, lo: lo_v, hi: hi_v });
+        out.push(SweepRange {
+            param,
+            lo: lo_v,
+            hi: hi_v,
+        });
     }
     Ok((out[0], out[1]))
 }
@@ -195,7 +220,10 @@ pub fn parse_vary(text: &str, beam_m: f64) -> Result<(SweepRange, SweepRange)> {
 pub enum NeutralPoint {
     /// The second parameter's value where recovery turns to overturn (SI), and which side
     /// overturns (`true`: values above the boundary).
-    Boundary { value: f64, overturn_above: bool },
+    Boundary {
+        value: f64,
+        overturn_above: bool,
+    },
     /// The same outcome over the whole range.
     AllRecover,
     AllOverturn,
@@ -227,7 +255,10 @@ pub fn grid(sweep: &Sweep) -> Vec<f64> {
 fn check_corners(base: &Params, sweep: &Sweep) -> Result<()> {
     for a in [sweep.first.lo, sweep.first.hi] {
         for b in [sweep.second.lo, sweep.second.hi] {
-            let p = sweep.second.param.apply(&sweep.first.param.apply(base, a), b);
+            let p = sweep
+                .second
+                .param
+                .apply(&sweep.first.param.apply(base, a), b);
             if let Err((field, msg)) = p.check_shape() {
                 return Err(Error::Request(format!(
                     "`--vary`: at {} = {}, {} = {}: `{field}`: {msg}",
@@ -245,7 +276,9 @@ fn check_corners(base: &Params, sweep: &Sweep) -> Result<()> {
 /// The neutral-stability lines of a sweep.
 pub fn neutral_lines(base: &Params, sweep: &Sweep) -> Result<Vec<NeutralLine>> {
     if sweep.sideslip_mps.is_empty() {
-        return Err(Error::Request("give at least one initial sideslip speed".into()));
+        return Err(Error::Request(
+            "give at least one initial sideslip speed".into(),
+        ));
     }
     if sweep.points < 2 {
         return Err(Error::Request(format!(
@@ -336,7 +369,14 @@ pub fn neutral_csv(base: &Params, sweep: &Sweep, lines: &[NeutralLine]) -> Vec<u
     out.into_bytes()
 }
 
-const COLOURS: [&str; 6] = ["steelblue", "firebrick", "forestgreen", "purple", "darkorange", "black"];
+const COLOURS: [&str; 6] = [
+    "steelblue",
+    "firebrick",
+    "forestgreen",
+    "purple",
+    "darkorange",
+    "black",
+];
 
 /// A plain SVG chart of the neutral lines (first parameter across, second up), one line per
 /// sideslip speed; deterministic text.
@@ -451,5 +491,7 @@ pub fn neutral_svg(base: &Params, sweep: &Sweep, lines: &[NeutralLine], title: &
 }
 
 fn escape(t: &str) -> String {
-    t.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    t.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }

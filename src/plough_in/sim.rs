@@ -92,7 +92,12 @@ impl Terms {
             + self.m_coupling_nm
     }
     pub fn drag_sum_n(&self) -> f64 {
-        self.d_aero_n + self.d_momentum_n + self.d_wetting_n + self.d_wave_n + self.d_face_n + self.d_top_n
+        self.d_aero_n
+            + self.d_momentum_n
+            + self.d_wetting_n
+            + self.d_wave_n
+            + self.d_face_n
+            + self.d_top_n
     }
 }
 
@@ -172,13 +177,23 @@ impl Model {
         let t = self.terms(x);
         let v = x[2].max(0.0);
         let tau = self.p.beam_m / v.max(0.05 * (self.p.gravity_mps2 * self.p.beam_m).sqrt());
-        [x[1], t.roll_acc_rad_s2, t.sideslip_acc_mps2, (v - x[3]) / tau]
+        [
+            x[1],
+            t.roll_acc_rad_s2,
+            t.sideslip_acc_mps2,
+            (v - x[3]) / tau,
+        ]
     }
 
     /// One classical RK4 step.
     pub fn step(&self, x: &State, dt: f64) -> State {
         let add = |a: &State, k: &State, h: f64| -> State {
-            [a[0] + h * k[0], a[1] + h * k[1], a[2] + h * k[2], a[3] + h * k[3]]
+            [
+                a[0] + h * k[0],
+                a[1] + h * k[1],
+                a[2] + h * k[2],
+                a[3] + h * k[3],
+            ]
         };
         let k1 = self.derivative(x);
         let k2 = self.derivative(&add(x, &k1, dt / 2.0));
@@ -216,12 +231,7 @@ pub struct Run {
 
 /// Integrates from an initial sideslip speed and roll angle (roll rate zero, the wave system
 /// at the initial speed). `keep_history` false keeps only the outcome (for sweeps).
-pub fn simulate(
-    p: &Params,
-    sideslip_mps: f64,
-    roll_rad: f64,
-    keep_history: bool,
-) -> Result<Run> {
+pub fn simulate(p: &Params, sideslip_mps: f64, roll_rad: f64, keep_history: bool) -> Result<Run> {
     if !(sideslip_mps.is_finite() && sideslip_mps >= 0.0) {
         return Err(Error::Request(format!(
             "initial sideslip must be a speed ≥ 0, got {sideslip_mps} m/s"

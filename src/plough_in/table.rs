@@ -27,7 +27,8 @@ impl Table {
     pub fn at(&self, x: f64) -> f64 {
         let n = self.values.len();
         let t = (x - self.x0) / self.dx;
-        if !(t > 0.0) {
+        // NaN falls to the first value too.
+        if t.is_nan() || t <= 0.0 {
             return self.values[0];
         }
         if t >= (n - 1) as f64 {

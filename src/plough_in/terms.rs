@@ -173,17 +173,11 @@ fn plate(
         (true, true) => (lead, trail),
         (false, true) => {
             let t = lead.h / (lead.h - trail.h);
-            (
-                Pt::new(lead.y + (trail.y - lead.y) * t, 0.0),
-                trail,
-            )
+            (Pt::new(lead.y + (trail.y - lead.y) * t, 0.0), trail)
         }
         (true, false) => {
             let t = lead.h / (lead.h - trail.h);
-            (
-                lead,
-                Pt::new(lead.y + (trail.y - lead.y) * t, 0.0),
-            )
+            (lead, Pt::new(lead.y + (trail.y - lead.y) * t, 0.0))
         }
     };
     let chord = a.dist(b);
@@ -203,8 +197,8 @@ fn plate(
     // Arm of the normal force about O: the component of O→cp along the plate.
     let (ty, th) = ((b.y - a.y) / chord, (b.h - a.h) / chord);
     let arm = cp.y * ty + cp.h * th;
-    let damping_nm = -q * normal_coefficient_slope(alpha_rad) * roll_rate_rad_s * arm * arm
-        / speed_mps;
+    let damping_nm =
+        -q * normal_coefficient_slope(alpha_rad) * roll_rate_rad_s * arm * arm / speed_mps;
     PlateForce {
         lift_n,
         drag_n,

@@ -45,13 +45,29 @@ fn geometry_eqs_12_to_14() {
     let p = basic();
     let s = p.section();
     // Eq. 12: δ = 1 − (h_B/B)/tanθ = 1 − 0.1/0.383864 = 0.739491…
-    assert_relative_eq!(geometry::bottom_fraction(2.0, 0.2, p.hull_angle_rad), delta(), max_relative = 1e-12);
+    assert_relative_eq!(
+        geometry::bottom_fraction(2.0, 0.2, p.hull_angle_rad),
+        delta(),
+        max_relative = 1e-12
+    );
     assert_relative_eq!(delta(), 0.739_491, epsilon = 1e-6);
     // Eq. 13: φ_A = atan((h_S/B)/δ) = atan(0.15/0.739489) = 11.466°.
-    assert_relative_eq!(geometry::roll_a_rad(&s), (0.15 / delta()).atan(), max_relative = 1e-12);
-    assert_relative_eq!(geometry::roll_a_rad(&s).to_degrees(), 11.4664, epsilon = 1e-3);
+    assert_relative_eq!(
+        geometry::roll_a_rad(&s),
+        (0.15 / delta()).atan(),
+        max_relative = 1e-12
+    );
+    assert_relative_eq!(
+        geometry::roll_a_rad(&s).to_degrees(),
+        11.4664,
+        epsilon = 1e-3
+    );
     // Eq. 14: φ_B = atan(h_S/B + h_B/B) = atan(0.25) = 14.036°.
-    assert_relative_eq!(geometry::roll_b_rad(&s).to_degrees(), 14.0362, epsilon = 1e-3);
+    assert_relative_eq!(
+        geometry::roll_b_rad(&s).to_degrees(),
+        14.0362,
+        epsilon = 1e-3
+    );
 }
 
 #[test]
@@ -75,14 +91,30 @@ fn cushion_loss_eqs_7_to_11() {
     let b0 = cushion_beam_m(&s, 0.0);
     assert_relative_eq!(b0, 2.0 * delta(), max_relative = 1e-12);
     let m0 = moment_cushion_nm(&p, pc, b0);
-    assert_relative_eq!(m0, -(pc * p.length_m * b0) * (b0 / 2.0), max_relative = 1e-12);
+    assert_relative_eq!(
+        m0,
+        -(pc * p.length_m * b0) * (b0 / 2.0),
+        max_relative = 1e-12
+    );
     // Non-dimensional (÷ W_T·B, W_T = p_c·L·B, Eq. 8): −δ²/2 = −0.273422.
-    assert_relative_eq!(m0 / (pc * p.length_m * 4.0), -delta() * delta() / 2.0, max_relative = 1e-12);
+    assert_relative_eq!(
+        m0 / (pc * p.length_m * 4.0),
+        -delta() * delta() / 2.0,
+        max_relative = 1e-12
+    );
     // Continuity at φ_A, and Eq. 10 beyond: OM = h_S/sin φ.
     let pa = geometry::roll_a_rad(&s);
-    assert_relative_eq!(cushion_beam_m(&s, pa - 1e-12), cushion_beam_m(&s, pa + 1e-12), max_relative = 1e-9);
+    assert_relative_eq!(
+        cushion_beam_m(&s, pa - 1e-12),
+        cushion_beam_m(&s, pa + 1e-12),
+        max_relative = 1e-9
+    );
     let phi = 13f64.to_radians();
-    assert_relative_eq!(cushion_beam_m(&s, phi), 0.3 / phi.sin(), max_relative = 1e-12);
+    assert_relative_eq!(
+        cushion_beam_m(&s, phi),
+        0.3 / phi.sin(),
+        max_relative = 1e-12
+    );
 }
 
 #[test]
@@ -91,7 +123,11 @@ fn cushion_volume_and_pressure_eqs_54_to_62() {
     let s = p.section();
     // Eq. 55 at zero roll: dV/dφ = −L(Bδ)²/2.
     let bd = 2.0 * delta();
-    assert_relative_eq!(cushion_volume_slope_m3_per_rad(&p, &s, 0.0), -4.0 * bd * bd / 2.0, max_relative = 1e-12);
+    assert_relative_eq!(
+        cushion_volume_slope_m3_per_rad(&p, &s, 0.0),
+        -4.0 * bd * bd / 2.0,
+        max_relative = 1e-12
+    );
     // Eq. 55 and 57 agree at φ_A.
     let pa = geometry::roll_a_rad(&s);
     assert_relative_eq!(
@@ -101,8 +137,16 @@ fn cushion_volume_and_pressure_eqs_54_to_62() {
     );
     // No volume change: the design pressure. Rolling in (dV/dt < 0): the fan delivers
     // less, the pressure rises by (dV/dt)/(dQ/dp) — −0.1 m³/s over −1.5/590 = +39.33 Pa.
-    assert_relative_eq!(cushion_pressure_pa(&p, 0.0), p.cushion_pressure_pa, max_relative = 1e-12);
-    assert_relative_eq!(cushion_pressure_pa(&p, -0.1) - p.cushion_pressure_pa, 0.1 * 590.0 / 1.5, max_relative = 1e-12);
+    assert_relative_eq!(
+        cushion_pressure_pa(&p, 0.0),
+        p.cushion_pressure_pa,
+        max_relative = 1e-12
+    );
+    assert_relative_eq!(
+        cushion_pressure_pa(&p, -0.1) - p.cushion_pressure_pa,
+        0.1 * 590.0 / 1.5,
+        max_relative = 1e-12
+    );
     assert_eq!(cushion_pressure_pa(&p, 1e9), 0.0);
 }
 
@@ -137,14 +181,22 @@ fn buoyancy_triangles_eqs_91a_and_94() {
     assert_relative_eq!(area(true), att, max_relative = 1e-9);
     // Buoyancy ρ_w g L A, restoring, acting at the centroid of PXN: the mean of its corners.
     let imm = immersion(&p, &s, phi, false);
-    assert_relative_eq!(imm.force_n, 1025.0 * 9.80665 * 4.0 * det, max_relative = 1e-9);
+    assert_relative_eq!(
+        imm.force_n,
+        1025.0 * 9.80665 * 4.0 * det,
+        max_relative = 1e-9
+    );
     let pw = s.p.rolled(phi);
     let n_y = pw.y + d / (p.hull_angle_rad - phi).tan();
     let cy = (pw.y + pw.y + n_y) / 3.0;
     assert_relative_eq!(imm.moment_nm, -imm.force_n * cy, max_relative = 1e-9);
     // Added inertia (Eq. 90, 93): m_v·r², r from O to the centroid.
     let ch = (pw.h + 0.0 + 0.0) / 3.0;
-    assert_relative_eq!(imm.added_inertia_kgm2, 1025.0 * 4.0 * det * (cy * cy + ch * ch), max_relative = 1e-9);
+    assert_relative_eq!(
+        imm.added_inertia_kgm2,
+        1025.0 * 4.0 * det * (cy * cy + ch * ch),
+        max_relative = 1e-9
+    );
 }
 
 #[test]
@@ -164,7 +216,11 @@ fn deck_immersion_beyond_phi_b_is_continuous() {
 #[test]
 fn force_coefficients_section_3_1_4() {
     // Broadside: C_N → 2.0 (constraint a); at 90°: 2(1 − e^{−π²/4}) = 1.830390.
-    assert_relative_eq!(normal_coefficient(PI / 2.0), 2.0 * (1.0 - (-PI * PI / 4.0).exp()), max_relative = 1e-12);
+    assert_relative_eq!(
+        normal_coefficient(PI / 2.0),
+        2.0 * (1.0 - (-PI * PI / 4.0).exp()),
+        max_relative = 1e-12
+    );
     assert_relative_eq!(normal_coefficient(PI / 2.0), 1.830_390, epsilon = 1e-6);
     // Negative incidence: never below −0.14 (constraint b).
     assert!(normal_coefficient(-1.0) >= -CN_NEG && normal_coefficient(-1.0) < -0.139);
@@ -173,7 +229,11 @@ fn force_coefficients_section_3_1_4() {
     let h = 1e-7;
     assert_relative_eq!(normal_coefficient(h) / h, PI, max_relative = 1e-5);
     assert_relative_eq!(normal_coefficient(-h) / -h, PI, max_relative = 1e-5);
-    assert_relative_eq!(normal_coefficient_slope(0.3), (normal_coefficient(0.3 + h) - normal_coefficient(0.3 - h)) / (2.0 * h), max_relative = 1e-6);
+    assert_relative_eq!(
+        normal_coefficient_slope(0.3),
+        (normal_coefficient(0.3 + h) - normal_coefficient(0.3 - h)) / (2.0 * h),
+        max_relative = 1e-6
+    );
     // C_D = C_L tan α (Eq. 35).
     let (cl, cd) = lift_drag_coefficients(0.4);
     assert_relative_eq!(cd, cl * 0.4f64.tan(), max_relative = 1e-12);
@@ -186,7 +246,10 @@ fn hull_face_eqs_40_to_47() {
     let pb = geometry::roll_b_rad(&s);
     let u = 10.0;
     // Before φ_A: no face force (§3.1.6a).
-    assert_eq!(hull_face(&p, &s, 5f64.to_radians(), u, 0.0), PlateForce::default());
+    assert_eq!(
+        hull_face(&p, &s, 5f64.to_radians(), u, 0.0),
+        PlateForce::default()
+    );
     // At φ_B the whole face is wet, length h_B/sin θ (Eq. 45) = 0.55810 m.
     let chord = 0.2 / p.hull_angle_rad.sin();
     let alpha = p.hull_angle_rad - pb;
@@ -199,7 +262,11 @@ fn hull_face_eqs_40_to_47() {
     let c = s.c.rolled(pb);
     let pp = s.p.rolled(pb);
     let cp = Pt::new(c.y + 0.25 * (pp.y - c.y), c.h + 0.25 * (pp.h - c.h));
-    assert_relative_eq!(f.moment_nm, -cp.h * f.drag_n - cp.y * f.lift_n, max_relative = 1e-6);
+    assert_relative_eq!(
+        f.moment_nm,
+        -cp.h * f.drag_n - cp.y * f.lift_n,
+        max_relative = 1e-6
+    );
     // Positive incidence: the face lifts the leading edge (restoring).
     assert!(f.moment_nm < 0.0);
     // Negative incidence (φ > θ): suction pulls it down.
@@ -213,13 +280,20 @@ fn hull_top_eqs_48_to_51() {
     let s = p.section();
     let u = 10.0;
     // Deck dry until the gunwale is under.
-    assert_eq!(hull_top(&p, &s, 13f64.to_radians(), u, 0.0), PlateForce::default());
+    assert_eq!(
+        hull_top(&p, &s, 13f64.to_radians(), u, 0.0),
+        PlateForce::default()
+    );
     let phi = 18f64.to_radians();
     let f = hull_top(&p, &s, phi, u, 0.0);
     // Wetted from C inward to the water line: length B(1 − W), W = (h_S+h_B)/(B tan φ) (Def. 24).
     let w = 0.5 / (2.0 * phi.tan());
     let q = 0.5 * 1025.0 * u * u * 4.0 * 2.0 * (1.0 - w);
-    assert_relative_eq!(f.lift_n, -q * normal_coefficient(phi) * phi.cos(), max_relative = 1e-9);
+    assert_relative_eq!(
+        f.lift_n,
+        -q * normal_coefficient(phi) * phi.cos(),
+        max_relative = 1e-9
+    );
     assert!(f.moment_nm > 0.0, "the deck load overturns");
 }
 
@@ -260,18 +334,34 @@ fn hull_damping_eq_68() {
 fn coupling_eq_52_53() {
     let p = basic();
     // Zero roll: M·a·h_G; at φ the arm is h_G cos φ − (B/2) sin φ.
-    assert_relative_eq!(moment_coupling_nm(&p, 0.0, 2.0), 400.0 * 2.0 * 0.4, max_relative = 1e-12);
+    assert_relative_eq!(
+        moment_coupling_nm(&p, 0.0, 2.0),
+        400.0 * 2.0 * 0.4,
+        max_relative = 1e-12
+    );
     let phi = 10f64.to_radians();
-    assert_relative_eq!(moment_coupling_nm(&p, phi, 2.0), 800.0 * (0.4 * phi.cos() - phi.sin()), max_relative = 1e-12);
+    assert_relative_eq!(
+        moment_coupling_nm(&p, phi, 2.0),
+        800.0 * (0.4 * phi.cos() - phi.sin()),
+        max_relative = 1e-12
+    );
 }
 
 #[test]
 fn inertia_eqs_84_to_87() {
     // K²/B² = 0.3·0.3² + 0.3(0.25 + 0.01)/12 + 0.4(1 + 0.01)/12 = 0.027 + 0.0065 + 0.033667.
     let i = roll_inertia_prasad_kgm2(400.0, 2.0, 0.2);
-    assert_relative_eq!(i, 400.0 * 4.0 * (0.027 + 0.0065 + 0.4 * 1.01 / 12.0), max_relative = 1e-12);
+    assert_relative_eq!(
+        i,
+        400.0 * 4.0 * (0.027 + 0.0065 + 0.4 * 1.01 / 12.0),
+        max_relative = 1e-12
+    );
     let p = basic();
-    assert_relative_eq!(roll_inertia_about_o_kgm2(&p), 100.0 + 400.0 * (0.16 + 1.0), max_relative = 1e-12);
+    assert_relative_eq!(
+        roll_inertia_about_o_kgm2(&p),
+        100.0 + 400.0 * (0.16 + 1.0),
+        max_relative = 1e-12
+    );
 }
 
 #[test]
@@ -285,7 +375,11 @@ fn drags_section_3_2() {
     let re: f64 = 10.0 * 0.3 / NU_SEA_WATER_M2_S;
     let cf = 0.075 / (re.log10() - 2.0).powi(2);
     assert_relative_eq!(cf, 0.003_87, epsilon = 2e-5);
-    assert_relative_eq!(drag_wetting_n(&p, 10.0), 0.5 * 1025.0 * 100.0 * cf * 4.0 * 0.3, max_relative = 1e-12);
+    assert_relative_eq!(
+        drag_wetting_n(&p, 10.0),
+        0.5 * 1025.0 * 100.0 * cf * 4.0 * 0.3,
+        max_relative = 1e-12
+    );
 }
 
 #[test]
@@ -315,5 +409,9 @@ fn section_polygon_clip_keeps_dry_hull_whole() {
     let poly = s.polygon();
     let (a, _) = geometry::area_centroid(&poly);
     // Box B × h_B minus the face's triangle ½·h_B·h_B/tanθ.
-    assert_relative_eq!(a, 2.0 * 0.2 - 0.5 * 0.2 * 0.2 / 21f64.to_radians().tan(), max_relative = 1e-12);
+    assert_relative_eq!(
+        a,
+        2.0 * 0.2 - 0.5 * 0.2 * 0.2 / 21f64.to_radians().tan(),
+        max_relative = 1e-12
+    );
 }
