@@ -24,30 +24,42 @@ fn refused(text: &str) -> String {
     }
 }
 
+/// Edits the basic craft file and checks it is refused naming `field` with `phrase`.
+fn assert_refused(from: &str, to: &str, field: &str, phrase: &str) {
+    let e = refused(&prasad_text().replace(from, to));
+    assert!(
+        e.contains(&format!("`{field}`")) && e.contains(phrase) && e.contains("bad.yaml:"),
+        "{e}"
+    );
+}
+
 #[test]
 fn hull_angle_95_deg_is_refused_naming_the_field() {
-    let e = refused(&prasad_text().replace("hull_angle: 21 deg", "hull_angle: 95 deg"));
-    assert!(
-        e.contains("`plough_in.hull_angle`") && e.contains("bad.yaml:"),
-        "{e}"
+    assert_refused(
+        "hull_angle: 21 deg",
+        "hull_angle: 95 deg",
+        "plough_in.hull_angle",
+        "(0, 90]",
     );
 }
 
 #[test]
 fn hull_angle_leaving_no_bottom_is_refused() {
-    let e = refused(&prasad_text().replace("hull_angle: 21 deg", "hull_angle: 5 deg"));
-    assert!(
-        e.contains("`plough_in.hull_angle`") && e.contains("no hull bottom"),
-        "{e}"
+    assert_refused(
+        "hull_angle: 21 deg",
+        "hull_angle: 5 deg",
+        "plough_in.hull_angle",
+        "no hull bottom",
     );
 }
 
 #[test]
 fn vcg_below_the_hull_bottom_is_refused_naming_the_field() {
-    let e = refused(&prasad_text().replace("vcg_height: 0.4 m", "vcg_height: 0.25 m"));
-    assert!(
-        e.contains("`plough_in.vcg_height`") && e.contains("below the hull bottom"),
-        "{e}"
+    assert_refused(
+        "vcg_height: 0.4 m",
+        "vcg_height: 0.25 m",
+        "plough_in.vcg_height",
+        "below the hull bottom",
     );
 }
 

@@ -151,8 +151,8 @@ pub struct PlateForce {
 }
 
 /// A flat plate from `lead` (where the stream meets it first) to `trail`, water frame,
-/// wetted where h < 0, in a stream U toward −y; `outward` says which side the water is on
-/// (+1: the plate's left of lead→trail faces the water). Normal force ½ρU²·L·ℓ·C_N(α) at
+/// wetted where h < 0, in a stream U toward −y; `lift_sign` +1 where the water strikes the
+/// plate from below (the face), −1 from above (the deck). Normal force ½ρU²·L·ℓ·C_N(α) at
 /// the quarter chord of the wetted length ℓ (§3.1.4–3.1.5); roll-damping by the induced
 /// incidence ε = ω·x/U at that point (§3.1.9b, Eqs. 65–68): ΔM = −½ρU²·L·ℓ·C_N'(α)·(ωx/U)·x,
 /// x the moment arm of the normal force.
@@ -163,6 +163,7 @@ fn plate(
     alpha_rad: f64,
     speed_mps: f64,
     roll_rate_rad_s: f64,
+    lift_sign: f64,
 ) -> PlateForce {
     if speed_mps <= 0.0 {
         return PlateForce::default();
@@ -190,7 +191,7 @@ fn plate(
         a.h + (b.h - a.h) * CP_FRACTION,
     );
     let (cl, cd) = lift_drag_coefficients(alpha_rad);
-    let lift_n = q * cl;
+    let lift_n = lift_sign * q * cl;
     let drag_n = q * cd;
     // Moment of (F_y, F_h) at (y, h), positive clockwise: h·F_y − y·F_h, with F_y = −drag.
     let moment_nm = cp.h * (-drag_n) - cp.y * lift_n;
@@ -226,6 +227,7 @@ pub fn hull_face(
         alpha,
         speed_mps,
         roll_rate_rad_s,
+        1.0,
     )
 }
 
@@ -239,37 +241,14 @@ pub fn hull_top(
     speed_mps: f64,
     roll_rate_rad_s: f64,
 ) -> PlateForce {
-    let mut f = plate(
+    plate(
         p,
         s.c.rolled(roll_rad),
         s.deck_trailing.rolled(roll_rad),
         roll_rad,
         speed_mps,
         roll_rate_rad_s,
-    );
-    // The deck is struck from above: its lift is downward.
-    f.lift_n = -f.lift_n;
-    let cp_chord = deck_cp(s, roll_rad);
-    f.moment_nm = cp_chord.h * (-f.drag_n) - cp_chord.y * f.lift_n;
-    f
-}
-
-/// Quarter-chord point of the wetted deck (water frame).
-fn deck_cp(s: &Section, roll_rad: f64) -> Pt {
-    let c = s.c.rolled(roll_rad);
-    let d = s.deck_trailing.rolled(roll_rad);
-    if c.h >= 0.0 {
-        return c;
-    }
-    let end = if d.h < 0.0 {
-        d
-    } else {
-        let t = c.h / (c.h - d.h);
-        Pt::new(c.y + (d.y - c.y) * t, 0.0)
-    };
-    Pt::new(
-        c.y + (end.y - c.y) * CP_FRACTION,
-        c.h + (end.h - c.h) * CP_FRACTION,
+        -1.0,
     )
 }
 
