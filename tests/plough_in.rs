@@ -265,6 +265,15 @@ fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_acv-loads"))
 }
 
+/// Fails the test with the command's standard error unless it succeeded.
+fn succeeded(out: &std::process::Output) {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 #[test]
 fn commands_write_their_files() {
     let dir = tempfile::tempdir().unwrap();
@@ -282,11 +291,7 @@ fn commands_write_their_files() {
         .arg(&run)
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    succeeded(&out);
     assert!(String::from_utf8_lossy(&out.stderr).contains("recovered"));
     let text = std::fs::read_to_string(&run).unwrap();
     assert!(text.starts_with("time_s,roll_deg,"));
@@ -308,11 +313,7 @@ fn commands_write_their_files() {
         .arg(&map_dir)
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    succeeded(&out);
     assert!(std::fs::read_to_string(map_dir.join("neutral.csv"))
         .unwrap()
         .contains("boundary"));
