@@ -1,7 +1,6 @@
 //! Plough-in model (seed 004, issue 16): craft-file section validation, the simulation's
 //! determinism and step convergence, the neutral-stability sweep, and the commands.
 
-use acv_loads::craft::Craft;
 use acv_loads::plough_in::{self, map, sim, Outcome, Params, Sweep};
 use std::process::Command;
 
@@ -13,12 +12,12 @@ fn prasad_text() -> String {
 }
 
 fn prasad() -> Params {
-    let craft = Craft::from_yaml(PRASAD, &prasad_text()).unwrap();
+    let craft = acv_loads::read_craft(PRASAD, &prasad_text()).unwrap();
     Params::from_craft(&craft, 0).unwrap()
 }
 
 fn refused(text: &str) -> String {
-    match Craft::from_yaml("bad.yaml", text) {
+    match acv_loads::read_craft("bad.yaml", text) {
         Ok(_) => panic!("accepted"),
         Err(e) => e.to_string(),
     }
@@ -96,26 +95,27 @@ fn vary_parses_fractions_of_the_beam_and_units() {
 fn the_section_is_optional_and_changes_nothing_else() {
     for f in ["data/craft/aalc-150.yaml", "data/craft/aalc-150-si.yaml"] {
         let text = std::fs::read_to_string(f).unwrap();
-        let with = Craft::from_yaml(f, &text).unwrap();
+        let with = acv_loads::read_craft(f, &text).unwrap();
         assert!(with.plough_in.is_some());
         let cut = text.find("plough_in:").unwrap();
-        let mut without = Craft::from_yaml(f, &text[..cut]).unwrap();
+        let mut without = acv_loads::read_craft(f, &text[..cut]).unwrap();
         assert!(without.plough_in.is_none());
         without.plough_in = with.plough_in.clone();
         assert_eq!(with, without, "{f}");
-        let e = Params::from_craft(&Craft::from_yaml(f, &text[..cut]).unwrap(), 0).unwrap_err();
+        let e =
+            Params::from_craft(&acv_loads::read_craft(f, &text[..cut]).unwrap(), 0).unwrap_err();
         assert!(e.to_string().contains("plough_in"), "{e}");
     }
 }
 
 #[test]
 fn us_and_si_aalc_agree() {
-    let us = Craft::from_yaml(
+    let us = acv_loads::read_craft(
         "us",
         &std::fs::read_to_string("data/craft/aalc-150.yaml").unwrap(),
     )
     .unwrap();
-    let si = Craft::from_yaml(
+    let si = acv_loads::read_craft(
         "si",
         &std::fs::read_to_string("data/craft/aalc-150-si.yaml").unwrap(),
     )

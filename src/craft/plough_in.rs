@@ -65,15 +65,25 @@ pub enum RollInertiaFrom {
 /// The validated section, SI.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PloughInSpec {
+    /// h_B, hull bottom to deck, m.
     pub hull_depth_m: f64,
+    /// h_S, hull bottom above the skirt hem, m.
     pub skirt_depth_m: f64,
+    /// h_G, VCG above the skirt hem, m.
     pub vcg_height_m: f64,
+    /// θ, hull face to hull bottom, rad.
     pub hull_angle_rad: f64,
+    /// Sideslip speed below which the flow is attached round the hull's lower edge, m/s.
     pub attached_flow_below_mps: f64,
+    /// Aerodynamic drag coefficient on the side area L·(h_S + h_B).
     pub aero_drag_coefficient: f64,
+    /// Roll taken as overturn, rad.
     pub overturn_roll_rad: f64,
+    /// Where the roll inertia about the c.g. comes from.
     pub roll_inertia: RollInertiaFrom,
+    /// Simulated time, s.
     pub duration_s: f64,
+    /// RK4 step, s.
     pub time_step_s: f64,
 }
 
