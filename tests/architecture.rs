@@ -208,10 +208,7 @@ fn no_module_imports_from_a_layer_above_it() {
 }
 
 /// Cycles between files that a refactor in progress still has to break (same rules).
-const KNOWN_CYCLES: &[(&str, &str)] = &[
-    ("environment::grid", "environment::sea"),
-    ("report::mission", "report::plot"),
-];
+const KNOWN_CYCLES: &[(&str, &str)] = &[("environment::grid", "environment::sea")];
 
 #[test]
 fn no_two_files_import_each_other() {

@@ -71,7 +71,7 @@ fn parse_angle(s: &str) -> std::result::Result<f64, String> {
 }
 
 fn params(craft_path: &std::path::Path, weight: &Option<String>) -> Result<Params> {
-    let craft = load_craft(craft_path)?;
+    let (craft, _input) = load_craft(craft_path)?;
     let idx = match weight {
         Some(w) => craft.condition_index(w)?,
         None => 0,

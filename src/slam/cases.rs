@@ -132,7 +132,8 @@ pub fn quasi_static_slam(
 }
 
 /// Where the hull meets the ground or water in the deterministic landing case.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Contact {
     /// Bow and stern ends on the centreline (sagging).
     BowAndStern,
@@ -252,7 +253,7 @@ pub fn landing(cfg: &Configuration, accel_mps2: f64, contact: Contact) -> Result
 }
 
 /// One mode's entry in the structural-dynamic summary.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct ModeSummary {
     /// Mode number, 1 = fundamental.
     pub index: usize,
@@ -265,7 +266,7 @@ pub struct ModeSummary {
 }
 
 /// One distribution of the structural-dynamic slam at the stations.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SdLoads {
     /// SD total: modes amplified and combined (`combine_modes`); what rule `paper` uses.
     pub total: Vec<f64>,
@@ -276,7 +277,7 @@ pub struct SdLoads {
 }
 
 /// The structural-dynamic slam at the stations.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SdResult {
     /// Stations, m forward of the aft end of the hull beam.
     pub stations_x_from_aft_m: Vec<f64>,
