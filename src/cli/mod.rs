@@ -30,6 +30,8 @@ mod mission;
 pub mod output;
 pub mod provenance;
 pub use mission::{compare, mission, CompareArgs, MissionArgs};
+mod plough_in;
+pub use plough_in::{plough_in, plough_in_map, PloughInArgs, PloughInMapArgs};
 use provenance::{Input, Provenance};
 
 static FORCE: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);

@@ -348,6 +348,7 @@ impl CraftBuilder {
                 }
                 None => None,
             },
+            plough_in: None,
         };
         let src = Source::new(format!("craft `{}` (built in code)", self.name));
         let mut spec = CraftSpec::from_input(src, &raw)?;

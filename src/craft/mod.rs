@@ -29,6 +29,7 @@ mod hull_beam;
 mod input;
 mod lift;
 mod mass;
+pub mod plough_in;
 mod skirt;
 mod slam;
 mod water;
@@ -95,6 +96,8 @@ pub struct Craft {
     pub hull_beam: Option<HullBeam>,
     /// The slam section, if the file gives one.
     pub slam: Option<SlamSpec>,
+    /// Plough-in/overturn model inputs (seed 004), when the file has a `plough_in:` section.
+    pub plough_in: Option<plough_in::PloughInSpec>,
 }
 
 /// A craft read and validated, before the calibration that needs the dynamic model: a skirt
@@ -167,6 +170,15 @@ impl CraftSpec {
             hard_points,
             hull_beam,
             slam,
+            plough_in: match &raw.plough_in {
+                Some(p) => Some(plough_in::validate(
+                    &v,
+                    p,
+                    cushion.beam_m,
+                    cushion.skirt_depth_m,
+                )?),
+                None => None,
+            },
         };
         check_inertia(&craft, raw, &v)?;
         let skirt = Skirt::from_input(&raw.skirt, &v, &craft.conditions)?;
