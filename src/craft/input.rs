@@ -28,6 +28,9 @@ pub struct CraftFile {
     pub hull_beam: Option<HullBeamIn>,
     #[serde(default)]
     pub slam: Option<SlamIn>,
+    /// Peripheral cells for the nonlinear simulation (seed 001); optional.
+    #[serde(default)]
+    pub cells: Option<super::cells::CellsIn>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -12,6 +12,7 @@
 //! x ∈ [−l_s, l_b], y ∈ [y_port, y_stbd]; l_b, l_s and m = l_b/L are derived from the mass
 //! distribution, never typed in.
 
+pub mod cells;
 pub mod input;
 
 use crate::error::{Error, Result, Source};
@@ -177,6 +178,8 @@ pub struct Craft {
     pub hard_points: Vec<HardPoint>,
     pub hull_beam: Option<HullBeam>,
     pub slam: Option<SlamSpec>,
+    /// Peripheral cells (seed 001), needed only by the nonlinear simulation.
+    pub cells: Option<cells::Cells>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -650,6 +653,17 @@ impl Craft {
             hard_points,
             hull_beam,
             slam,
+            cells: match &raw.cells {
+                Some(c) => Some(cells::validate(
+                    src,
+                    raw.units,
+                    c,
+                    length_m,
+                    beam_m,
+                    leakage_discharge_coefficient,
+                )?),
+                None => None,
+            },
         };
         for (i, c) in craft.conditions.iter().enumerate() {
             if craft.total_mass_kg(i) <= 0.0 {
