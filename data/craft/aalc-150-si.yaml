@@ -51,3 +51,14 @@ slam:
   # modal_damping_ratio: 0.02   # optional, default 0: the paper's undamped shock spectrum
   force_law:
     pressure_coefficient: { coefficient: 4.0, area: 11.8915891200000 }   # m^2 (128 ft^2)
+cells:
+  # Seed 001 Table 1 peripheral cells; see aalc-150.yaml (1 ft = 0.3048 m).
+  loop_pressure_ratio: 1.1     # ASSUMPTION, as aalc-150.yaml
+  jupe_width: 2.43840000000000     # m (8 ft)
+  hem_depth: 3.04800000000000      # m (10 ft)
+  roof_depth: 1.52400000000000     # m (5 ft)
+  groups:
+    - { edge: bow,       count: 8,  seal_length: 1.60020000000000, orifice_area: 0.232257600000000, bottom_area: 1.85806080000000, k1: 1, k2: 0.6 }
+    - { edge: starboard, count: 19, seal_length: 1.31978400000000, orifice_area: 0.232257600000000, bottom_area: 1.85806080000000, k1: 1, k2: 0.6 }
+    - { edge: port,      count: 19, seal_length: 1.31978400000000, orifice_area: 0.232257600000000, bottom_area: 1.85806080000000, k1: 1, k2: 0.6 }
+    - { edge: stern,     count: 8,  seal_length: 1.60020000000000, orifice_area: 0.232257600000000, bottom_area: 0, k1: 4, k2: 4, closed: true }

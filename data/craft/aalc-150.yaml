@@ -57,3 +57,17 @@ slam:
   force_law:
     # F = 1/2 rho_w C_s A v^2 over the bow footprint. ASSUMPTION: C_s = 4 (flat-bottom impact).
     pressure_coefficient: { coefficient: 4.0, area: 128 }
+cells:
+  # Peripheral cells (jupes) for the nonlinear simulation (`acv-loads simulate`,
+  # `nonlinear-rao`), seed 001 Table 1; the linear model and missions do not read them.
+  loop_pressure_ratio: 1.1     # P_L/P at equilibrium. ASSUMPTION: seed 001 gives no loop pressure or loop flow
+  jupe_width: 8                # ft, effective jupe width l (Table 1)
+  hem_depth: 10                # ft, fully extended hem below the c.g. (Table 1 h_i)
+  roof_depth: 5                # ft, cushion roof below the c.g. (Table 1 z_c)
+  # discharge_coefficient defaults to lift.leakage.discharge_coefficient (0.6)
+  groups:                      # beta_i follows the edge: 0 bow, +90 starboard, -90 port, 180 stern
+    - { edge: bow,       count: 8,  seal_length: 5.25, orifice_area: 2.5, bottom_area: 20, k1: 1, k2: 0.6 }
+    - { edge: starboard, count: 19, seal_length: 4.33, orifice_area: 2.5, bottom_area: 20, k1: 1, k2: 0.6 }
+    - { edge: port,      count: 19, seal_length: 4.33, orifice_area: 2.5, bottom_area: 20, k1: 1, k2: 0.6 }
+    # closed jupes across the stern: no escape under the hem, no open bottom
+    - { edge: stern,     count: 8,  seal_length: 5.25, orifice_area: 2.5, bottom_area: 0,  k1: 4, k2: 4, closed: true }

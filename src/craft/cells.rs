@@ -1,0 +1,265 @@
+//! The `cells:` section of a craft file: the peripheral cells (jupes) of a single-cushion,
+//! peripheral-cell skirt, as Carrier, Magnuson & Swift 1978 (seed 001) Table 1 lists them.
+//! Optional: the linear model and the missions never read it; the nonlinear simulation
+//! (`crate::nonlinear`) needs it and refuses a craft without it.
+//!
+//! The cells are written as groups along the four edges of the rectangular cushion (the
+//! AALC: 19 cells of 4.33 ft along each side, 8 of 5.25 ft across bow and stern). Each group
+//! spreads `count` cells of seal length ΔS_i evenly along its edge; the cell centres sit on the
+//! planform edge. The group's outward-normal angle β_i follows from the edge (0 bow, +90°
+//! starboard, −90° port, 180° stern, Table 1) and is stored with each cell.
+
+use super::input::Q;
+use crate::error::{Result, Source};
+use crate::units::{Dim, UnitSystem};
+use serde::Deserialize;
+
+/// The raw `cells:` section.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CellsIn {
+    /// Loop-plenum pressure over cushion pressure at equilibrium, P_L/P (> 1): seed 001
+    /// takes P_L proportional to P with this ratio.
+    pub loop_pressure_ratio: Q,
+    /// Orifice coefficient C_n of the loop–cell orifices, the cell escape and the cushion
+    /// leakage (seed 001 uses one C_n); default the craft's `lift.leakage.discharge_coefficient`.
+    #[serde(default)]
+    pub discharge_coefficient: Option<Q>,
+    /// Effective width l of the jupes: cell volume lost per unit seal length per unit
+    /// immersion of the hem (seed 001 Eq. 14).
+    pub jupe_width: Q,
+    /// Depth h_i of the fully extended hem below the c.g. (Table 1: 10 ft).
+    pub hem_depth: Q,
+    /// Depth z_c of the cushion roof below the c.g. (Table 1: 5 ft).
+    pub roof_depth: Q,
+    pub groups: Vec<CellGroupIn>,
+}
+
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum Edge {
+    Bow,
+    Starboard,
+    Port,
+    Stern,
+}
+
+impl Edge {
+    /// Outward normal angle β from the x axis (Table 1), rad.
+    pub fn beta_rad(self) -> f64 {
+        use std::f64::consts::{FRAC_PI_2, PI};
+        match self {
+            Edge::Bow => 0.0,
+            Edge::Starboard => FRAC_PI_2,
+            Edge::Port => -FRAC_PI_2,
+            Edge::Stern => PI,
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Edge::Bow => "bow",
+            Edge::Starboard => "starboard",
+            Edge::Port => "port",
+            Edge::Stern => "stern",
+        }
+    }
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CellGroupIn {
+    pub edge: Edge,
+    pub count: usize,
+    /// Seal length ΔS_i of each cell along the periphery.
+    pub seal_length: Q,
+    /// Area (A_L)_i of the orifice feeding the cell from the loop plenum.
+    pub orifice_area: Q,
+    /// Area (A_j)_i of the cell's open bottom inside the planform (0: closed jupe).
+    pub bottom_area: Q,
+    /// Increase in cell width inside (k_1) and outside (k_2) the planform per unit
+    /// compression of the hem (seed 001 Eq. 16).
+    pub k1: Q,
+    pub k2: Q,
+    /// A closed jupe (the stern cells): no escape flow under the hem (seed 001 after Eq. 15).
+    #[serde(default)]
+    pub closed: bool,
+}
+
+/// One validated cell, SI, user axes (x forward of the cushion's aft edge, y to starboard
+/// of the centreline).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cell {
+    pub edge: Edge,
+    pub x_from_aft_m: f64,
+    pub y_m: f64,
+    pub beta_rad: f64,
+    pub seal_length_m: f64,
+    pub orifice_area_m2: f64,
+    pub bottom_area_m2: f64,
+    pub k1: f64,
+    pub k2: f64,
+    pub closed: bool,
+}
+
+/// The validated `cells:` section, SI.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cells {
+    pub loop_pressure_ratio: f64,
+    pub discharge_coefficient: f64,
+    pub jupe_width_m: f64,
+    pub hem_depth_m: f64,
+    pub roof_depth_m: f64,
+    pub cells: Vec<Cell>,
+}
+
+impl Cells {
+    /// Total seal length Σ ΔS_i, m.
+    pub fn periphery_m(&self) -> f64 {
+        self.cells.iter().map(|c| c.seal_length_m).sum()
+    }
+}
+
+/// Validates the `cells:` section against the cushion planform (length × beam, m);
+/// `default_cn` is the craft's leakage discharge coefficient.
+pub(crate) fn validate(
+    src: &Source,
+    units: UnitSystem,
+    raw: &CellsIn,
+    length_m: f64,
+    beam_m: f64,
+    default_cn: f64,
+) -> Result<Cells> {
+    let v = crate::validate::Fields { src, units };
+    let ratio = v.positive(
+        &raw.loop_pressure_ratio,
+        Dim::Dimensionless,
+        "cells.loop_pressure_ratio",
+    )?;
+    if ratio <= 1.0 {
+        return Err(src.invalid(
+            &raw.loop_pressure_ratio,
+            "cells.loop_pressure_ratio",
+            "the loop plenum must be above cushion pressure to feed the cells (ratio > 1)",
+        ));
+    }
+    let cn = v.opt(
+        &raw.discharge_coefficient,
+        Dim::Dimensionless,
+        "cells.discharge_coefficient",
+        default_cn,
+    )?;
+    let jupe_width_m = v.positive(&raw.jupe_width, Dim::Length, "cells.jupe_width")?;
+    let hem_depth_m = v.positive(&raw.hem_depth, Dim::Length, "cells.hem_depth")?;
+    let roof_depth_m = v.non_negative(&raw.roof_depth, Dim::Length, "cells.roof_depth")?;
+    if roof_depth_m >= hem_depth_m {
+        return Err(src.invalid(
+            &raw.roof_depth,
+            "cells.roof_depth",
+            "the cushion roof must lie above the skirt hem (roof_depth < hem_depth)",
+        ));
+    }
+    if raw.groups.is_empty() {
+        return Err(src.invalid_file("cells.groups", "list at least one group of cells"));
+    }
+    let mut cells = Vec::new();
+    let mut edge_length = [0.0f64; 4];
+    for (g, grp) in raw.groups.iter().enumerate() {
+        let f = |s: &str| format!("cells.groups[{g}] ({}).{s}", grp.edge.name());
+        if grp.count == 0 {
+            return Err(src.invalid(
+                &grp.seal_length,
+                &f("count"),
+                "a group needs at least one cell",
+            ));
+        }
+        let ds = v.positive(&grp.seal_length, Dim::Length, &f("seal_length"))?;
+        let al = v.non_negative(&grp.orifice_area, Dim::Area, &f("orifice_area"))?;
+        let aj = v.non_negative(&grp.bottom_area, Dim::Area, &f("bottom_area"))?;
+        let k1 = v.non_negative(&grp.k1, Dim::Dimensionless, &f("k1"))?;
+        let k2 = v.non_negative(&grp.k2, Dim::Dimensionless, &f("k2"))?;
+        if al <= 0.0 {
+            return Err(src.invalid(
+                &grp.orifice_area,
+                &f("orifice_area"),
+                "a cell needs an orifice from the loop plenum (orifice_area > 0)",
+            ));
+        }
+        let (edge_len, idx) = match grp.edge {
+            Edge::Bow => (beam_m, 0),
+            Edge::Starboard => (length_m, 1),
+            Edge::Port => (length_m, 2),
+            Edge::Stern => (beam_m, 3),
+        };
+        edge_length[idx] += ds * grp.count as f64;
+        // Table 1's seal lengths are rounded (19 × 4.33 ft = 82.27 ft on an 82.2 ft side):
+        // accept 1 % over; the cells are placed scaled onto the edge below.
+        if edge_length[idx] > edge_len * 1.01 {
+            return Err(src.invalid(
+                &grp.seal_length,
+                &f("seal_length"),
+                format!(
+                    "the {} edge's cells are {:.4} m long in all, more than the edge's {:.4} m",
+                    grp.edge.name(),
+                    edge_length[idx],
+                    edge_len
+                ),
+            ));
+        }
+        for _ in 0..grp.count {
+            // The edge fixes one coordinate; the other is placed below, once every group
+            // of the edge is known.
+            let (x, y) = match grp.edge {
+                Edge::Bow => (length_m, 0.0),
+                Edge::Stern => (0.0, 0.0),
+                Edge::Starboard => (0.0, beam_m / 2.0),
+                Edge::Port => (0.0, -beam_m / 2.0),
+            };
+            cells.push(Cell {
+                edge: grp.edge,
+                x_from_aft_m: x,
+                y_m: y,
+                beta_rad: grp.edge.beta_rad(),
+                seal_length_m: ds,
+                orifice_area_m2: al,
+                bottom_area_m2: aj,
+                k1,
+                k2,
+                closed: grp.closed,
+            });
+        }
+    }
+    // Place the cells along each edge in file order (bow and stern from port to starboard,
+    // the sides from aft), spread evenly when the seal lengths overrun the edge by rounding.
+    for (idx, edge) in [Edge::Bow, Edge::Starboard, Edge::Port, Edge::Stern]
+        .into_iter()
+        .enumerate()
+    {
+        let edge_len = if idx == 0 || idx == 3 {
+            beam_m
+        } else {
+            length_m
+        };
+        let total = edge_length[idx];
+        if total <= 0.0 {
+            continue;
+        }
+        let scale = (edge_len / total).min(1.0);
+        let mut s0 = 0.0;
+        for c in cells.iter_mut().filter(|c| c.edge == edge) {
+            let s = (s0 + 0.5 * c.seal_length_m) * scale;
+            s0 += c.seal_length_m;
+            match edge {
+                Edge::Bow | Edge::Stern => c.y_m = -beam_m / 2.0 + s,
+                Edge::Starboard | Edge::Port => c.x_from_aft_m = s,
+            }
+        }
+    }
+    Ok(Cells {
+        loop_pressure_ratio: ratio,
+        discharge_coefficient: cn,
+        jupe_width_m,
+        hem_depth_m,
+        roof_depth_m,
+        cells,
+    })
+}
