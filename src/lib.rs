@@ -13,6 +13,7 @@ pub mod error;
 pub mod fmt;
 pub mod loads;
 pub mod mission;
+pub mod nonlinear;
 #[cfg(test)]
 mod proptest_config;
 pub mod report;

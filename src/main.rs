@@ -33,6 +33,10 @@ enum Command {
     Mission(cli::MissionArgs),
     /// Run two missions and compare their load envelopes.
     Compare(cli::CompareArgs),
+    /// Nonlinear time series of the peripheral-cell model (seed 001) in a regular wave.
+    Simulate(cli::SimulateArgs),
+    /// First-harmonic RAOs of the nonlinear model beside the linear model of the same craft.
+    NonlinearRao(cli::NonlinearRaoArgs),
 }
 
 fn main() -> ExitCode {
@@ -45,6 +49,8 @@ fn main() -> ExitCode {
         Command::Tf(a) => cli::tf(a),
         Command::Mission(a) => cli::mission(a),
         Command::Compare(a) => cli::compare(a),
+        Command::Simulate(a) => cli::simulate(a),
+        Command::NonlinearRao(a) => cli::nonlinear_rao(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -28,6 +28,8 @@ macro_rules! sayln {
 
 mod mission;
 pub use mission::{compare, mission, CompareArgs, MissionArgs};
+mod nonlinear;
+pub use nonlinear::{nonlinear_rao, simulate, NonlinearRaoArgs, SimulateArgs};
 
 #[derive(Args)]
 pub struct CraftArgs {
