@@ -1,0 +1,202 @@
+//! `simulate` and `nonlinear-rao`: the nonlinear peripheral-cell model of seed 001
+//! (`acv_loads::nonlinear`) in regular waves. Parse, call the library, write its bytes.
+
+use super::{load_craft, parse_length, parse_speed, write_files_atomic, Units};
+use acv_loads::nonlinear::harmonic::{self, RunOptions};
+use acv_loads::nonlinear::{NonlinearModel, Wave};
+use acv_loads::units::UnitSystem;
+use anyhow::{bail, Context, Result};
+use clap::Args;
+use std::path::PathBuf;
+
+/// Craft, speed, heading and weight condition shared by the nonlinear commands.
+#[derive(Args)]
+pub struct NonlinearCondition {
+    /// Craft file (YAML) with a `cells:` section.
+    pub craft: PathBuf,
+    /// Craft speed with unit: 35kn, 50ft/s, 18m/s.
+    #[arg(long, value_parser = parse_speed)]
+    pub speed: f64,
+    /// Direction the waves come from relative to the course, degrees: 180 head seas, 90 from
+    /// starboard, 270 from port, 0 following.
+    #[arg(long, default_value_t = 180.0)]
+    pub heading: f64,
+    /// Wave steepness 2a/λ, as a fraction (1/80) or a number (0.0125).
+    #[arg(long, default_value = "1/80", value_parser = parse_steepness)]
+    pub steepness: f64,
+    /// Weight condition (default: the craft file's first).
+    #[arg(long)]
+    pub weight: Option<String>,
+    /// Unit system of the output (default: the craft file's).
+    #[arg(long, value_enum)]
+    pub units: Option<Units>,
+    /// Relative tolerance of the integrator.
+    #[arg(long, default_value_t = 1e-5)]
+    pub rtol: f64,
+}
+
+#[derive(Args)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub cond: NonlinearCondition,
+    /// Wave length with unit: 200ft, 60m.
+    #[arg(long, value_parser = parse_length)]
+    pub wave_length: f64,
+    /// Simulated time, s (or with unit: 90s, 2min).
+    #[arg(long, default_value = "60", value_parser = parse_duration)]
+    pub duration: f64,
+    /// Output interval, s (default: 1/32 of the encounter period).
+    #[arg(long)]
+    pub dt: Option<f64>,
+    /// Output CSV.
+    #[arg(short, long)]
+    pub output: PathBuf,
+}
+
+#[derive(Args)]
+pub struct NonlinearRaoArgs {
+    #[command(flatten)]
+    pub cond: NonlinearCondition,
+    /// Lowest and highest wave frequency, rad/s, and the number of frequencies.
+    #[arg(long, default_value_t = 0.5)]
+    pub omega_min: f64,
+    #[arg(long, default_value_t = 2.0)]
+    pub omega_max: f64,
+    #[arg(long, default_value_t = 30)]
+    pub count: usize,
+    /// Output CSV.
+    #[arg(short, long)]
+    pub output: PathBuf,
+}
+
+fn parse_steepness(s: &str) -> std::result::Result<f64, String> {
+    let v = match s.split_once('/') {
+        Some((a, b)) => {
+            let a: f64 = a
+                .trim()
+                .parse()
+                .map_err(|_| format!("`{s}` is not a fraction like 1/80"))?;
+            let b: f64 = b
+                .trim()
+                .parse()
+                .map_err(|_| format!("`{s}` is not a fraction like 1/80"))?;
+            a / b
+        }
+        None => s
+            .trim()
+            .parse()
+            .map_err(|_| format!("`{s}` is not a steepness (1/80 or 0.0125)"))?,
+    };
+    // Stokes' limiting steepness is 1/7.
+    if !(v > 0.0 && v <= 1.0 / 7.0) {
+        return Err(format!("steepness 2a/λ = {s} must lie in (0, 1/7]"));
+    }
+    Ok(v)
+}
+
+fn parse_duration(s: &str) -> std::result::Result<f64, String> {
+    let t = s.trim();
+    let (num, scale) = if let Some(n) = t.strip_suffix("min") {
+        (n, 60.0)
+    } else if let Some(n) = t.strip_suffix('s') {
+        (n, 1.0)
+    } else if let Some(n) = t.strip_suffix('h') {
+        (n, 3600.0)
+    } else {
+        (t, 1.0)
+    };
+    let v: f64 = num
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{s}` is not a duration (90, 90s, 30min)"))?;
+    if !(v.is_finite() && v > 0.0) {
+        return Err(format!("duration `{s}` must be positive"));
+    }
+    Ok(v * scale)
+}
+
+fn model(c: &NonlinearCondition) -> Result<(NonlinearModel, acv_loads::craft::Craft, UnitSystem)> {
+    let craft = load_craft(&c.craft)?;
+    let idx = match &c.weight {
+        Some(w) => craft.condition_index(w)?,
+        None => 0,
+    };
+    if !(c.heading.is_finite() && (-360.0..=360.0).contains(&c.heading)) {
+        bail!("heading {}° must lie within ±360°", c.heading);
+    }
+    if !(c.rtol > 0.0 && c.rtol <= 1e-2) {
+        bail!("--rtol {} must lie in (0, 0.01]", c.rtol);
+    }
+    let m =
+        NonlinearModel::new(&craft, idx).with_context(|| format!("craft {}", c.craft.display()))?;
+    let units = c.units.map(UnitSystem::from).unwrap_or(craft.units);
+    Ok((m, craft, units))
+}
+
+pub fn simulate(a: SimulateArgs) -> Result<()> {
+    let (m, craft, units) = model(&a.cond)?;
+    if !(a.wave_length > 0.0) {
+        bail!("--wave-length must be positive");
+    }
+    let wave = Wave::from_length(
+        a.wave_length,
+        a.cond.steepness,
+        a.cond.speed,
+        a.cond.heading.to_radians(),
+    );
+    let period = 2.0 * std::f64::consts::PI / wave.encounter.omega_e_rad_s.abs().max(1e-6);
+    let dt = a.dt.unwrap_or(period / 32.0);
+    if !(dt > 0.0) {
+        bail!("--dt must be positive");
+    }
+    let samples = harmonic::time_series(&m, wave, a.duration, dt, a.cond.rtol)?;
+    let cells = craft
+        .cells
+        .as_ref()
+        .map(|c| c.cells.as_slice())
+        .unwrap_or(&[]);
+    let csv = harmonic::time_series_csv(&m, cells, &samples, units);
+    write_files_atomic(&[(a.output.clone(), csv)])?;
+    eprintln!(
+        "wrote {} ({} rows, ω_e = {:.4} rad/s, a = {:.4} m)",
+        a.output.display(),
+        samples.len(),
+        wave.encounter.omega_e_rad_s,
+        wave.amplitude_m
+    );
+    Ok(())
+}
+
+pub fn nonlinear_rao(a: NonlinearRaoArgs) -> Result<()> {
+    let (m, craft, units) = model(&a.cond)?;
+    if !(a.omega_min > 0.0 && a.omega_max > a.omega_min && a.count >= 2 && a.count <= 10_000) {
+        bail!(
+            "frequency range must satisfy 0 < --omega-min < --omega-max with 2 ≤ --count ≤ 10000 (got {}, {}, {})",
+            a.omega_min, a.omega_max, a.count
+        );
+    }
+    let omegas: Vec<f64> = (0..a.count)
+        .map(|i| a.omega_min + (a.omega_max - a.omega_min) * i as f64 / (a.count - 1) as f64)
+        .collect();
+    let opts = RunOptions {
+        rtol: a.cond.rtol,
+        ..RunOptions::default()
+    };
+    let runs = harmonic::sweep(
+        &m,
+        a.cond.speed,
+        a.cond.heading.to_radians(),
+        a.cond.steepness,
+        &omegas,
+        &opts,
+    )?;
+    let cells = craft
+        .cells
+        .as_ref()
+        .map(|c| c.cells.as_slice())
+        .unwrap_or(&[]);
+    let csv = harmonic::sweep_csv(&m, cells, &runs, units);
+    write_files_atomic(&[(a.output.clone(), csv)])?;
+    eprintln!("wrote {} ({} frequencies)", a.output.display(), runs.len());
+    Ok(())
+}

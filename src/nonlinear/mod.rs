@@ -1,0 +1,537 @@
+//! Nonlinear time-domain simulation of a single-cushion, peripheral-cell ACV in regular
+//! waves: Carrier, Magnuson & Swift 1978 (seed 001) §II, Eqs. 1–17, rebuilt from first
+//! principles (the OCR garbles the equations; docs/nonlinear.md says where and how each was
+//! reconstructed).
+//!
+//! Conventions (docs/conventions.md): c.g. axes x forward, y starboard, z **down**; θ bow up,
+//! φ starboard down; hull displacement w = z − xθ + yφ, heave z measured from the calm-water
+//! equilibrium. Surface elevation η up, η = a cos(ω_e t − k_x x − k_y y) (the linear model's
+//! Re{a e^{i(ω_e t − k·x)}}), k = (k cos χ, k sin χ), χ = 180° head seas, ω_e signed. The hem of
+//! every cell rests on the calm water at equilibrium, so its **immersion** is δ_i = w_i + η_i
+//! (positive: the water pushes into the hem) and its gap is −δ_i.
+//!
+//! The model, SI throughout:
+//! - rigid body (Eq. 2): M [z̈, θ̈, φ̈] = Σ (generalised forces ψ = (1, −x, y)) of weight,
+//!   cushion pressure (Eq. 11: −P over the planform) and cell forces (Eqs. 16–17);
+//! - main cushion (Eqs. 3–10): ṁ_c = ρ_c (Q_in − Q_out), fan Q_in = F1 + F2 P + F3 P² (Eq. 5),
+//!   orifice leakage Q_out = C_n A_L √(2P/ρ_a) (Eq. 6) with A_L the sum over the periphery of
+//!   max(0, A_0 ΔS_i/S − f ΔS_i δ_i) (Eq. 7, f fixed at its equilibrium value, the cushion
+//!   share of the total air supply), volume V = V_0 − ∫∫w dA − ∫∫η dA (Eq. 9 incl. pumping),
+//!   adiabatic P + P_a = P_a (ρ_c/ρ_a)^γ (Eq. 10 integrated);
+//! - every cell a mini-cushion (Eqs. 14–15), incompressible as in the paper: loop feed
+//!   C_n (A_L)_i √(2(P_L − P_j)/ρ_a) = escape C_n max(0, (A_0)_i − (1−f) ΔS_i δ_i) √(2P_j/ρ_a)
+//!   − l ΔS_i δ̇_i H(δ_i) (volume lost to the water); P_L = (P_L/P)_0 P; closed stern jupes have
+//!   no escape term; the cell pressure is solved from this balance at every evaluation;
+//! - cell force (Eq. 16): Z_i = −(P_j − P)(A_j)_i − [(P_j − P) k_1 + P_j k_2] ΔS_i δ_i H(δ_i).
+
+pub mod harmonic;
+pub mod integrate;
+
+use crate::craft::{Configuration, Craft};
+use crate::dynamics::{Encounter, Model};
+use crate::error::{Error, Result};
+use nalgebra::{Matrix3, Matrix4, Vector3, Vector4};
+use num_complex::Complex64;
+
+/// One cell in c.g. axes with its equilibrium flows.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CellModel {
+    pub x_m: f64,
+    pub y_m: f64,
+    pub seal_length_m: f64,
+    pub orifice_area_m2: f64,
+    pub bottom_area_m2: f64,
+    pub k1: f64,
+    pub k2: f64,
+    pub closed: bool,
+    /// Equilibrium escape area (A_0)_i (Eq. 15), m²; 0 for a closed jupe.
+    pub escape_area0_m2: f64,
+    /// Equilibrium flow (Q_i)_0 through the cell, m³/s.
+    pub flow0_m3_s: f64,
+}
+
+/// A long-crested regular wave: η = a cos(ω_e t − k_x x − k_y y).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Wave {
+    pub amplitude_m: f64,
+    pub encounter: Encounter,
+}
+
+impl Wave {
+    pub const CALM: Wave = Wave {
+        amplitude_m: 0.0,
+        encounter: Encounter {
+            kx_rad_per_m: 0.0,
+            ky_rad_per_m: 0.0,
+            omega_e_rad_s: 1.0,
+        },
+    };
+    /// A deep-water wave of length λ and steepness 2a/λ met at speed U and heading χ.
+    pub fn from_length(length_m: f64, steepness: f64, speed_mps: f64, heading_rad: f64) -> Wave {
+        let k = 2.0 * std::f64::consts::PI / length_m;
+        let omega = (crate::units::G_STANDARD_MPS2 * k).sqrt();
+        Wave {
+            amplitude_m: steepness * length_m / 2.0,
+            encounter: Encounter::deep_water(omega, speed_mps, heading_rad),
+        }
+    }
+    /// Elevation and its rate at (x, y), time t.
+    pub fn at(&self, x: f64, y: f64, t: f64) -> (f64, f64) {
+        let e = &self.encounter;
+        let ph = e.omega_e_rad_s * t - e.kx_rad_per_m * x - e.ky_rad_per_m * y;
+        (
+            self.amplitude_m * ph.cos(),
+            -self.amplitude_m * e.omega_e_rad_s * ph.sin(),
+        )
+    }
+}
+
+/// Number of state components: z, θ, φ, ż, θ̇, φ̇, m_c, and the accumulated fan inflow and
+/// leakage masses (kg) for the mass-balance check.
+pub const STATE: usize = 9;
+/// Components that feed back (the accumulators do not).
+pub const ACTIVE: usize = 7;
+
+/// Everything evaluated at one instant (the time-series row).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Snapshot {
+    pub pressure_pa: f64,
+    pub loop_pressure_pa: f64,
+    pub cushion_volume_m3: f64,
+    pub fan_flow_m3_s: f64,
+    pub leakage_flow_m3_s: f64,
+    pub leakage_area_m2: f64,
+    pub cell_pressure_pa: Vec<f64>,
+    /// Gap under each hem (−δ_i), m.
+    pub cell_gap_m: Vec<f64>,
+    /// Loop-to-cell flow of each cell, m³/s.
+    pub cell_inflow_m3_s: Vec<f64>,
+    /// Largest relative residual of a cell's flow balance (Eq. 14).
+    pub cell_balance_residual: f64,
+    /// Generalised forces (heave N, pitch N·m, roll N·m) and the air-mass rate, kg/s.
+    pub force: [f64; 3],
+    pub mass_rate_kg_s: f64,
+    pub fan_mass_rate_kg_s: f64,
+    pub leakage_mass_rate_kg_s: f64,
+}
+
+/// The nonlinear model of one weight condition.
+#[derive(Debug, Clone)]
+pub struct NonlinearModel {
+    pub cfg: Configuration,
+    pub cells: Vec<CellModel>,
+    mass_inv: Matrix3<f64>,
+    shape: [f64; 3],
+    pub cn: f64,
+    pub rho_a: f64,
+    pub p_atm_pa: f64,
+    pub gamma: f64,
+    pub volume0_m3: f64,
+    /// Nominal (equilibrium) cushion pressure W/A_c.
+    pub p0_pa: f64,
+    /// Cushion share of the total air supply at equilibrium (Eq. 7's f).
+    pub f: f64,
+    /// Equilibrium cushion leakage area A_0 (Eq. 7a).
+    pub leakage_area0_m2: f64,
+    pub periphery_m: f64,
+    pub loop_ratio: f64,
+    pub jupe_width_m: f64,
+    pub fan: crate::craft::FanCurve,
+    pub mass0_kg: f64,
+}
+
+/// Signed orifice velocity √(2|Δp|/ρ) sgn Δp.
+fn ssqrt(dp: f64, rho: f64) -> f64 {
+    (2.0 * dp.abs() / rho).sqrt().copysign(dp)
+}
+
+impl NonlinearModel {
+    /// Builds the model of a weight condition; refuses a craft without `cells:`.
+    pub fn new(craft: &Craft, condition: usize) -> Result<NonlinearModel> {
+        let cells_in = craft.cells.as_ref().ok_or_else(|| {
+            Error::Request(format!(
+                "craft `{}` has no `cells:` section; the nonlinear simulation models every peripheral cell (seed 001 Table 1) — add one (see data/craft/aalc-150.yaml and docs/nonlinear.md)",
+                craft.name
+            ))
+        })?;
+        if condition >= craft.conditions.len() {
+            return Err(Error::Request(format!(
+                "weight condition {condition} does not exist"
+            )));
+        }
+        let cfg = craft.configuration(condition);
+        let m = &cfg.mass_matrix;
+        let mass_inv = Matrix3::from_fn(|i, j| m[i][j])
+            .try_inverse()
+            .ok_or_else(|| Error::Model("the rigid-body mass matrix is singular".into()))?;
+        let rho_a = craft.atmosphere.density_kg_m3;
+        let cn = cells_in.discharge_coefficient;
+        let p0 = cfg.pressure_pa;
+        let q_c0 = cfg.flow_m3_s;
+        let v0 = ssqrt(p0, rho_a);
+        let dp_loop = (cells_in.loop_pressure_ratio - 1.0) * p0;
+        let mut cells = Vec::new();
+        let mut q_cells = 0.0;
+        for c in &cells_in.cells {
+            let (x, y) = cfg.to_cg_axes(c.x_from_aft_m, c.y_m);
+            // An open cell at equilibrium passes the orifice flow at P_L − P and lets it out
+            // at P (Eq. 15); a closed jupe passes nothing and sits at loop pressure.
+            let q0 = if c.closed {
+                0.0
+            } else {
+                cn * c.orifice_area_m2 * ssqrt(dp_loop, rho_a)
+            };
+            q_cells += q0;
+            cells.push(CellModel {
+                x_m: x,
+                y_m: y,
+                seal_length_m: c.seal_length_m,
+                orifice_area_m2: c.orifice_area_m2,
+                bottom_area_m2: c.bottom_area_m2,
+                k1: c.k1,
+                k2: c.k2,
+                closed: c.closed,
+                escape_area0_m2: if c.closed { 0.0 } else { q0 / (cn * v0) },
+                flow0_m3_s: q0,
+            });
+        }
+        let f = q_c0 / (q_c0 + q_cells);
+        let gamma = craft.atmosphere.gamma;
+        let p_atm = craft.atmosphere.pressure_pa;
+        let rho_c0 = rho_a * ((p0 + p_atm) / p_atm).powf(1.0 / gamma);
+        Ok(NonlinearModel {
+            mass_inv,
+            shape: cfg.planform.shape_vector(),
+            cn,
+            rho_a,
+            p_atm_pa: p_atm,
+            gamma,
+            volume0_m3: craft.cushion_volume_m3,
+            p0_pa: p0,
+            f,
+            leakage_area0_m2: q_c0 / (cn * v0),
+            periphery_m: cells_in.periphery_m(),
+            loop_ratio: cells_in.loop_pressure_ratio,
+            jupe_width_m: cells_in.jupe_width_m,
+            fan: craft.fan,
+            mass0_kg: rho_c0 * craft.cushion_volume_m3,
+            cells,
+            cfg,
+        })
+    }
+
+    /// The calm-water state at the nominal equilibrium (z = θ = φ = 0, P = W/A_c): exact for
+    /// a craft whose c.g. lies over the planform centroid; `equilibrium` refines it otherwise.
+    pub fn nominal_state(&self) -> [f64; STATE] {
+        let mut y = [0.0; STATE];
+        y[6] = self.mass0_kg;
+        y
+    }
+
+    /// Cushion gauge pressure from the air mass and volume (adiabatic from the atmosphere).
+    pub fn pressure_from(&self, mass_kg: f64, volume_m3: f64) -> f64 {
+        let rho = mass_kg / volume_m3.max(1e-9 * self.volume0_m3);
+        self.p_atm_pa * ((rho / self.rho_a).max(0.0).powf(self.gamma) - 1.0)
+    }
+
+    /// Solves a cell's flow balance (Eq. 14) for its pressure. With the scaled orifice
+    /// velocities U = sgn·√|P_L − P_j|, V = sgn·√|P_j| the balance is linear,
+    /// A_L U − A_e V = c (c = volume rate·√(ρ/2)/C_n), and the pressures add up,
+    /// U|U| + V|V| = P_L; in each sign region that is a quadratic, and since the balance is
+    /// monotone in P_j exactly one region holds the root — found in closed form, no iteration.
+    fn cell_pressure(&self, pl: f64, escape_m2: f64, orifice_m2: f64, volume_rate: f64) -> f64 {
+        let c = volume_rate * (0.5 * self.rho_a).sqrt() / self.cn;
+        if escape_m2 <= 0.0 {
+            // Closed (or sealed) cell: all inflow goes into the volume change.
+            let u = c / orifice_m2;
+            return pl - u * u.abs();
+        }
+        let (al, ae) = (orifice_m2, escape_m2);
+        let mut best = (f64::INFINITY, pl * al * al / (al * al + ae * ae));
+        for su in [1.0f64, -1.0] {
+            for sv in [1.0f64, -1.0] {
+                // su (c + ae V)² / al² + sv V² = pl
+                let a2 = su * ae * ae / (al * al) + sv;
+                let a1 = 2.0 * su * c * ae / (al * al);
+                let a0 = su * c * c / (al * al) - pl;
+                let roots: [f64; 2] = if a2.abs() < 1e-14 * (1.0 + ae * ae / (al * al)) {
+                    [-a0 / a1, f64::NAN]
+                } else {
+                    let disc = a1 * a1 - 4.0 * a2 * a0;
+                    if disc < 0.0 {
+                        continue;
+                    }
+                    let q = -0.5 * (a1 + disc.sqrt().copysign(a1));
+                    [q / a2, if q != 0.0 { a0 / q } else { 0.0 }]
+                };
+                for v in roots {
+                    if !v.is_finite() {
+                        continue;
+                    }
+                    let u = (c + ae * v) / al;
+                    // Sign consistency (a zero counts for both signs).
+                    let bad_v = v * sv < 0.0;
+                    let bad_u = u * su < 0.0;
+                    if bad_u || bad_v {
+                        continue;
+                    }
+                    let resid = (u * u.abs() + v * v.abs() - pl).abs();
+                    if resid < best.0 {
+                        best = (resid, v * v.abs());
+                    }
+                }
+            }
+        }
+        // Two Newton steps on U|U| + V|V| = P_L polish the quadratic's rounding, so the
+        // flow balance holds to round-off (the mass-balance test asks 1e-9).
+        let mut v = best.1.abs().sqrt().copysign(best.1);
+        for _ in 0..2 {
+            let u = (c + ae * v) / al;
+            let g = u * u.abs() + v * v.abs() - pl;
+            let dg = 2.0 * u.abs() * ae / al + 2.0 * v.abs();
+            if dg > 0.0 && g.is_finite() {
+                v -= g / dg;
+            }
+        }
+        v * v.abs()
+    }
+
+    /// Evaluates forces and flows at time t for state y.
+    pub fn snapshot(&self, t: f64, y: &[f64], wave: &Wave) -> Snapshot {
+        let (z, th, ph) = (y[0], y[1], y[2]);
+        let (zd, thd, phd) = (y[3], y[4], y[5]);
+        let e = &wave.encounter;
+        // ∫∫ η dA over the planform: Re{a e^{iω_e t} I1} (Eq. 9's pumping term).
+        let i1 = self.integrals(e).i1;
+        let pump = (Complex64::from_polar(wave.amplitude_m, e.omega_e_rad_s * t) * i1).re;
+        let vol_w = z * self.shape[0] + th * self.shape[1] + ph * self.shape[2];
+        let volume = self.volume0_m3 - vol_w - pump;
+        let p = self.pressure_from(y[6], volume);
+        let rho_c = y[6] / volume.max(1e-9 * self.volume0_m3);
+        let pl = self.loop_ratio * p;
+        let v = ssqrt(p, self.rho_a);
+        let mut force = [
+            self.cfg.mass_kg * self.cfg.gravity_mps2 - p * self.shape[0],
+            -p * self.shape[1],
+            -p * self.shape[2],
+        ];
+        let a0_per_len = self.leakage_area0_m2 / self.periphery_m;
+        let mut leak_area = 0.0;
+        let n = self.cells.len();
+        let mut snap = Snapshot {
+            pressure_pa: p,
+            loop_pressure_pa: pl,
+            cushion_volume_m3: volume,
+            fan_flow_m3_s: self.fan.flow_m3_s(p),
+            leakage_flow_m3_s: 0.0,
+            leakage_area_m2: 0.0,
+            cell_pressure_pa: Vec::with_capacity(n),
+            cell_gap_m: Vec::with_capacity(n),
+            cell_inflow_m3_s: Vec::with_capacity(n),
+            cell_balance_residual: 0.0,
+            force: [0.0; 3],
+            mass_rate_kg_s: 0.0,
+            fan_mass_rate_kg_s: 0.0,
+            leakage_mass_rate_kg_s: 0.0,
+        };
+        for c in &self.cells {
+            let (eta, eta_dot) = wave.at(c.x_m, c.y_m, t);
+            let delta = z - c.x_m * th + c.y_m * ph + eta;
+            let delta_dot = zd - c.x_m * thd + c.y_m * phd + eta_dot;
+            let ds = c.seal_length_m;
+            leak_area += (a0_per_len * ds - self.f * ds * delta).max(0.0);
+            let immersed = delta > 0.0;
+            let volume_rate = if immersed {
+                -self.jupe_width_m * ds * delta_dot
+            } else {
+                0.0
+            };
+            let escape = if c.closed {
+                0.0
+            } else {
+                (c.escape_area0_m2 - (1.0 - self.f) * ds * delta).max(0.0)
+            };
+            let pj = self.cell_pressure(pl, escape, c.orifice_area_m2, volume_rate);
+            let inflow = self.cn * c.orifice_area_m2 * ssqrt(pl - pj, self.rho_a);
+            let outflow = self.cn * escape * ssqrt(pj, self.rho_a);
+            let res = (inflow - outflow - volume_rate).abs()
+                / (inflow.abs() + outflow.abs() + volume_rate.abs()).max(1e-300);
+            snap.cell_balance_residual = snap.cell_balance_residual.max(res);
+            let mut zi = -(pj - p) * c.bottom_area_m2;
+            if immersed {
+                zi -= ((pj - p) * c.k1 + pj * c.k2) * ds * delta;
+            }
+            force[0] += zi;
+            force[1] += -c.x_m * zi;
+            force[2] += c.y_m * zi;
+            snap.cell_pressure_pa.push(pj);
+            snap.cell_gap_m.push(-delta);
+            snap.cell_inflow_m3_s.push(inflow);
+        }
+        let q_out = self.cn * leak_area * v;
+        snap.leakage_area_m2 = leak_area;
+        snap.leakage_flow_m3_s = q_out;
+        snap.force = force;
+        snap.fan_mass_rate_kg_s = rho_c * snap.fan_flow_m3_s;
+        snap.leakage_mass_rate_kg_s = rho_c * q_out;
+        snap.mass_rate_kg_s = snap.fan_mass_rate_kg_s - snap.leakage_mass_rate_kg_s;
+        snap
+    }
+
+    /// The right-hand side y' = f(t, y).
+    pub fn rhs(&self, t: f64, y: &[f64], wave: &Wave, out: &mut [f64]) {
+        let s = self.snapshot(t, y, wave);
+        let acc = self.mass_inv * Vector3::new(s.force[0], s.force[1], s.force[2]);
+        out[0] = y[3];
+        out[1] = y[4];
+        out[2] = y[5];
+        out[3] = acc[0];
+        out[4] = acc[1];
+        out[5] = acc[2];
+        out[6] = s.mass_rate_kg_s;
+        out[7] = s.fan_mass_rate_kg_s;
+        out[8] = s.leakage_mass_rate_kg_s;
+    }
+
+    /// The calm-water equilibrium (velocities zero): Newton on (z, θ, φ, m_c) with a
+    /// finite-difference Jacobian; the nominal state is exact when the c.g. is over the
+    /// planform centroid.
+    pub fn equilibrium(&self) -> Result<[f64; STATE]> {
+        let mut y = self.nominal_state();
+        let idx = [0usize, 1, 2, 6];
+        let resid = |y: &[f64; STATE]| {
+            let mut out = [0.0; STATE];
+            self.rhs(0.0, y, &Wave::CALM, &mut out);
+            Vector4::new(
+                out[3],
+                out[4],
+                out[5],
+                out[6] / (self.rho_a * self.cfg.flow_m3_s),
+            )
+        };
+        let scale = [1e-3, 1e-4, 1e-4, 1e-6 * self.mass0_kg];
+        for _ in 0..60 {
+            let r = resid(&y);
+            if r.amax() < 1e-12 {
+                return Ok(y);
+            }
+            let mut jac = Matrix4::zeros();
+            for (c, &i) in idx.iter().enumerate() {
+                let mut yp = y;
+                yp[i] += scale[c];
+                let rp = resid(&yp);
+                for row in 0..4 {
+                    jac[(row, c)] = (rp[row] - r[row]) / scale[c];
+                }
+            }
+            let Some(dx) = jac.lu().solve(&r) else { break };
+            for (c, &i) in idx.iter().enumerate() {
+                y[i] -= dx[c];
+            }
+        }
+        let r = resid(&y);
+        if r.amax() < 1e-9 {
+            Ok(y)
+        } else {
+            Err(Error::Model(format!(
+                "no calm-water equilibrium found for condition `{}` (residual {:.3e})",
+                self.cfg.condition,
+                r.amax()
+            )))
+        }
+    }
+
+    /// Wave integrals over the cushion planform (the linear model's, unattenuated).
+    pub fn integrals(&self, e: &Encounter) -> crate::dynamics::integrals::WaveIntegrals {
+        let pf = &self.cfg.planform;
+        crate::dynamics::integrals::WaveIntegrals::new(
+            e.kx_rad_per_m,
+            e.ky_rad_per_m,
+            (pf.x_aft_m, pf.x_fwd_m),
+            (pf.y_port_m, pf.y_stbd_m),
+        )
+    }
+
+    /// The linearised stiffness and damping (N/m, N·s/m) each cell adds at equilibrium, and
+    /// the leakage conductance ∂Q_out/∂δ_i (m²/s) of its hem. A term switched by H(δ_i) (the
+    /// hem's widening and the volume the water takes) has its describing-function gain ½:
+    /// for δ = A sin ωt the first harmonic of H(δ)·δ is δ/2 and of H(δ)·δ̇ is δ̇/2, at every
+    /// amplitude.
+    pub fn cell_springs(&self) -> Vec<(f64, f64, f64)> {
+        let p0 = self.p0_pa;
+        let v0 = ssqrt(p0, self.rho_a);
+        let dp_loop = (self.loop_ratio - 1.0) * p0;
+        self.cells
+            .iter()
+            .map(|c| {
+                let ds = c.seal_length_m;
+                let leak = self.cn * self.f * ds * v0;
+                if c.closed {
+                    // At loop pressure: only the widening outside and inside acts.
+                    let k = 0.5 * (dp_loop * c.k1 + self.loop_ratio * p0 * c.k2) * ds;
+                    return (k, 0.0, leak);
+                }
+                // ∂(balance)/∂P_j, ∂/∂δ and ∂/∂δ̇ of Eq. 14 at equilibrium.
+                let d = c.flow0_m3_s / (2.0 * dp_loop) + c.flow0_m3_s / (2.0 * p0);
+                let e_delta = (1.0 - self.f) * ds * self.cn * v0;
+                let e_rate = 0.5 * self.jupe_width_m * ds;
+                let k = c.bottom_area_m2 * e_delta / d + 0.5 * p0 * c.k2 * ds;
+                let damp = c.bottom_area_m2 * e_rate / d;
+                (k, damp, leak)
+            })
+            .collect()
+    }
+
+    /// The linear model of the same craft: `dynamics::Model` of this weight condition with
+    /// its bedspring replaced by the cells' linearised stiffness and damping (acting on the
+    /// relative motion δ = w + η at each cell, as the cells do) and its leakage term by the
+    /// hems' conductance, summed at the cell positions instead of spread over the planform.
+    pub fn linear_model(&self) -> (Model, Vec<(f64, f64, f64)>) {
+        let mut cfg = self.cfg.clone();
+        cfg.bedspring.stiffness_n_per_m3 = 0.0;
+        cfg.bedspring.damping_ns_per_m3 = 0.0;
+        cfg.g_m2_s = 0.0;
+        let mut model = Model::new(&cfg);
+        let springs = self.cell_springs();
+        let rho = cfg.air_density_kg_m3;
+        for (c, &(k, d, g)) in self.cells.iter().zip(&springs) {
+            let psi = [1.0, -c.x_m, c.y_m];
+            for i in 0..3 {
+                for j in 0..3 {
+                    model.c[(i, j)] += k * psi[i] * psi[j];
+                    model.b[(i, j)] += d * psi[i] * psi[j];
+                }
+                model.c[(3, i)] -= rho * g * psi[i];
+            }
+        }
+        (model, springs)
+    }
+
+    /// The linear response of the same craft per unit wave amplitude (complex amplitudes
+    /// relative to the elevation at the c.g.): [heave m/m, pitch rad/m, roll rad/m, P Pa/m].
+    pub fn linear_rao(&self, e: &Encounter) -> Result<[Complex64; 4]> {
+        let (model, springs) = self.linear_model();
+        let w = self.integrals(e);
+        let mut d = model.forcing(&w, e);
+        let rho = self.cfg.air_density_kg_m3;
+        for (c, &(k, damp, g)) in self.cells.iter().zip(&springs) {
+            let psi = [1.0, -c.x_m, c.y_m];
+            let eta =
+                Complex64::from_polar(1.0, -(e.kx_rad_per_m * c.x_m + e.ky_rad_per_m * c.y_m));
+            let spring = Complex64::new(k, e.omega_e_rad_s * damp);
+            for i in 0..3 {
+                d[i] -= spring * eta * psi[i];
+            }
+            d[3] += rho * g * eta;
+        }
+        let z = model.impedance(e.omega_e_rad_s);
+        let x = z.lu().solve(&d).ok_or_else(|| {
+            Error::Model(format!(
+                "the linear model of the same craft is singular at ω_e = {:.6} rad/s",
+                e.omega_e_rad_s
+            ))
+        })?;
+        let xs = [x[0], x[1], x[2], x[3]];
+        Ok([x[0], x[1], x[2], model.pressure(&xs, w.i1)])
+    }
+}
