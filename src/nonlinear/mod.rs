@@ -354,8 +354,11 @@ impl NonlinearModel {
             let pj = self.cell_pressure(pl, escape, c.orifice_area_m2, volume_rate);
             let inflow = self.cn * c.orifice_area_m2 * ssqrt(pl - pj, self.rho_a);
             let outflow = self.cn * escape * ssqrt(pj, self.rho_a);
-            let res = (inflow - outflow - volume_rate).abs()
-                / (inflow.abs() + outflow.abs() + volume_rate.abs()).max(1e-300);
+            // Relative to the cell's flow scale, the loop orifice at full loop pressure (near
+            // loop pressure P_L − P_j loses digits to cancellation, not mass).
+            let flow_scale =
+                self.cn * c.orifice_area_m2 * ssqrt(pl, self.rho_a).abs() + volume_rate.abs();
+            let res = (inflow - outflow - volume_rate).abs() / flow_scale.max(1e-300);
             snap.cell_balance_residual = snap.cell_balance_residual.max(res);
             let mut zi = -(pj - p) * c.bottom_area_m2;
             if immersed {
@@ -533,5 +536,71 @@ impl NonlinearModel {
         })?;
         let xs = [x[0], x[1], x[2], x[3]];
         Ok([x[0], x[1], x[2], model.pressure(&xs, w.i1)])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::integrate::{Ros2, Stats, Tolerance};
+
+    #[test]
+    fn cell_balance_is_solved_to_round_off() {
+        let craft =
+            crate::craft::Craft::from_yaml("aalc", include_str!("../../data/craft/aalc-150.yaml"))
+                .unwrap();
+        let m = super::NonlinearModel::new(&craft, 0).unwrap();
+        let mut rng = crate::test_rng::SplitMix(13);
+        for _ in 0..2000 {
+            let pl = 1000.0 * (rng.uniform() * 2.0 - 0.2);
+            let ae = if rng.uniform() < 0.2 {
+                0.0
+            } else {
+                0.5 * rng.uniform()
+            };
+            let al = 0.01 + 0.5 * rng.uniform();
+            let vr = 5.0 * (rng.uniform() - 0.5);
+            let pj = m.cell_pressure(pl, ae, al, vr);
+            let inflow = m.cn * al * super::ssqrt(pl - pj, m.rho_a);
+            let outflow = m.cn * ae * super::ssqrt(pj, m.rho_a);
+            // Relative to the cell's flow scale (the loop orifice at full loop pressure):
+            // near loop pressure P_L − P_j loses digits to cancellation, not mass.
+            let scale = m.cn * al * super::ssqrt(pl, m.rho_a).abs() + vr.abs();
+            assert!(
+                (inflow - outflow - vr).abs() <= 1e-12 * scale,
+                "{pl} {ae} {al} {vr}"
+            );
+        }
+    }
+
+    #[test]
+    fn ros2_is_second_order_and_stable_on_a_stiff_pair() {
+        // y1' = −y1 + cos t (slow), y2' = −1e5 (y2 − sin t) (stiff).
+        let run = |rtol: f64| {
+            let mut r = Ros2 {
+                f: |t: f64, y: &[f64], out: &mut [f64]| {
+                    out[0] = -y[0] + t.cos();
+                    out[1] = -1e5 * (y[1] - t.sin());
+                },
+                tol: Tolerance {
+                    rtol,
+                    atol: vec![rtol, rtol],
+                },
+                active: 2,
+                h: 1e-3,
+                h_max: 0.1,
+                stats: Stats::default(),
+            };
+            let (mut t, mut y) = (0.0, [0.5, 0.0]);
+            assert!(r.advance(&mut t, &mut y, 5.0));
+            // Exact: y1 = (cos t + sin t)/2 with y1(0) = 1/2.
+            (
+                (y[0] - (5f64.cos() + 5f64.sin()) / 2.0).abs(),
+                r.stats.steps,
+            )
+        };
+        let (e1, n1) = run(1e-5);
+        let (e2, n2) = run(1e-7);
+        assert!(e1 < 1e-3 && e2 < e1 / 10.0, "{e1} {e2}");
+        assert!(n1 < 2000 && n2 < 20000, "{n1} {n2}");
     }
 }
