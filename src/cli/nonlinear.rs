@@ -45,7 +45,8 @@ pub struct SimulateArgs {
     /// Simulated time, s (or with unit: 90s, 2min).
     #[arg(long, default_value = "60", value_parser = parse_duration)]
     pub duration: f64,
-    /// Output interval, s (default: 1/32 of the encounter period).
+    /// Output interval, s (default: 1/32 of the encounter period). The wave is ramped in
+    /// over the first two encounter periods.
     #[arg(long)]
     pub dt: Option<f64>,
     /// Output CSV.
@@ -138,13 +139,15 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
     if !(a.wave_length > 0.0) {
         bail!("--wave-length must be positive");
     }
-    let wave = Wave::from_length(
+    let mut wave = Wave::from_length(
         a.wave_length,
         a.cond.steepness,
         a.cond.speed,
         a.cond.heading.to_radians(),
     );
     let period = 2.0 * std::f64::consts::PI / wave.encounter.omega_e_rad_s.abs().max(1e-6);
+    // The wave rises over two encounter periods from the calm equilibrium.
+    wave.ramp_s = 2.0 * period;
     let dt = a.dt.unwrap_or(period / 32.0);
     if !(dt > 0.0) {
         bail!("--dt must be positive");

@@ -116,6 +116,15 @@ pub fn steady_state(model: &NonlinearModel, wave: Wave, opts: &RunOptions) -> Re
         )));
     }
     let period = 2.0 * std::f64::consts::PI / we.abs();
+    // Ramp the wave in over two periods unless the caller chose a ramp.
+    let wave = Wave {
+        ramp_s: if wave.ramp_s > 0.0 {
+            wave.ramp_s
+        } else {
+            2.0 * period
+        },
+        ..wave
+    };
     let n = opts.samples_per_period.max(8);
     let mut y = model.equilibrium()?;
     let m0 = y[6];

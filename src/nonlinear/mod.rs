@@ -55,6 +55,9 @@ pub struct CellModel {
 pub struct Wave {
     pub amplitude_m: f64,
     pub encounter: Encounter,
+    /// The amplitude rises as ½(1 − cos πt/T_r) over the first T_r seconds (0: at once), so
+    /// a run from the calm equilibrium does not start with the hull inside a crest.
+    pub ramp_s: f64,
 }
 
 impl Wave {
@@ -65,6 +68,7 @@ impl Wave {
             ky_rad_per_m: 0.0,
             omega_e_rad_s: 1.0,
         },
+        ramp_s: 0.0,
     };
     /// A deep-water wave of length λ and steepness 2a/λ met at speed U and heading χ.
     pub fn from_length(length_m: f64, steepness: f64, speed_mps: f64, heading_rad: f64) -> Wave {
@@ -73,15 +77,27 @@ impl Wave {
         Wave {
             amplitude_m: steepness * length_m / 2.0,
             encounter: Encounter::deep_water(omega, speed_mps, heading_rad),
+            ramp_s: 0.0,
+        }
+    }
+    /// The amplitude factor of the ramp and its rate at time t.
+    pub fn ramp(&self, t: f64) -> (f64, f64) {
+        if t >= self.ramp_s || self.ramp_s <= 0.0 {
+            (1.0, 0.0)
+        } else {
+            let w = std::f64::consts::PI / self.ramp_s;
+            (0.5 * (1.0 - (w * t).cos()), 0.5 * w * (w * t).sin())
         }
     }
     /// Elevation and its rate at (x, y), time t.
     pub fn at(&self, x: f64, y: f64, t: f64) -> (f64, f64) {
         let e = &self.encounter;
         let ph = e.omega_e_rad_s * t - e.kx_rad_per_m * x - e.ky_rad_per_m * y;
+        let (r, rd) = self.ramp(t);
+        let a = self.amplitude_m;
         (
-            self.amplitude_m * ph.cos(),
-            -self.amplitude_m * e.omega_e_rad_s * ph.sin(),
+            r * a * ph.cos(),
+            rd * a * ph.cos() - r * a * e.omega_e_rad_s * ph.sin(),
         )
     }
 }
@@ -303,7 +319,8 @@ impl NonlinearModel {
         let e = &wave.encounter;
         // ∫∫ η dA over the planform: Re{a e^{iω_e t} I1} (Eq. 9's pumping term).
         let i1 = self.integrals(e).i1;
-        let pump = (Complex64::from_polar(wave.amplitude_m, e.omega_e_rad_s * t) * i1).re;
+        let pump =
+            (Complex64::from_polar(wave.amplitude_m * wave.ramp(t).0, e.omega_e_rad_s * t) * i1).re;
         let vol_w = z * self.shape[0] + th * self.shape[1] + ph * self.shape[2];
         let volume = self.volume0_m3 - vol_w - pump;
         let p = self.pressure_from(y[6], volume);
