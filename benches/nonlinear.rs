@@ -11,7 +11,7 @@ use std::time::Duration;
 fn aalc() -> NonlinearModel {
     let path = format!("{}/data/craft/aalc-150.yaml", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).expect("shipped craft");
-    let craft = Craft::from_yaml(&path, &text).expect("shipped craft validates");
+    let craft = acv_loads::dynamics::read_craft(&path, &text).expect("shipped craft validates");
     NonlinearModel::new(&craft, 0).expect("the AALC has cells")
 }
 

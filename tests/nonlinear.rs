@@ -17,7 +17,7 @@ fn aalc_text() -> String {
 }
 
 fn aalc() -> Craft {
-    Craft::from_yaml("aalc-150.yaml", &aalc_text()).unwrap()
+    acv_loads::dynamics::read_craft("aalc-150.yaml", &aalc_text()).unwrap()
 }
 
 /// The AALC with its weight spread uniformly (320,000 lb): c.g. over the planform centroid,
@@ -30,7 +30,7 @@ fn centred() -> Craft {
         "uniform_weight_per_length: 1581.5",
         "uniform_weight_per_length: 3893",
     );
-    Craft::from_yaml("centred.yaml", &text).unwrap()
+    acv_loads::dynamics::read_craft("centred.yaml", &text).unwrap()
 }
 
 fn head_wave(length_ft: f64, steepness: f64) -> Wave {
@@ -40,7 +40,8 @@ fn head_wave(length_ft: f64, steepness: f64) -> Wave {
 #[test]
 fn a_craft_without_cells_is_refused_naming_the_section() {
     let path = format!("{}/data/craft/asev-150.yaml", env!("CARGO_MANIFEST_DIR"));
-    let asev = Craft::from_yaml(&path, &std::fs::read_to_string(&path).unwrap()).unwrap();
+    let asev =
+        acv_loads::dynamics::read_craft(&path, &std::fs::read_to_string(&path).unwrap()).unwrap();
     let e = NonlinearModel::new(&asev, 0).unwrap_err().to_string();
     assert!(e.contains("`cells:`"), "{e}");
 }
@@ -48,10 +49,14 @@ fn a_craft_without_cells_is_refused_naming_the_section() {
 #[test]
 fn bad_cells_input_names_the_field() {
     let text = aalc_text().replace("loop_pressure_ratio: 1.1", "loop_pressure_ratio: 0.9");
-    let e = Craft::from_yaml("x.yaml", &text).unwrap_err().to_string();
+    let e = acv_loads::dynamics::read_craft("x.yaml", &text)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("cells.loop_pressure_ratio"), "{e}");
     let text = aalc_text().replace("count: 19, seal_length: 4.33", "count: 19, seal_length: 5");
-    let e = Craft::from_yaml("x.yaml", &text).unwrap_err().to_string();
+    let e = acv_loads::dynamics::read_craft("x.yaml", &text)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("seal_length"), "{e}");
 }
 

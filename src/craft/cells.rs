@@ -9,15 +9,15 @@
 //! planform edge. The group's outward-normal angle β_i follows from the edge (0 bow, +90°
 //! starboard, −90° port, 180° stern, Table 1) and is stored with each cell.
 
-use super::input::Q;
 use crate::error::{Result, Source};
 use crate::units::{Dim, UnitSystem};
+use crate::validate::Q;
 use serde::Deserialize;
 
 /// The raw `cells:` section.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct CellsIn {
+pub(crate) struct CellsIn {
     /// Loop-plenum pressure over cushion pressure at equilibrium, P_L/P (> 1): seed 001
     /// takes P_L proportional to P with this ratio.
     pub loop_pressure_ratio: Q,
@@ -35,12 +35,17 @@ pub struct CellsIn {
     pub groups: Vec<CellGroupIn>,
 }
 
+/// The planform edge a group of cells runs along.
 #[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
 #[serde(rename_all = "snake_case")]
 pub enum Edge {
+    /// Across the bow (x = L), port to starboard.
     Bow,
+    /// Along the starboard side (y = +B/2), from aft.
     Starboard,
+    /// Along the port side (y = −B/2), from aft.
     Port,
+    /// Across the stern (x = 0), port to starboard.
     Stern,
 }
 
@@ -55,6 +60,7 @@ impl Edge {
             Edge::Stern => PI,
         }
     }
+    /// The edge as the craft file spells it.
     pub fn name(self) -> &'static str {
         match self {
             Edge::Bow => "bow",
@@ -67,7 +73,7 @@ impl Edge {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct CellGroupIn {
+pub(crate) struct CellGroupIn {
     pub edge: Edge,
     pub count: usize,
     /// Seal length ΔS_i of each cell along the periphery.
@@ -89,26 +95,42 @@ pub struct CellGroupIn {
 /// of the centreline).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Cell {
+    /// The edge the cell sits on.
     pub edge: Edge,
+    /// Cell centre forward of the cushion's aft edge, m.
     pub x_from_aft_m: f64,
+    /// Cell centre to starboard of the centreline, m.
     pub y_m: f64,
+    /// Outward normal angle β_i from the x axis, rad.
     pub beta_rad: f64,
+    /// Seal length ΔS_i, m.
     pub seal_length_m: f64,
+    /// Loop-to-cell orifice area (A_L)_i, m².
     pub orifice_area_m2: f64,
+    /// Open bottom area (A_j)_i inside the planform, m².
     pub bottom_area_m2: f64,
+    /// Widening inside the planform per unit hem compression.
     pub k1: f64,
+    /// Widening outside the planform per unit hem compression.
     pub k2: f64,
+    /// A closed jupe (no escape under the hem).
     pub closed: bool,
 }
 
 /// The validated `cells:` section, SI.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Cells {
+    /// Loop-plenum over cushion pressure at equilibrium, P_L/P.
     pub loop_pressure_ratio: f64,
+    /// Orifice coefficient C_n.
     pub discharge_coefficient: f64,
+    /// Effective jupe width l, m.
     pub jupe_width_m: f64,
+    /// Hem depth h_i below the c.g., m.
     pub hem_depth_m: f64,
+    /// Cushion roof depth z_c below the c.g., m.
     pub roof_depth_m: f64,
+    /// Every cell, grouped by edge in file order.
     pub cells: Vec<Cell>,
 }
 

@@ -563,7 +563,7 @@ mod tests {
     #[test]
     fn cell_balance_is_solved_to_round_off() {
         let craft =
-            crate::craft::Craft::from_yaml("aalc", include_str!("../../data/craft/aalc-150.yaml"))
+            crate::dynamics::read_craft("aalc", include_str!("../../data/craft/aalc-150.yaml"))
                 .unwrap();
         let m = super::NonlinearModel::new(&craft, 0).unwrap();
         let mut rng = crate::test_rng::SplitMix(13);
