@@ -2,7 +2,6 @@
 //! first-harmonic sweep (AALC, 35 kn head seas, steepness 1/80, default tolerances).
 //! `cargo bench --bench nonlinear`; a sweep takes tens of seconds, so 10 samples.
 
-use acv_loads::craft::Craft;
 use acv_loads::nonlinear::harmonic::{steady_state, sweep, RunOptions};
 use acv_loads::nonlinear::{NonlinearModel, Wave};
 use criterion::{criterion_group, criterion_main, Criterion};

@@ -136,7 +136,7 @@ fn model(c: &NonlinearCondition) -> Result<(NonlinearModel, acv_loads::craft::Cr
 
 pub fn simulate(a: SimulateArgs) -> Result<()> {
     let (m, craft, units) = model(&a.cond)?;
-    if !(a.wave_length > 0.0) {
+    if !a.wave_length.is_finite() || a.wave_length <= 0.0 {
         bail!("--wave-length must be positive");
     }
     let mut wave = Wave::from_length(
@@ -149,7 +149,7 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
     // The wave rises over two encounter periods from the calm equilibrium.
     wave.ramp_s = 2.0 * period;
     let dt = a.dt.unwrap_or(period / 32.0);
-    if !(dt > 0.0) {
+    if !dt.is_finite() || dt <= 0.0 {
         bail!("--dt must be positive");
     }
     let samples = harmonic::time_series(&m, wave, a.duration, dt, a.cond.rtol)?;

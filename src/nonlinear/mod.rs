@@ -24,6 +24,9 @@
 //!   no escape term; the cell pressure is solved from this balance at every evaluation;
 //! - cell force (Eq. 16): Z_i = −(P_j − P)(A_j)_i − [(P_j − P) k_1 + P_j k_2] ΔS_i δ_i H(δ_i).
 
+// Index loops over matrix rows and state components read like the equations they implement.
+#![allow(clippy::needless_range_loop)]
+
 pub mod harmonic;
 pub mod integrate;
 
