@@ -25,6 +25,7 @@ const LAYERS: &[(&str, usize)] = &[
     ("dynamics", 2),
     ("environment", 3),
     ("loads", 4),
+    ("nonlinear", 4),
     ("stats", 5),
     ("slam", 6),
     ("combine", 7),
