@@ -279,7 +279,10 @@ fn aalc_in_code() -> acv_loads::craft::CraftBuilder {
 #[test]
 fn aalc_built_in_code_is_the_aalc_of_the_craft_file() {
     use acv_loads::dynamics::{Encounter, Model};
-    let from_file = acv_loads::read_craft("aalc-150.yaml", &aalc()).unwrap();
+    let mut from_file = acv_loads::read_craft("aalc-150.yaml", &aalc()).unwrap();
+    // The file's `cells:` section (nonlinear simulation only) has no builder counterpart.
+    assert!(from_file.cells.is_some());
+    from_file.cells = None;
     let in_code = acv_loads::dynamics::calibrate(aalc_in_code().build().unwrap()).unwrap();
     assert_eq!(in_code, from_file);
     for i in 0..from_file.conditions.len() {
