@@ -93,7 +93,7 @@ fn calm_water_equilibrium_holds_the_static_state() {
         assert!(s.state[0].abs() < 1e-9 && s.state[1].abs() < 1e-10 && s.state[2].abs() < 1e-10);
         assert!((s.snapshot.pressure_pa - p0).abs() < 1e-9 * p0);
         for (c, pj) in m.cells.iter().zip(&s.snapshot.cell_pressure_pa) {
-            let want = if c.closed { m.loop_ratio * p0 } else { p0 };
+            let want = if c.cell.closed { m.loop_ratio * p0 } else { p0 };
             assert!((pj - want).abs() < 1e-9 * p0, "{pj} vs {want}");
         }
         assert!(

@@ -36,17 +36,15 @@ use crate::error::{Error, Result};
 use nalgebra::{Matrix3, Matrix4, Vector3, Vector4};
 use num_complex::Complex64;
 
-/// One cell in c.g. axes with its equilibrium flows.
+/// One cell of the craft file's `cells:` section, placed in c.g. axes, with its equilibrium
+/// flows.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CellModel {
+    /// The cell as the craft file gives it (user axes, SI).
+    pub cell: crate::craft::cells::Cell,
+    /// Cell centre in c.g. axes, m.
     pub x_m: f64,
     pub y_m: f64,
-    pub seal_length_m: f64,
-    pub orifice_area_m2: f64,
-    pub bottom_area_m2: f64,
-    pub k1: f64,
-    pub k2: f64,
-    pub closed: bool,
     /// Equilibrium escape area (A_0)_i (Eq. 15), m²; 0 for a closed jupe.
     pub escape_area0_m2: f64,
     /// Equilibrium flow (Q_i)_0 through the cell, m³/s.
@@ -202,14 +200,9 @@ impl NonlinearModel {
             };
             q_cells += q0;
             cells.push(CellModel {
+                cell: c.clone(),
                 x_m: x,
                 y_m: y,
-                seal_length_m: c.seal_length_m,
-                orifice_area_m2: c.orifice_area_m2,
-                bottom_area_m2: c.bottom_area_m2,
-                k1: c.k1,
-                k2: c.k2,
-                closed: c.closed,
                 escape_area0_m2: if c.closed { 0.0 } else { q0 / (cn * v0) },
                 flow0_m3_s: q0,
             });
@@ -358,7 +351,7 @@ impl NonlinearModel {
             let (eta, eta_dot) = wave.at(c.x_m, c.y_m, t);
             let delta = z - c.x_m * th + c.y_m * ph + eta;
             let delta_dot = zd - c.x_m * thd + c.y_m * phd + eta_dot;
-            let ds = c.seal_length_m;
+            let ds = c.cell.seal_length_m;
             leak_area += (a0_per_len * ds - self.f * ds * delta).max(0.0);
             let immersed = delta > 0.0;
             let volume_rate = if immersed {
@@ -366,23 +359,23 @@ impl NonlinearModel {
             } else {
                 0.0
             };
-            let escape = if c.closed {
+            let escape = if c.cell.closed {
                 0.0
             } else {
                 (c.escape_area0_m2 - (1.0 - self.f) * ds * delta).max(0.0)
             };
-            let pj = self.cell_pressure(pl, escape, c.orifice_area_m2, volume_rate);
-            let inflow = self.cn * c.orifice_area_m2 * ssqrt(pl - pj, self.rho_a);
+            let pj = self.cell_pressure(pl, escape, c.cell.orifice_area_m2, volume_rate);
+            let inflow = self.cn * c.cell.orifice_area_m2 * ssqrt(pl - pj, self.rho_a);
             let outflow = self.cn * escape * ssqrt(pj, self.rho_a);
             // Relative to the cell's flow scale, the loop orifice at full loop pressure (near
             // loop pressure P_L − P_j loses digits to cancellation, not mass).
             let flow_scale =
-                self.cn * c.orifice_area_m2 * ssqrt(pl, self.rho_a).abs() + volume_rate.abs();
+                self.cn * c.cell.orifice_area_m2 * ssqrt(pl, self.rho_a).abs() + volume_rate.abs();
             let res = (inflow - outflow - volume_rate).abs() / flow_scale.max(1e-300);
             snap.cell_balance_residual = snap.cell_balance_residual.max(res);
-            let mut zi = -(pj - p) * c.bottom_area_m2;
+            let mut zi = -(pj - p) * c.cell.bottom_area_m2;
             if immersed {
-                zi -= ((pj - p) * c.k1 + pj * c.k2) * ds * delta;
+                zi -= ((pj - p) * c.cell.k1 + pj * c.cell.k2) * ds * delta;
             }
             force[0] += zi;
             force[1] += -c.x_m * zi;
@@ -487,19 +480,19 @@ impl NonlinearModel {
         self.cells
             .iter()
             .map(|c| {
-                let ds = c.seal_length_m;
+                let ds = c.cell.seal_length_m;
                 let leak = self.cn * self.f * ds * v0;
-                if c.closed {
+                if c.cell.closed {
                     // At loop pressure: only the widening outside and inside acts.
-                    let k = 0.5 * (dp_loop * c.k1 + self.loop_ratio * p0 * c.k2) * ds;
+                    let k = 0.5 * (dp_loop * c.cell.k1 + self.loop_ratio * p0 * c.cell.k2) * ds;
                     return (k, 0.0, leak);
                 }
                 // ∂(balance)/∂P_j, ∂/∂δ and ∂/∂δ̇ of Eq. 14 at equilibrium.
                 let d = c.flow0_m3_s / (2.0 * dp_loop) + c.flow0_m3_s / (2.0 * p0);
                 let e_delta = (1.0 - self.f) * ds * self.cn * v0;
                 let e_rate = 0.5 * self.jupe_width_m * ds;
-                let k = c.bottom_area_m2 * e_delta / d + 0.5 * p0 * c.k2 * ds;
-                let damp = c.bottom_area_m2 * e_rate / d;
+                let k = c.cell.bottom_area_m2 * e_delta / d + 0.5 * p0 * c.cell.k2 * ds;
+                let damp = c.cell.bottom_area_m2 * e_rate / d;
                 (k, damp, leak)
             })
             .collect()
