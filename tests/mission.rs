@@ -1119,7 +1119,7 @@ fn oblique_headings_count_from_both_sides() {
         }
     }
     // And the mirrored bow corners slam alike.
-    let lim = acv_loads::mission::limit::LimitLoads::compute(&m, &r).unwrap();
+    let lim = acv_loads::mission::design::DesignLoads::compute(&m, &r).unwrap();
     let force = |n: &str| {
         lim.points
             .iter()
@@ -1418,4 +1418,80 @@ fn bad_station_lists_and_seaway_levels_are_clear_errors() {
             assert!(e.contains(n), "`{e}` should mention `{n}`");
         }
     }
+}
+
+/// Regression (issue 9): two heading keys that are the same angle (`180` and `180.0`) were
+/// both run, the heading counted twice. They are refused, naming the field and the line;
+/// -180 is outside 0–180 and refused too.
+#[test]
+fn headings_that_are_the_same_angle_are_refused() {
+    let f = "one.yaml";
+    let t = edit("{ 135: 1.0 }", "{ 180: 0.5, 180.0: 0.5 }");
+    let e = error_of(f, &t);
+    for needle in [
+        "regimes.on_cushion_water.headings",
+        "`180`",
+        "`180.0`",
+        "same angle",
+    ] {
+        assert!(e.contains(needle), "`{needle}` not in: {e}");
+    }
+    assert!(e.contains(&line_of(f, &t, "180: 0.5")), "{e}");
+    let t = edit("{ 135: 1.0 }", "{ 180: 0.5, -180: 0.5 }");
+    let e = error_of(f, &t);
+    assert!(
+        e.contains("regimes.on_cushion_water.headings") && e.contains("outside 0–180"),
+        "{e}"
+    );
+}
+
+// Regression (issue 9): a `units: si` mission whose numbers are feet ran, reading Hs 8.2 ft
+// as 8.2 m, and doubled the slam force without a word.
+#[test]
+fn mission_in_feet_declared_si_is_refused_at_its_wave_heights() {
+    let text = shipped_text("aalc.yaml").replacen("units: us", "units: si", 1);
+    let e = parse("aalc.yaml", &text).unwrap_err().to_string();
+    assert!(
+        e.contains("regimes.on_cushion_water.envelope.wave_height_edges"),
+        "{e}"
+    );
+    assert!(
+        e.contains("8.200 m") && e.contains("skirt depths (4.572 m)"),
+        "{e}"
+    );
+    assert!(e.contains("are these feet or knots?"), "{e}");
+    // It points at the edge as written: line and column of `8.20`.
+    let line = text
+        .lines()
+        .position(|l| l.contains("wave_height_edges: [0, 1.64, 4.10, 8.20]   # ft"))
+        .unwrap()
+        + 1;
+    assert!(e.starts_with(&format!("aalc.yaml:{line}:")), "{e}");
+}
+
+#[test]
+fn significant_wave_height_above_any_measured_sea_is_refused() {
+    // Hull-borne (no skirt-depth rule): 70 ft = 21.3 m is above the 20 m bound.
+    let text = shipped_text("aalc.yaml").replacen(
+        "      wave_height_edges: [0, 1.64, 4.10, 8.20]\n",
+        "      wave_height_edges: [0, 1.64, 4.10, 70]\n",
+        1,
+    );
+    let e = parse("aalc.yaml", &text).unwrap_err().to_string();
+    assert!(
+        e.contains("regimes.off_cushion_water.envelope.wave_height_edges"),
+        "{e}"
+    );
+    assert!(e.contains("above any measured sea (65.62 ft)"), "{e}");
+}
+
+#[test]
+fn speed_above_any_acv_is_refused() {
+    let text = shipped_text("aalc.yaml").replacen("\"50 kn\"]", "\"200 kn\"]", 1);
+    let e = parse("aalc.yaml", &text).unwrap_err().to_string();
+    assert!(
+        e.contains("regimes.on_cushion_water.envelope.speed_edges"),
+        "{e}"
+    );
+    assert!(e.contains("(200 kn) is above any ACV's (150 kn)"), "{e}");
 }

@@ -1,63 +1,173 @@
 //! `acv-loads mission` and `acv-loads compare`.
 
-use super::Units;
+use super::output::{self, write_dir_atomic};
+use super::provenance::{Input, Provenance};
+use super::{force, quiet, Units};
+use acv_loads::mission::design::DesignLoads;
 use acv_loads::mission::Mission;
-use acv_loads::report::mission as mreport;
+use acv_loads::report::compare::Comparison;
+use acv_loads::report::mission::MissionReport;
 use acv_loads::units::UnitSystem;
 use anyhow::{Context, Result};
 use clap::Args;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 
 #[derive(Args)]
 pub struct MissionArgs {
     /// Mission file (YAML).
     pub mission: PathBuf,
-    /// Output directory (default out/<mission name>/).
+    /// Output directory (default out/<mission name>/). An existing one is replaced only
+    /// while every file in it is one acv-loads wrote (see --force).
     #[arg(short, long)]
     pub output: Option<PathBuf>,
     /// Unit system of the outputs (default: the craft file's).
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, allow_hyphen_values = true)]
     pub units: Option<Units>,
 }
 
 #[derive(Args)]
 pub struct CompareArgs {
+    /// First mission file (YAML); its craft's units are the default of the comparison.
     pub first: PathBuf,
+    /// Second mission file (YAML).
     pub second: PathBuf,
-    /// Output directory (default out/compare/).
+    /// Output directory (default out/compare/), replaced as for `mission -o`.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
     /// Unit system of the comparison (default: the first mission's craft).
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, allow_hyphen_values = true)]
     pub units: Option<Units>,
 }
 
-/// Reads a mission file; files it names are resolved relative to it.
-pub fn load_mission(path: &Path) -> Result<Mission> {
+/// Reads a mission file; files it names are resolved relative to it. Returns the mission
+/// with every file read (the mission first), as the run's inputs.
+pub fn load_mission(path: &Path) -> Result<(Mission, Vec<Input>)> {
     let text = std::fs::read_to_string(path)
         .with_context(|| format!("cannot read mission file {}", path.display()))?;
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    let mut inputs = vec![Input::new(path.to_path_buf(), text.as_bytes())];
     let mut resolve = |rel: &str| {
         let p = dir.join(rel);
         std::fs::read_to_string(&p)
-            .map(|t| (p.display().to_string(), t))
+            .map(|t| {
+                inputs.push(Input::new(p.clone(), t.as_bytes()));
+                (p.display().to_string(), t)
+            })
             .map_err(|e| format!("{} ({e})", p.display()))
     };
-    Ok(Mission::from_yaml(
-        &path.display().to_string(),
-        &text,
-        &mut resolve,
-    )?)
+    let m = Mission::from_yaml(&path.display().to_string(), &text, &mut resolve)?;
+    Ok((m, inputs))
 }
 
-/// A progress bar on stderr when it is a terminal and the run takes more than a moment.
+/// Every file with the version, command line and inputs it came from.
+fn with_provenance(files: Vec<(String, Vec<u8>)>, inputs: Vec<Input>) -> Vec<(String, Vec<u8>)> {
+    let prov = Provenance::new(inputs, None);
+    files
+        .into_iter()
+        .map(|(name, bytes)| {
+            let bytes = prov.apply(&name, bytes);
+            (name, bytes)
+        })
+        .collect()
+}
+
+fn paths(inputs: &[Input]) -> Vec<PathBuf> {
+    inputs.iter().map(|i| i.path.clone()).collect()
+}
+
+/// Says which user files were kept in a replaced output directory.
+fn report_kept(out: &Path, kept: &[(String, String)]) {
+    for (old, new) in kept {
+        if old == new {
+            eprintln!("kept your file {}", out.join(new).display());
+        } else {
+            eprintln!(
+                "kept your file {} as {} (acv-loads writes a file of that name)",
+                out.join(old).display(),
+                out.join(new).display()
+            );
+        }
+    }
+}
+
+/// How often a progress line is printed when standard error is not a terminal.
+const PROGRESS_EVERY: Duration = Duration::from_secs(5);
+
+/// The run time of one condition, roughly (the shipped missions' default stations on a
+/// 2-core machine; 480,000 conditions take about 40 minutes): for the estimate only.
+const SECONDS_PER_CONDITION: f64 = 0.005;
+
+/// An estimate at or above this is a long mission, announced before it starts.
+const LONG_RUN_S: f64 = 10.0;
+
+/// `12 s`, `3.5 min`, `1.2 h`.
+fn duration_text(s: f64) -> String {
+    if s < 90.0 {
+        format!("{s:.0} s")
+    } else if s < 5400.0 {
+        format!("{:.1} min", s / 60.0)
+    } else {
+        format!("{:.1} h", s / 3600.0)
+    }
+}
+
+/// Before a long mission: its condition count and an estimated run time, on stderr.
+fn announce(m: &Mission) {
+    if quiet() {
+        return;
+    }
+    let n = m.conditions().len();
+    let est = n as f64 * SECONDS_PER_CONDITION;
+    if est >= LONG_RUN_S {
+        eprintln!(
+            "mission `{}`: {n} conditions, estimated run time about {} (at roughly {} ms a condition; it depends on the machine)",
+            m.name,
+            duration_text(est),
+            SECONDS_PER_CONDITION * 1000.0
+        );
+    }
+}
+
+/// Progress on stderr, unless `--quiet`: a bar when stderr is a terminal and the run takes
+/// more than a moment; otherwise (a log file, CI) a line every few seconds.
 fn progress_observer() -> impl Fn(usize, usize) + Sync {
     let bar = std::sync::Mutex::new(None::<indicatif::ProgressBar>);
-    let start = std::time::Instant::now();
+    let last_line = std::sync::Mutex::new(None::<Instant>);
+    let start = Instant::now();
     let tty = std::io::stderr().is_terminal();
+    let quiet = quiet();
     move |done: usize, total: usize| {
-        if !tty || start.elapsed().as_secs_f64() < 0.8 {
+        if quiet {
+            return;
+        }
+        let elapsed = start.elapsed();
+        if !tty {
+            if elapsed < PROGRESS_EVERY || done == total {
+                return;
+            }
+            let mut last = last_line.lock().unwrap_or_else(|e| e.into_inner());
+            if last.is_some_and(|t| t.elapsed() < PROGRESS_EVERY) {
+                return;
+            }
+            *last = Some(Instant::now());
+            let left = if done > 0 {
+                format!(
+                    ", about {} left",
+                    duration_text(elapsed.as_secs_f64() * (total - done) as f64 / done as f64)
+                )
+            } else {
+                String::new()
+            };
+            eprintln!(
+                "mission: {done}/{total} conditions ({:.0} %), {} elapsed{left}",
+                100.0 * done as f64 / total.max(1) as f64,
+                duration_text(elapsed.as_secs_f64())
+            );
+            return;
+        }
+        if elapsed.as_secs_f64() < 0.8 {
             return;
         }
         let mut b = bar.lock().unwrap_or_else(|e| e.into_inner());
@@ -77,69 +187,6 @@ fn progress_observer() -> impl Fn(usize, usize) + Sync {
     }
 }
 
-/// Marks a directory as acv-loads output, which a later run may replace as a whole.
-const MARKER: &str = ".acv-loads-output";
-
-/// Writes all files into `dir` atomically: a temporary sibling directory, then a rename.
-/// An existing `dir` is replaced only if it is empty or an earlier acv-loads output (it
-/// holds the marker file): `-o docs` must not throw a user's directory away.
-pub fn write_dir_atomic(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<()> {
-    if dir.exists() {
-        let ours = dir.join(MARKER).is_file();
-        let empty = std::fs::read_dir(dir)
-            .map(|mut d| d.next().is_none())
-            .unwrap_or(false);
-        if !(dir.is_dir() && (ours || empty)) {
-            anyhow::bail!(
-                "output directory {} exists and was not written by acv-loads (no {MARKER} in it); give another with -o, or remove it",
-                dir.display()
-            );
-        }
-    }
-    let parent = dir
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    std::fs::create_dir_all(parent)
-        .with_context(|| format!("cannot create output directory {}", parent.display()))?;
-    let name = dir
-        .file_name()
-        .context("output directory has no name")?
-        .to_string_lossy()
-        .into_owned();
-    let tmp = parent.join(format!(".{name}.tmp-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&tmp);
-    let write_all = || -> Result<()> {
-        std::fs::create_dir(&tmp).with_context(|| format!("cannot create {}", tmp.display()))?;
-        std::fs::write(
-            tmp.join(MARKER),
-            "written by acv-loads; the next run into this directory replaces it as a whole\n",
-        )
-        .with_context(|| format!("cannot write {}", tmp.join(MARKER).display()))?;
-        for (f, bytes) in files {
-            std::fs::write(tmp.join(f), bytes)
-                .with_context(|| format!("cannot write {}", tmp.join(f).display()))?;
-        }
-        Ok(())
-    };
-    if let Err(e) = write_all() {
-        let _ = std::fs::remove_dir_all(&tmp);
-        return Err(e);
-    }
-    let old = parent.join(format!(".{name}.old-{}", std::process::id()));
-    if dir.exists() {
-        std::fs::rename(dir, &old)
-            .with_context(|| format!("cannot move the previous {} aside", dir.display()))?;
-    }
-    if let Err(e) = std::fs::rename(&tmp, dir) {
-        let _ = std::fs::rename(&old, dir);
-        let _ = std::fs::remove_dir_all(&tmp);
-        return Err(e).with_context(|| format!("cannot move results into {}", dir.display()));
-    }
-    let _ = std::fs::remove_dir_all(&old);
-    Ok(())
-}
-
 /// The mission name as the default output directory `out/<name>`: one plain path
 /// component (regression: `name: ""` or `"."` made the output directory `out/` itself).
 fn plain_name(name: &str) -> Result<&str> {
@@ -153,35 +200,45 @@ fn plain_name(name: &str) -> Result<&str> {
 }
 
 pub fn mission(a: MissionArgs) -> Result<()> {
-    let m = load_mission(&a.mission)?;
+    let (m, inputs) = load_mission(&a.mission)?;
     let u = a.units.map(UnitSystem::from).unwrap_or(m.craft.units);
     let out = match &a.output {
         Some(o) => o.clone(),
         None => PathBuf::from("out").join(plain_name(&m.name)?),
     };
+    output::check_dir(&out, &paths(&inputs), force())?;
+    announce(&m);
     let result = m.run(&progress_observer())?;
-    let report = mreport::MissionReport::new(&m, &result, u)?;
-    write_dir_atomic(&out, &report.files())?;
+    let design = DesignLoads::compute(&m, &result)?;
+    let report = MissionReport::new(&m, &result, &design, u);
+    let kept = write_dir_atomic(&out, &with_provenance(report.files(), inputs), force())?;
+    report_kept(&out, &kept);
     say!("{}", report.summary_text());
     sayln!("wrote {}/", out.display());
     Ok(())
 }
 
 pub fn compare(a: CompareArgs) -> Result<()> {
-    let m1 = load_mission(&a.first)?;
-    let m2 = load_mission(&a.second)?;
+    let (m1, mut inputs) = load_mission(&a.first)?;
+    let (m2, inputs2) = load_mission(&a.second)?;
+    inputs.extend(inputs2);
     let u = a.units.map(UnitSystem::from).unwrap_or(m1.craft.units);
     let out = a
         .output
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join("compare"));
-    let obs = progress_observer();
-    let r1 = m1.run(&obs)?;
-    let r2 = m2.run(&obs)?;
-    let rep1 = mreport::MissionReport::new(&m1, &r1, u)?;
-    let rep2 = mreport::MissionReport::new(&m2, &r2, u)?;
-    let cmp = mreport::Comparison::new(&rep1, &rep2);
-    write_dir_atomic(&out, &cmp.files())?;
+    output::check_dir(&out, &paths(&inputs), force())?;
+    announce(&m1);
+    let r1 = m1.run(&progress_observer())?;
+    announce(&m2);
+    let r2 = m2.run(&progress_observer())?;
+    let d1 = DesignLoads::compute(&m1, &r1)?;
+    let d2 = DesignLoads::compute(&m2, &r2)?;
+    let rep1 = MissionReport::new(&m1, &r1, &d1, u);
+    let rep2 = MissionReport::new(&m2, &r2, &d2, u);
+    let cmp = Comparison::new(&rep1, &rep2);
+    let kept = write_dir_atomic(&out, &with_provenance(cmp.files(), inputs), force())?;
+    report_kept(&out, &kept);
     say!("{}", cmp.table());
     sayln!("wrote {}/", out.display());
     Ok(())

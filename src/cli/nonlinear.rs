@@ -1,7 +1,7 @@
 //! `simulate` and `nonlinear-rao`: the nonlinear peripheral-cell model of seed 001
 //! (`acv_loads::nonlinear`) in regular waves. Parse, call the library, write its bytes.
 
-use super::{load_craft, parse_length, parse_speed, write_files_atomic, Units};
+use super::{load_craft, parse_speed, write_files_atomic, Units};
 use acv_loads::nonlinear::harmonic::{self, RunOptions};
 use acv_loads::nonlinear::{NonlinearModel, Wave};
 use acv_loads::units::UnitSystem;
@@ -70,6 +70,10 @@ pub struct NonlinearRaoArgs {
     pub output: PathBuf,
 }
 
+fn parse_length(s: &str) -> std::result::Result<f64, String> {
+    acv_loads::units::parse_length_m(s)
+}
+
 fn parse_steepness(s: &str) -> std::result::Result<f64, String> {
     let v = match s.split_once('/') {
         Some((a, b)) => {
@@ -117,7 +121,7 @@ fn parse_duration(s: &str) -> std::result::Result<f64, String> {
 }
 
 fn model(c: &NonlinearCondition) -> Result<(NonlinearModel, acv_loads::craft::Craft, UnitSystem)> {
-    let craft = load_craft(&c.craft)?;
+    let (craft, _input) = load_craft(&c.craft)?;
     let idx = match &c.weight {
         Some(w) => craft.condition_index(w)?,
         None => 0,

@@ -2,8 +2,12 @@
 //! Every column name carries its unit suffix in the chosen unit system; every CSV starts with
 //! `#` comment lines stating the sign conventions and what amplitudes are per.
 
+#![warn(missing_docs)]
+
+pub mod compare;
 pub mod mission;
 pub mod plot;
+pub mod summary;
 pub mod tables;
 
 use crate::units::{Dim, UnitSystem};
@@ -11,25 +15,32 @@ use crate::units::{Dim, UnitSystem};
 /// A CSV document: comment lines, a header and rows of numbers (or text).
 #[derive(Debug, Clone, Default)]
 pub struct Csv {
+    /// `#` comment lines, written first.
     pub comments: Vec<String>,
+    /// Column names, with unit suffixes.
     pub header: Vec<String>,
+    /// Rows of formatted cells.
     pub rows: Vec<Vec<String>>,
 }
 
 impl Csv {
+    /// An empty document with this header.
     pub fn new(header: Vec<String>) -> Csv {
         Csv {
             header,
             ..Default::default()
         }
     }
+    /// Adds a comment line (without the `# `).
     pub fn comment(&mut self, line: impl Into<String>) -> &mut Self {
         self.comments.push(line.into());
         self
     }
+    /// Adds a row of formatted cells.
     pub fn push(&mut self, row: Vec<String>) {
         self.rows.push(row);
     }
+    /// Adds a row of numbers in the fixed number format (`num`).
     pub fn push_numbers(&mut self, row: &[f64]) {
         self.rows.push(row.iter().map(|v| num(*v)).collect());
     }
@@ -67,6 +78,16 @@ pub fn col(name: &str, dim: Dim, units: UnitSystem) -> String {
 /// Converts an SI value to the report's unit.
 pub fn out(v_si: f64, dim: Dim, units: UnitSystem) -> f64 {
     dim.from_si(v_si, units)
+}
+
+/// The envelope sides as the CSVs name them: hog/sag for bending, positive/negative else.
+pub fn side_names(kind: crate::loads::LoadKind) -> (&'static str, &'static str) {
+    use crate::loads::LoadKind;
+    if matches!(kind, LoadKind::Bending | LoadKind::TransverseBending) {
+        ("hog", "sag")
+    } else {
+        ("positive", "negative")
+    }
 }
 
 /// The sign conventions every load file states.
