@@ -47,6 +47,10 @@ enum Command {
     PloughIn(cli::PloughInArgs),
     /// Neutral-stability lines of plough-in/overturn over two design parameters (CSV + SVG).
     PloughInMap(cli::PloughInMapArgs),
+    /// Nonlinear time series of the peripheral-cell model (seed 001) in a regular wave.
+    Simulate(cli::SimulateArgs),
+    /// First-harmonic RAOs of the nonlinear model beside the linear model of the same craft.
+    NonlinearRao(cli::NonlinearRaoArgs),
 }
 
 fn main() -> ExitCode {
@@ -63,6 +67,8 @@ fn main() -> ExitCode {
         Command::Compare(a) => cli::compare(a),
         Command::PloughIn(a) => cli::plough_in(a),
         Command::PloughInMap(a) => cli::plough_in_map(a),
+        Command::Simulate(a) => cli::simulate(a),
+        Command::NonlinearRao(a) => cli::nonlinear_rao(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -26,6 +26,7 @@ const LAYERS: &[(&str, usize)] = &[
     ("plough_in", 2),
     ("environment", 3),
     ("loads", 4),
+    ("nonlinear", 4),
     ("stats", 5),
     ("slam", 6),
     ("combine", 7),

@@ -283,6 +283,9 @@ fn aalc_built_in_code_is_the_aalc_of_the_craft_file() {
     // The builder has no plough-in section; the file's optional one is checked, and shown to
     // change nothing else, in tests/plough_in.rs.
     from_file.plough_in = None;
+    // The file's `cells:` section (nonlinear simulation only) has no builder counterpart.
+    assert!(from_file.cells.is_some());
+    from_file.cells = None;
     let in_code = acv_loads::dynamics::calibrate(aalc_in_code().build().unwrap()).unwrap();
     assert_eq!(in_code, from_file);
     for i in 0..from_file.conditions.len() {

@@ -58,3 +58,15 @@ plough_in:                     # beam-on plough-in/overturn model (seed 004, doc
   attached_flow_below: 3.6576 m/s   # (12 ft/s) ASSUMPTION: ~ sqrt(g h_S)
   aero_drag_coefficient: 1.0   # ASSUMPTION: bluff beam-on side
   overturn_roll: 30 deg        # the model's limit (seed 004 §1.3.4)
+
+cells:
+  # Seed 001 Table 1 peripheral cells; see aalc-150.yaml (1 ft = 0.3048 m).
+  loop_pressure_ratio: 1.1     # ASSUMPTION, as aalc-150.yaml
+  jupe_width: 2.43840000000000     # m (8 ft)
+  hem_depth: 3.04800000000000      # m (10 ft)
+  roof_depth: 1.52400000000000     # m (5 ft)
+  groups:
+    - { edge: bow,       count: 8,  seal_length: 1.60020000000000, orifice_area: 0.232257600000000, bottom_area: 1.85806080000000, k1: 1, k2: 0.6 }
+    - { edge: starboard, count: 19, seal_length: 1.31978400000000, orifice_area: 0.232257600000000, bottom_area: 1.85806080000000, k1: 1, k2: 0.6 }
+    - { edge: port,      count: 19, seal_length: 1.31978400000000, orifice_area: 0.232257600000000, bottom_area: 1.85806080000000, k1: 1, k2: 0.6 }
+    - { edge: stern,     count: 8,  seal_length: 1.60020000000000, orifice_area: 0.232257600000000, bottom_area: 0, k1: 4, k2: 4, closed: true }

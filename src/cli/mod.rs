@@ -32,6 +32,8 @@ pub mod provenance;
 pub use mission::{compare, mission, CompareArgs, MissionArgs};
 mod plough_in;
 pub use plough_in::{plough_in, plough_in_map, PloughInArgs, PloughInMapArgs};
+mod nonlinear;
+pub use nonlinear::{nonlinear_rao, simulate, NonlinearRaoArgs, SimulateArgs};
 use provenance::{Input, Provenance};
 
 static FORCE: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);

@@ -349,6 +349,8 @@ impl CraftBuilder {
                 None => None,
             },
             plough_in: None,
+            // Cells are read from craft files only (the nonlinear simulation's section).
+            cells: None,
         };
         let src = Source::new(format!("craft `{}` (built in code)", self.name));
         let mut spec = CraftSpec::from_input(src, &raw)?;

@@ -38,4 +38,7 @@ pub(crate) struct CraftFile {
     /// Plough-in/overturn model inputs (seed 004); optional.
     #[serde(default)]
     pub plough_in: Option<super::plough_in::PloughInIn>,
+    /// Peripheral cells for the nonlinear simulation (seed 001); optional.
+    #[serde(default)]
+    pub cells: Option<super::cells::CellsIn>,
 }

@@ -22,6 +22,7 @@
 
 mod bounds;
 mod builder;
+pub mod cells;
 mod configuration;
 mod cushion;
 mod hard_structure;
@@ -98,6 +99,8 @@ pub struct Craft {
     pub slam: Option<SlamSpec>,
     /// Plough-in/overturn model inputs (seed 004), when the file has a `plough_in:` section.
     pub plough_in: Option<plough_in::PloughInSpec>,
+    /// Peripheral cells (seed 001), needed only by the nonlinear simulation.
+    pub cells: Option<cells::Cells>,
 }
 
 /// A craft read and validated, before the calibration that needs the dynamic model: a skirt
@@ -179,6 +182,16 @@ impl CraftSpec {
                 )?),
                 None => None,
             },
+            cells: (raw.cells.as_ref())
+                .map(|c| {
+                    let (l, b, cd) = (
+                        cushion.length_m,
+                        cushion.beam_m,
+                        lift.leakage_discharge_coefficient,
+                    );
+                    cells::validate(&src, raw.units, c, l, b, cd)
+                })
+                .transpose()?,
         };
         check_inertia(&craft, raw, &v)?;
         let skirt = Skirt::from_input(&raw.skirt, &v, &craft.conditions)?;
