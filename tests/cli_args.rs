@@ -201,9 +201,11 @@ fn notes_go_to_stderr_and_quiet_silences_them() {
 fn a_long_mission_announces_its_size_and_reports_progress() {
     let dir = tempfile::tempdir().unwrap();
     let craft = format!("{}/{CRAFT}", env!("CARGO_MANIFEST_DIR"));
-    // 125 headings × 80 speed bands.
-    let headings: Vec<String> = (0..125)
-        .map(|i| format!("{:.2}: 0.008", i as f64 * 1.44))
+    // 500 headings × 80 speed bands = 40,000 conditions: well over the 5 s after which a
+    // progress line is due, however fast the kernel (regression: at 10,000 conditions the
+    // faster seaway kernel finished before its first progress line, and the test failed).
+    let headings: Vec<String> = (0..500)
+        .map(|i| format!("{:.2}: 0.002", i as f64 * 0.36))
         .collect();
     let speeds: Vec<String> = (0..=80)
         .map(|v| format!("\"{} kn\"", v as f64 * 0.5))
