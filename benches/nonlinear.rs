@@ -1,4 +1,4 @@
-//! The nonlinear peripheral-cell model (seed 001): one run to steady state and a 30-point
+//! The nonlinear peripheral-cell model (Carrier, Magnuson & Swift 1978): one run to steady state and a 30-point
 //! first-harmonic sweep (AALC, 35 kn head seas, steepness 1/80, default tolerances).
 //! `cargo bench --bench nonlinear`; a sweep takes tens of seconds, so 10 samples.
 

@@ -1,4 +1,4 @@
-//! Lift-system trade study (after seed 000's Fig. 10): how the fan's cut-off pressure ratio
+//! Lift-system trade study (after Lavis, Bartholomew & Jones 1972's Fig. 10): how the fan's cut-off pressure ratio
 //! and design flow change the rms c.g. acceleration and mid-section bending of the AALC at
 //! 35 kn in head seas, Hs = 4 ft (Pierson–Moskowitz).
 //!

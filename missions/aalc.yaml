@@ -1,4 +1,4 @@
-# Amphibious Assault Landing Craft mission (Lavis & Bartholomew 1975, seed 003 §II.D).
+# Amphibious Assault Landing Craft mission (Lavis Lavis & Bartholomew 1975, Lavis & Bartholomew 1975 Bartholomew 1975 §II.D).
 #
 # From the paper: P_w = 1, P_t = 0 (no terrain); P_on = 0.8, P_off = 0.2; heading
 # probabilities of its Table 1 (0/90/135/180 deg: 0.35/0.15/0.15/0.35); weight probabilities
@@ -10,7 +10,7 @@
 #   NATO STANAG 4194 uses): SS0-1 0.70 %, SS2 6.80 %, SS3 23.70 %, SS4 27.80 % (Hs <= 0.5 m,
 #   0.5-1.25 m, 1.25-2.5 m). We assume the craft sorties only up to sea state 4
 #   (Hs 2.5 m = 8.2 ft, beyond which the 5 ft skirt cannot keep the linear model valid —
-#   Ochi & Moran, seed 002) and renormalise: P(Hs <= 1.64 ft) = 0.1271, P(1.64-4.10 ft) =
+#   Ochi & Moran, Ochi & Moran (1979)) and renormalise: P(Hs <= 1.64 ft) = 0.1271, P(1.64-4.10 ft) =
 #   0.4017, P(4.10-8.20 ft) = 0.4712.
 # - Speed within each height band: the AALC programme asked for 50+ kn in low seas; the
 #   speed-in-waves limit below is our assumption (55 kn calm, 50 kn at 1.64 ft, 40 kn at

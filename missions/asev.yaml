@@ -1,4 +1,4 @@
-# Arctic Surface Effect Vehicle mission (Lavis & Bartholomew 1975, seed 003 §II.D).
+# Arctic Surface Effect Vehicle mission (Lavis Lavis & Bartholomew 1975, Lavis & Bartholomew 1975 Bartholomew 1975 §II.D).
 #
 # From the paper: P_w = 0.2 (open water, all on cushion), P_t = 0.8 (arctic ice ridges);
 # headings of its Table 1 (water 0/90/135/180: 0.35/0.15/0.15/0.35; terrain 135/180:

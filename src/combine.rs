@@ -1,11 +1,11 @@
-//! Combination of static, slam and seaway loads into limit-load envelopes (seed 003 §F;
+//! Combination of static, slam and seaway loads into limit-load envelopes (Lavis & Bartholomew 1975 §F;
 //! DESIGN §7).
 //!
 //! At every station, with S the static load, QS the 1/50-hr quasi-static slam load, D the
 //! dynamic slam load and W ≥ 0 the 1/50-hr seaway (or terrain) level — a peak, not an rms —
 //! and R = √(D² + W²):
 //!
-//! - rule `paper` (seed 003 §F, conservative): D = the structural-dynamic total SD (which
+//! - rule `paper` (Lavis & Bartholomew 1975 §F, conservative): D = the structural-dynamic total SD (which
 //!   already contains the quasi-static part, so QS is counted twice),
 //!   upper = S + QS + R, lower = S + QS − R;
 //! - rule `consistent` (default): D = the dynamic increment ΔSD = Σ (A_n − 1)·static_n, and since
@@ -13,9 +13,9 @@
 //!   adds only on the side of its sign: upper = S + max(QS, 0) + R, lower = S + min(QS, 0) − R.
 //! - Torsion, under both rules: the slam may strike either bow corner, so
 //!   S ± (|QS_T| + R) (the paper's rule and ours agree here; they differ only in D).
-//! - Transverse shear and bending: S ± W, no slam (seed 003 §F, after its Ref. 8).
+//! - Transverse shear and bending: S ± W, no slam (Lavis & Bartholomew 1975 §F, after its Ref. 8).
 //!
-//! The paper's R is the root-sum-square of two 1/50-hr peak values. Its argument (seed 003 §F)
+//! The paper's R is the root-sum-square of two 1/50-hr peak values. Its argument (Lavis & Bartholomew 1975 §F)
 //! is that both components are Gaussian and uncorrelated so their variances add; applied to
 //! peaks rather than rms values this is an engineering rule, not a variance identity (the
 //! 1/50-hr level of a sum is not the RSS of the levels unless both have the same K_σ).
@@ -55,7 +55,7 @@ impl Rule {
     pub fn describe(self) -> &'static str {
         match self {
             Rule::Paper => {
-                "paper (seed 003 §F): S + QS ± √(SD² + W²), SD the structural-dynamic total"
+                "paper (Lavis & Bartholomew 1975 §F): S + QS ± √(SD² + W²), SD the structural-dynamic total"
             }
             Rule::Consistent => {
                 "consistent: S + max(QS,0) + √(ΔSD² + W²) and S + min(QS,0) − √(ΔSD² + W²), ΔSD the dynamic increment"

@@ -47,7 +47,7 @@ enum Command {
     PloughIn(cli::PloughInArgs),
     /// Neutral-stability lines of plough-in/overturn over two design parameters (CSV + SVG).
     PloughInMap(cli::PloughInMapArgs),
-    /// Nonlinear time series of the peripheral-cell model (seed 001) in a regular wave.
+    /// Nonlinear time series of the peripheral-cell model (Carrier, Magnuson & Swift 1978) in a regular wave.
     Simulate(cli::SimulateArgs),
     /// First-harmonic RAOs of the nonlinear model beside the linear model of the same craft.
     NonlinearRao(cli::NonlinearRaoArgs),

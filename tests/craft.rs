@@ -33,7 +33,7 @@ fn fan_design_point_gives_the_slope_of_its_shape() {
     let pc = r * p;
     assert!((c.flow_m3_s - q).abs() < 1e-12 * q);
     assert!((c.fan_slope_m5_per_ns + 2.0 * q_max * p / (pc * pc)).abs() < 1e-12 * q / p);
-    // R1 = F_c − Q̄/(2 p̄) (seed 000 Eq. A19).
+    // R1 = F_c − Q̄/(2 p̄) (Lavis, Bartholomew & Jones 1972 Eq. A19).
     assert!((c.r1_m5_per_ns - (c.fan_slope_m5_per_ns - q / (2.0 * p))).abs() < 1e-12 * q / p);
     // The light condition sits on the same curve at its own pressure.
     let l = par.configuration(1);

@@ -1,5 +1,5 @@
 //! Integration tests of the linear heave–pitch–roll–cushion model (DESIGN.md §2–§4,
-//! seed 000 Eqs. 1–15, A1–A23): decoupling, the heave–cushion cubic, the m = ½ heave
+//! Lavis, Bartholomew & Jones (1972) Eqs. 1–15, A1–A23): decoupling, the heave–cushion cubic, the m = ½ heave
 //! transfer function of Eq. A22, the k → 0 and long-wave limits, the pitch-mode match,
 //! unit invariance and heading symmetry.
 
@@ -82,7 +82,7 @@ proptest! {
 }
 
 // ---------------------------------------------------------------------------------------
-// m = ½: heave and pitch decouple; the heave–cushion cubic (seed 000 A23) and the heave
+// m = ½: heave and pitch decouple; the heave–cushion cubic (Lavis, Bartholomew & Jones 1972 A23) and the heave
 // transfer function (A22).
 // ---------------------------------------------------------------------------------------
 
@@ -312,7 +312,7 @@ proptest! {
         spec.zeta = zeta;
         prop_assume!(spec.is_stable());
         let cfg = spec.configuration();
-        // I_θ and ∫∫x² dA by hand about mid-length (the c.g. for m = ½), seed 000 Eq. 33.
+        // I_θ and ∫∫x² dA by hand about mid-length (the c.g. for m = ½), Lavis, Bartholomew & Jones (1972) Eq. 33.
         let (l, b) = (spec.length, spec.beam);
         let mc = spec.uniform_weight_per_length / G;
         let i_theta = mc * l.powi(3) / 12.0

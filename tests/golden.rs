@@ -161,45 +161,52 @@ enum FileKind {
     Text,
 }
 
-fn compare_text(name: &str, want: &str, got: &str) -> Vec<String> {
-    let kind = if name.ends_with(".csv") {
+/// The lines of a file without its provenance (see the module documentation).
+fn without_provenance(kind: FileKind, text: &str) -> Vec<String> {
+    // Open braces and brackets of a `"provenance"` value still being skipped (it
+    // nests: `inputs` is a list of objects).
+    let mut depth = 0i64;
+    let opens = |l: &str| {
+        l.chars()
+            .map(|c| match c {
+                '{' | '[' => 1,
+                '}' | ']' => -1,
+                _ => 0,
+            })
+            .sum::<i64>()
+    };
+    text.lines()
+        .filter(|l| {
+            if kind == FileKind::Json {
+                // Skip a `"provenance": { … }` object (or scalar) whole.
+                if depth == 0 && l.trim_start().starts_with("\"provenance\"") {
+                    depth = opens(l).max(0);
+                    return false;
+                }
+                if depth > 0 {
+                    depth += opens(l);
+                    return false;
+                }
+            }
+            !is_provenance_line(l)
+        })
+        .map(str::to_string)
+        .collect()
+}
+
+fn file_kind(name: &str) -> FileKind {
+    if name.ends_with(".csv") {
         FileKind::Csv
     } else if name.ends_with(".json") {
         FileKind::Json
     } else {
         FileKind::Text
-    };
-    let keep = |text: &str| -> Vec<String> {
-        // Open braces and brackets of a `"provenance"` value still being skipped (it
-        // nests: `inputs` is a list of objects).
-        let mut depth = 0i64;
-        let opens = |l: &str| {
-            l.chars()
-                .map(|c| match c {
-                    '{' | '[' => 1,
-                    '}' | ']' => -1,
-                    _ => 0,
-                })
-                .sum::<i64>()
-        };
-        text.lines()
-            .filter(|l| {
-                if kind == FileKind::Json {
-                    // Skip a `"provenance": { … }` object (or scalar) whole.
-                    if depth == 0 && l.trim_start().starts_with("\"provenance\"") {
-                        depth = opens(l).max(0);
-                        return false;
-                    }
-                    if depth > 0 {
-                        depth += opens(l);
-                        return false;
-                    }
-                }
-                !is_provenance_line(l)
-            })
-            .map(str::to_string)
-            .collect()
-    };
+    }
+}
+
+fn compare_text(name: &str, want: &str, got: &str) -> Vec<String> {
+    let kind = file_kind(name);
+    let keep = |text: &str| without_provenance(kind, text);
     let (want, got) = (keep(want), keep(got));
     if want.len() != got.len() {
         return vec![format!(
@@ -303,8 +310,11 @@ fn check(case: &str, out: &Path, stdout: &str) {
     if bless() {
         let _ = std::fs::remove_dir_all(&stored);
         std::fs::create_dir_all(&stored).unwrap();
+        // Stored without provenance: it names a temporary directory and input hashes.
         for (name, text) in &files {
-            std::fs::write(stored.join(name), text).unwrap();
+            let mut lines = without_provenance(file_kind(name), text).join("\n");
+            lines.push('\n');
+            std::fs::write(stored.join(name), lines).unwrap();
         }
         return;
     }

@@ -1,4 +1,4 @@
-//! Integration tests of the sectional loads (DESIGN.md §5, seed 000 Eqs. 18–33, seed 003
+//! Integration tests of the sectional loads (DESIGN.md §5, Lavis, Bartholomew & Jones 1972 Eqs. 18–33, Lavis & Bartholomew 1975
 //! Eqs. 8–13): closure of every load field at the free ends, the long-wave limit, static
 //! hand results, an independent quadrature of the per-area load, heading symmetry, unit
 //! invariance and bad requests.
@@ -69,7 +69,7 @@ fn arm(cfg: &Configuration, kind: LoadKind) -> f64 {
 }
 
 // ---------------------------------------------------------------------------------------
-// Closure: the free-end values are the equations of motion (seed 000 Eqs. 29–32).
+// Closure: the free-end values are the equations of motion (Lavis, Bartholomew & Jones 1972 Eqs. 29–32).
 // ---------------------------------------------------------------------------------------
 
 proptest! {
@@ -305,7 +305,7 @@ fn point_weight_at_mid_length_is_a_sagging_saw_tooth() {
 }
 
 // ---------------------------------------------------------------------------------------
-// An independent second calculation: seed 000 Eqs. 18–28 by 2-D composite Simpson
+// An independent second calculation: Lavis, Bartholomew & Jones (1972) Eqs. 18–28 by 2-D composite Simpson
 // quadrature of the per-area load written from the physics.
 // ---------------------------------------------------------------------------------------
 
@@ -333,7 +333,7 @@ fn panels(len: f64, k: f64) -> usize {
     n + n % 2
 }
 
-/// The seaway loads of seed 000 Eqs. 18–28 (DESIGN §5) at stations in c.g. axes, by
+/// The seaway loads of Lavis, Bartholomew & Jones (1972) Eqs. 18–28 (DESIGN §5) at stations in c.g. axes, by
 /// quadrature of q(x, y) = −P_B − k_a(w + η) − c_a iω_e w [− c_a iω_e η] + ω_e² μ w with
 /// w = z − xθ + yφ, η = e^{−i(k_x x + k_y y)}, plus the point inertia ω_e² m_k w(x_k, y_k).
 /// Returns the loads and the quadrature of |q| (its magnitude scale).
@@ -367,7 +367,7 @@ fn quadrature_loads(cfg: &Configuration, mo: &Motion, xs: &[f64], ys: &[f64]) ->
     let nx_full = panels(pf.length_m(), kx);
     let zero = Complex64::new(0.0, 0.0);
 
-    // Along: line loads p(ξ) = ∫ q dy and t(ξ) = ∫ y q dy (seed 000 Eqs. 18, 26).
+    // Along: line loads p(ξ) = ∫ q dy and t(ξ) = ∫ y q dy (Lavis, Bartholomew & Jones 1972 Eqs. 18, 26).
     let y_rule = simpson(pf.y_port_m, pf.y_stbd_m, ny_full);
     let line = |xi: f64| {
         let (mut p, mut t, mut a) = (zero, zero, 0.0);
@@ -406,7 +406,7 @@ fn quadrature_loads(cfg: &Configuration, mo: &Motion, xs: &[f64], ys: &[f64]) ->
     }
     abs_total += points.iter().map(|p| p.2.norm()).sum::<f64>();
 
-    // Across: p(η) = ∫ q dx (seed 000 Eq. 22), V(y) and M(y) (Eqs. 24–25).
+    // Across: p(η) = ∫ q dx (Lavis, Bartholomew & Jones 1972 Eq. 22), V(y) and M(y) (Eqs. 24–25).
     let x_rule = simpson(pf.x_aft_m, pf.x_fwd_m, nx_full);
     let (mut tshear, mut tbending) = (vec![], vec![]);
     for &y in ys {

@@ -2,7 +2,7 @@
 //! per-condition moments against an independent computation, the long-term level against the
 //! one-condition closed form, Rice's crossing formula against a synthesised time history,
 //! thread-count invariance, the speed-in-waves limit, the terrain regime, and the error
-//! messages of bad mission files (DESIGN §6–§7, seed 003 Eqs. 14–16).
+//! messages of bad mission files (DESIGN §6–§7, Lavis & Bartholomew 1975 Eqs. 14–16).
 
 mod common;
 use acv_loads::craft::Craft;

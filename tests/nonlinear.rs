@@ -1,4 +1,4 @@
-//! The nonlinear simulation (seed 001; src/nonlinear, docs/nonlinear.md): calm-water
+//! The nonlinear simulation (Carrier, Magnuson & Swift 1978; src/nonlinear, docs/nonlinear.md): calm-water
 //! equilibrium, mass balance, symmetry, convergence of the first harmonic and the
 //! small-amplitude limit against the linear model of the same craft. Runs are kept short
 //! (long waves settle in a dozen encounter periods) so the file stays well under a minute.

@@ -1,4 +1,4 @@
-//! Plough-in model (seed 004, issue 16): craft-file section validation, the simulation's
+//! Plough-in model (Prasad 1978, issue 16): craft-file section validation, the simulation's
 //! determinism and step convergence, the neutral-stability sweep, and the commands.
 
 use acv_loads::plough_in::{self, map, sim, Outcome, Params, Sweep};

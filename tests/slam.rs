@@ -1,6 +1,6 @@
 //! Slam statistics, slam and landing load cases, and load combination.
 //!
-//! - Eq. 17 (seed 003) / Eq. 35 (seed 000) against level up-crossings counted on a simulated
+//! - Eq. 17 (Lavis & Bartholomew 1975) / Eq. 35 (Lavis, Bartholomew & Jones 1972) against level up-crossings counted on a simulated
 //!   Gaussian process (random-phase cosines, a PRNG written here), Eq. 18 against the fraction
 //!   of time spent below the level and moving down faster than v;
 //! - closure (free-end residual ≤ 1e-9) of every rigid-body case, on the shipped craft and on

@@ -51,13 +51,13 @@ slam:
   # modal_damping_ratio: 0.02   # optional, default 0: the paper's undamped shock spectrum
   force_law:
     pressure_coefficient: { coefficient: 4.0, area: 11.8915891200000 }   # m^2 (128 ft^2)
-plough_in:                     # beam-on plough-in/overturn model (seed 004, docs/plough-in.md)
+plough_in:                     # beam-on plough-in/overturn model (Prasad 1978, docs/plough-in.md)
   hull_depth: 1.2192 m         # h_B (4 ft). ASSUMPTION: buoyancy box depth (~0.095 B)
   vcg_height: 3.3528 m         # h_G above the skirt hem (11 ft). ASSUMPTION (~0.26 B)
   hull_angle: 30 deg           # theta. ASSUMPTION: a planing side face
   attached_flow_below: 3.6576 m/s   # (12 ft/s) ASSUMPTION: ~ sqrt(g h_S)
   aero_drag_coefficient: 1.0   # ASSUMPTION: bluff beam-on side
-  overturn_roll: 30 deg        # the model's limit (seed 004 §1.3.4)
+  overturn_roll: 30 deg        # the model's limit (Prasad 1978 §1.3.4)
 
 cells:
   # Seed 001 Table 1 peripheral cells; see aalc-150.yaml (1 ft = 0.3048 m).

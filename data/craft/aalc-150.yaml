@@ -1,6 +1,6 @@
 # AALC-type 150-ton air cushion vehicle, 5 ft peripheral-cell skirt.
 #
-# Particulars after Carrier, Magnuson & Swift 1978 (seed 001) Table 1: a ~160-ton AALC
+# Particulars after Carrier, Magnuson & Swift 1978 Table 1: a ~160-ton AALC
 # (JEFF-type) craft, 320,000 lb, 82.2 ft x 42 ft rectangular cushion, pitch inertia
 # 4.75e6 slug ft^2, roll inertia 1.21e6 slug ft^2, design lift flow 4200 ft^3/s, fan slope
 # -11 ft^5/(lb s), atmosphere 2120 lb/ft^2. The mass items below are our split of that total
@@ -30,7 +30,7 @@ mass:
     - { name: payload 4, x: 66, weight: { heavy: 25000, light: 0 } }
 lift:
   fan:
-    # Linear fan curve through seed 001's design point: Q = 4200 ft^3/s at the heavy
+    # Linear fan curve through Carrier, Magnuson & Swift (1978)'s design point: Q = 4200 ft^3/s at the heavy
     # cushion pressure (92.7 lb/ft^2) with slope -11 ft^5/(lb s): F1 = 4200 + 11 x 92.69.
     coefficients: { f1: 5219.6, f2: -11.0, f3: 0.0 }
   leakage:
@@ -52,24 +52,24 @@ hull_beam:
   ei: 1.57e10                  # lb ft^2. ASSUMPTION: first free-free bending mode ~6 Hz
   gj: 2.2e10                   # lb ft^2/rad. ASSUMPTION: first torsion mode ~8 Hz
 slam:
-  pulse_duration: 0.09         # s, seed 003 Fig. 10
+  pulse_duration: 0.09         # s, Lavis & Bartholomew (1975) Fig. 10
   # modal_damping_ratio: 0.02   # optional, default 0: the paper's undamped shock spectrum
   force_law:
     # F = 1/2 rho_w C_s A v^2 over the bow footprint. ASSUMPTION: C_s = 4 (flat-bottom impact).
     pressure_coefficient: { coefficient: 4.0, area: 128 }
-plough_in:                     # beam-on plough-in/overturn model (seed 004, docs/plough-in.md)
+plough_in:                     # beam-on plough-in/overturn model (Prasad 1978, docs/plough-in.md)
   hull_depth: 4 ft             # h_B. ASSUMPTION: buoyancy box depth (~0.095 B, near the thesis's 0.1 B)
   vcg_height: 11 ft            # h_G above the skirt hem. ASSUMPTION (~0.26 B)
   hull_angle: 30 deg           # theta. ASSUMPTION: a planing side face
   attached_flow_below: 12 ft/s # ASSUMPTION: ~ sqrt(g h_S), as for the Prasad craft
   aero_drag_coefficient: 1.0   # ASSUMPTION: bluff beam-on side
-  overturn_roll: 30 deg        # the model's limit (seed 004 §1.3.4)
+  overturn_roll: 30 deg        # the model's limit (Prasad 1978 §1.3.4)
   # roll_inertia defaults to `craft`: the mass items above
 
 cells:
   # Peripheral cells (jupes) for the nonlinear simulation (`acv-loads simulate`,
-  # `nonlinear-rao`), seed 001 Table 1; the linear model and missions do not read them.
-  loop_pressure_ratio: 1.1     # P_L/P at equilibrium. ASSUMPTION: seed 001 gives no loop pressure or loop flow
+  # `nonlinear-rao`), Carrier, Magnuson & Swift (1978) Table 1; the linear model and missions do not read them.
+  loop_pressure_ratio: 1.1     # P_L/P at equilibrium. ASSUMPTION: Carrier, Magnuson & Swift (1978) gives no loop pressure or loop flow
   jupe_width: 8                # ft, effective jupe width l (Table 1)
   hem_depth: 10                # ft, fully extended hem below the c.g. (Table 1 h_i)
   roof_depth: 5                # ft, cushion roof below the c.g. (Table 1 z_c)

@@ -1,6 +1,6 @@
-# Arctic SEV: the AALC-150 craft with a 9 ft skirt (seed 003: "nearly twice" the AALC skirt).
+# Arctic SEV: the AALC-150 craft with a 9 ft skirt (Lavis & Bartholomew 1975: "nearly twice" the AALC skirt).
 #
-# Particulars after Carrier, Magnuson & Swift 1978 (seed 001) Table 1: a ~160-ton AALC
+# Particulars after Carrier, Magnuson & Swift 1978 Table 1: a ~160-ton AALC
 # (JEFF-type) craft, 320,000 lb, 82.2 ft x 42 ft rectangular cushion, pitch inertia
 # 4.75e6 slug ft^2, roll inertia 1.21e6 slug ft^2, design lift flow 4200 ft^3/s, fan slope
 # -11 ft^5/(lb s), atmosphere 2120 lb/ft^2. The mass items below are our split of that total
@@ -30,7 +30,7 @@ mass:
     - { name: payload 4, x: 66, weight: { heavy: 25000, light: 0 } }
 lift:
   fan:
-    # Linear fan curve through seed 001's design point: Q = 4200 ft^3/s at the heavy
+    # Linear fan curve through Carrier, Magnuson & Swift (1978)'s design point: Q = 4200 ft^3/s at the heavy
     # cushion pressure (92.7 lb/ft^2) with slope -11 ft^5/(lb s): F1 = 4200 + 11 x 92.69.
     coefficients: { f1: 5219.6, f2: -11.0, f3: 0.0 }
   leakage:
@@ -52,7 +52,7 @@ hull_beam:
   ei: 1.57e10                  # lb ft^2. ASSUMPTION: first free-free bending mode ~6 Hz
   gj: 2.2e10                   # lb ft^2/rad. ASSUMPTION: first torsion mode ~8 Hz
 slam:
-  pulse_duration: 0.09         # s, seed 003 Fig. 10
+  pulse_duration: 0.09         # s, Lavis & Bartholomew (1975) Fig. 10
   # modal_damping_ratio: 0.02   # optional, default 0: the paper's undamped shock spectrum
   force_law:
     # F = 1/2 rho_w C_s A v^2 over the bow footprint. ASSUMPTION: C_s = 4 (flat-bottom impact).

@@ -1,4 +1,4 @@
-# The basic configuration craft of Prasad 1978 (seed 004, §2.2 and Fig. 9): a light
+# The basic configuration craft of Prasad 1978 (Prasad 1978, §2.2 and Fig. 9): a light
 # two-seat hovercraft with h_B/B = 0.1, h_S/B = 0.15, h_G/B = 0.2 and a 21 deg hull angle.
 #
 # The thesis states only those four ratios (its Table A7 of input data is not in the OCR
@@ -16,7 +16,7 @@ units: si
 cushion:
   length: 4.0          # m. ASSUMPTION (see above)
   beam: 2.0            # m. ASSUMPTION
-  depth: 0.3           # m, h_S = 0.15 B (seed 004 §2.2)
+  depth: 0.3           # m, h_S = 0.15 B (Prasad 1978 §2.2)
 mass:
   conditions: [basic]
   uniform_weight_per_length: 980.665   # N/m: 400 kg over 4 m (ASSUMPTION)
@@ -33,9 +33,9 @@ skirt:
   pitch_natural_frequency: 3.0   # rad/s. ASSUMPTION, seakeeping only
   pitch_damping_ratio: 0.25      # ASSUMPTION, seakeeping only
 plough_in:
-  hull_depth: 0.2 m              # h_B = 0.1 B (seed 004 §2.2)
-  vcg_height: 0.4 m              # h_G = 0.2 B above the skirt hem (seed 004 §2.2)
-  hull_angle: 21 deg             # theta (seed 004 §2.2)
+  hull_depth: 0.2 m              # h_B = 0.1 B (Prasad 1978 §2.2)
+  vcg_height: 0.4 m              # h_G = 0.2 B above the skirt hem (Prasad 1978 §2.2)
+  hull_angle: 21 deg             # theta (Prasad 1978 §2.2)
   # skirt_depth defaults to cushion.depth (h_S = 0.15 B)
   attached_flow_below: 2.0 m/s   # ASSUMPTION: transition speed to attached flow (§3.0 (3));
                                  # ~ sqrt(g h_S) = 1.7 m/s, the hull-depth Froude number ~1

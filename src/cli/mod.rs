@@ -623,7 +623,7 @@ fn condition_text(s: &Setup, speed: f64, heading_deg: f64, sea: Option<&SeaArgs>
 }
 
 /// Where the rms responses of one sea state put the linear model out of its range: the
-/// mission's criterion for the relative motion (4 σ above the skirt depth, seed 002), and
+/// mission's criterion for the relative motion (4 σ above the skirt depth, Ochi & Moran 1979), and
 /// the cushion pressure swinging to atmospheric (3 σ above the mean cushion pressure p̄).
 /// `motions` are in the order of [`motion_channels`].
 fn linear_model_warnings(s: &Setup, motions: &[stats::Moments]) -> Vec<String> {
@@ -636,7 +636,7 @@ fn linear_model_warnings(s: &Setup, motions: &[stats::Moments]) -> Vec<String> {
             "bow relative motion",
             s.craft.skirt_depth_m,
             (4.0, "a quarter of the skirt depth"),
-            "the skirt contacts the water often and the linear model is doubtful here (seed 002)",
+            "the skirt contacts the water often and the linear model is doubtful here (Ochi & Moran 1979)",
         ),
         (
             3,

@@ -1,4 +1,4 @@
-//! `simulate` and `nonlinear-rao`: the nonlinear peripheral-cell model of seed 001
+//! `simulate` and `nonlinear-rao`: the nonlinear peripheral-cell model of Carrier, Magnuson & Swift (1978)
 //! (`acv_loads::nonlinear`) in regular waves. Parse, call the library, write its bytes.
 
 use super::{load_craft, parse_speed, write_files_atomic, Units};

@@ -1,4 +1,4 @@
-//! `plough-in` and `plough-in-map`: the beam-on roll–sideslip model of seed 004 (Prasad
+//! `plough-in` and `plough-in-map`: the beam-on roll–sideslip model of Prasad (1978) (Prasad
 //! 1978). The library returns CSV/SVG bytes; this writes them (temporary name, then rename).
 
 use super::{load_craft, write_files_atomic};

@@ -1,5 +1,5 @@
 //! The `cells:` section of a craft file: the peripheral cells (jupes) of a single-cushion,
-//! peripheral-cell skirt, as Carrier, Magnuson & Swift 1978 (seed 001) Table 1 lists them.
+//! peripheral-cell skirt, as Carrier, Magnuson & Swift 1978 Table 1 lists them.
 //! Optional: the linear model and the missions never read it; the nonlinear simulation
 //! (`crate::nonlinear`) needs it and refuses a craft without it.
 //!
@@ -18,15 +18,15 @@ use serde::Deserialize;
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct CellsIn {
-    /// Loop-plenum pressure over cushion pressure at equilibrium, P_L/P (> 1): seed 001
+    /// Loop-plenum pressure over cushion pressure at equilibrium, P_L/P (> 1): Carrier, Magnuson & Swift (1978)
     /// takes P_L proportional to P with this ratio.
     pub loop_pressure_ratio: Q,
     /// Orifice coefficient C_n of the loop–cell orifices, the cell escape and the cushion
-    /// leakage (seed 001 uses one C_n); default the craft's `lift.leakage.discharge_coefficient`.
+    /// leakage (Carrier, Magnuson & Swift 1978 uses one C_n); default the craft's `lift.leakage.discharge_coefficient`.
     #[serde(default)]
     pub discharge_coefficient: Option<Q>,
     /// Effective width l of the jupes: cell volume lost per unit seal length per unit
-    /// immersion of the hem (seed 001 Eq. 14).
+    /// immersion of the hem (Carrier, Magnuson & Swift 1978 Eq. 14).
     pub jupe_width: Q,
     /// Depth h_i of the fully extended hem below the c.g. (Table 1: 10 ft).
     pub hem_depth: Q,
@@ -83,10 +83,10 @@ pub(crate) struct CellGroupIn {
     /// Area (A_j)_i of the cell's open bottom inside the planform (0: closed jupe).
     pub bottom_area: Q,
     /// Increase in cell width inside (k_1) and outside (k_2) the planform per unit
-    /// compression of the hem (seed 001 Eq. 16).
+    /// compression of the hem (Carrier, Magnuson & Swift 1978 Eq. 16).
     pub k1: Q,
     pub k2: Q,
-    /// A closed jupe (the stern cells): no escape flow under the hem (seed 001 after Eq. 15).
+    /// A closed jupe (the stern cells): no escape flow under the hem (Carrier, Magnuson & Swift 1978 after Eq. 15).
     #[serde(default)]
     pub closed: bool,
 }

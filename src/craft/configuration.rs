@@ -1,6 +1,6 @@
 //! What a weight condition makes of the craft: the planform, mass matrix, lift-system
 //! operating point and bedspring in c.g. axes (x forward, y starboard, z down, origin at the
-//! condition's c.g.). Mass properties seed 000 Eq. 33; fan conductance R1 and adiabatic
+//! condition's c.g.). Mass properties Lavis, Bartholomew & Jones (1972) Eq. 33; fan conductance R1 and adiabatic
 //! stiffness C_B Eq. A19; leakage parameter G Eqs. A12–A20.
 
 use super::{Bedspring, Craft, DampingForm};

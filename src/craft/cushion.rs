@@ -1,4 +1,4 @@
-//! The `cushion` section: the rectangular planform L × B and the skirt depth (seed 000's
+//! The `cushion` section: the rectangular planform L × B and the skirt depth (Lavis, Bartholomew & Jones 1972's
 //! rectangular cushion; docs/input-format.md "cushion").
 
 use super::bounds;

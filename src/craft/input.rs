@@ -35,10 +35,10 @@ pub(crate) struct CraftFile {
     pub hull_beam: Option<HullBeamIn>,
     #[serde(default)]
     pub slam: Option<SlamIn>,
-    /// Plough-in/overturn model inputs (seed 004); optional.
+    /// Plough-in/overturn model inputs (Prasad 1978); optional.
     #[serde(default)]
     pub plough_in: Option<super::plough_in::PloughInIn>,
-    /// Peripheral cells for the nonlinear simulation (seed 001); optional.
+    /// Peripheral cells for the nonlinear simulation (Carrier, Magnuson & Swift 1978); optional.
     #[serde(default)]
     pub cells: Option<super::cells::CellsIn>,
 }

@@ -1,5 +1,5 @@
 //! The `lift` section: the fan curve, the leakage and the atmosphere the fan draws from.
-//! Fan curve Q_F = F1 + F2·p + F3·p² (seed 000 Eq. A10), given directly or through a design
+//! Fan curve Q_F = F1 + F2·p + F3·p² (Lavis, Bartholomew & Jones 1972 Eq. A10), given directly or through a design
 //! point; leakage through the effective perimeter C whose hover gap varies with heave
 //! (Eq. A12); docs/input-format.md "lift".
 
@@ -26,7 +26,7 @@ pub(crate) struct LiftIn {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "snake_case")]
 pub(crate) enum FanIn {
-    /// Q_F = F1 + F2·p + F3·p² (seed 000 Eq. A10).
+    /// Q_F = F1 + F2·p + F3·p² (Lavis, Bartholomew & Jones 1972 Eq. A10).
     Coefficients {
         f1: Q,
         f2: Q,
@@ -59,7 +59,7 @@ pub enum FanShape {
 #[serde(deny_unknown_fields)]
 pub(crate) struct LeakageIn {
     pub discharge_coefficient: Q,
-    /// Effective perimeter C whose hover gap varies with heave (seed 000 Eq. A12).
+    /// Effective perimeter C whose hover gap varies with heave (Lavis, Bartholomew & Jones 1972 Eq. A12).
     pub perimeter: Q,
 }
 

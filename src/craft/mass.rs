@@ -1,6 +1,6 @@
 //! The `mass` section: the weight conditions, a uniform weight per unit cushion length and
 //! discrete weights, each either the same in every condition or given per condition
-//! (docs/input-format.md "mass"). Mass properties follow seed 000 Eq. 33.
+//! (docs/input-format.md "mass"). Mass properties follow Lavis, Bartholomew & Jones (1972) Eq. 33.
 
 use super::bounds;
 use super::cushion::{Cushion, CushionIn};

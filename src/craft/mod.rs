@@ -2,7 +2,7 @@
 //! structure and hull beam, validated from the craft file into SI, and the quantities derived
 //! from them per weight condition.
 //!
-//! Source: Lavis, Bartholomew & Jones 1972 (seed 000) — mass properties Eq. 33, lift system
+//! Source: Lavis, Bartholomew & Jones 1972 — mass properties Eq. 33, lift system
 //! Eqs. A10–A20 (fan curve A10, fan conductance R1 and adiabatic stiffness C_B A19, leakage
 //! parameter G), the bedspring analogy with K_θD/B = K_φD/L (A15); docs/DESIGN.md §3.
 //!
@@ -97,9 +97,9 @@ pub struct Craft {
     pub hull_beam: Option<HullBeam>,
     /// The slam section, if the file gives one.
     pub slam: Option<SlamSpec>,
-    /// Plough-in/overturn model inputs (seed 004), when the file has a `plough_in:` section.
+    /// Plough-in/overturn model inputs (Prasad 1978), when the file has a `plough_in:` section.
     pub plough_in: Option<plough_in::PloughInSpec>,
-    /// Peripheral cells (seed 001), needed only by the nonlinear simulation.
+    /// Peripheral cells (Carrier, Magnuson & Swift 1978), needed only by the nonlinear simulation.
     pub cells: Option<cells::Cells>,
 }
 

@@ -1,11 +1,11 @@
 //! The optional `plough_in:` section of the craft file: the hull shape and the few extra
-//! quantities the beam-on roll–sideslip model of Prasad (1978, seed 004) needs beyond the
+//! quantities the beam-on roll–sideslip model of Prasad (1978) needs beyond the
 //! rest of the craft (beam, length, mass, fan and water come from their own sections).
 //!
 //! Raw serde form ([`PloughInIn`]), validated SI form ([`PloughInSpec`]) and the validation
 //! between them, each error naming the field. The physics lives in `crate::plough_in`.
 //!
-//! Geometry (seed 004 Fig. 3/9/12): the hull is a box of depth h_B sitting h_S (the skirt
+//! Geometry (Prasad 1978 Fig. 3/9/12): the hull is a box of depth h_B sitting h_S (the skirt
 //! depth) above the skirt hem, beam B, whose leading lower edge is cut back by the "hull
 //! face" inclined at the hull angle θ to the hull bottom (the planing angle). The VCG height
 //! h_G is measured up from the skirt hem (the trailing edge O the thesis pivots about).
@@ -32,11 +32,11 @@ pub struct PloughInIn {
     #[serde(default)]
     pub skirt_depth: Option<Q>,
     /// Sideslip speed below which the flow stays attached round the hull's lower edge
-    /// (seed 004 §3.0 assumption 3: the transition speed).
+    /// (Prasad 1978 §3.0 assumption 3: the transition speed).
     pub attached_flow_below: Q,
     /// Aerodynamic drag coefficient of the beam-on craft on its side area L·(h_S + h_B).
     pub aero_drag_coefficient: Q,
-    /// Roll angle taken as overturn (the model holds to about 30°, seed 004 §1.3.4).
+    /// Roll angle taken as overturn (the model holds to about 30°, Prasad 1978 §1.3.4).
     pub overturn_roll: Q,
     /// Roll inertia about the c.g.: `craft` (from the mass items, the default) or
     /// `prasad_1978` (the thesis's light-craft mass split, §3.1.10a).

@@ -1,5 +1,5 @@
 //! The `skirt` section: the skirt as a bedspring of stiffness k_a and damping c_a per unit
-//! planform area, with K_θD/B = K_φD/L (seed 000 Eq. A15), from measured pitch data — either
+//! planform area, with K_θD/B = K_φD/L (Lavis, Bartholomew & Jones 1972 Eq. A15), from measured pitch data — either
 //! the pitch spring rate K_θ = k_a ∫∫x² dA (set here) or the pitch natural frequency, which
 //! only the dynamic model can turn into k_a and c_a (`dynamics::calibrate`);
 //! docs/input-format.md "skirt".
@@ -40,7 +40,7 @@ pub enum DampingForm {
     RelativeVelocity,
 }
 
-/// Skirt bedspring: stiffness and damping per unit planform area (seed 000 "bedspring").
+/// Skirt bedspring: stiffness and damping per unit planform area (Lavis, Bartholomew & Jones 1972 "bedspring").
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Bedspring {
     /// Stiffness k_a per unit planform area, N/m³.

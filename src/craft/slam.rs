@@ -1,5 +1,5 @@
 //! The `slam` section: the bow slam's force law, pulse duration and the modal damping of the
-//! structural-dynamic slam (half-sine pulse, shock spectrum of seed 003); docs/input-format.md
+//! structural-dynamic slam (half-sine pulse, shock spectrum of Lavis & Bartholomew 1975); docs/input-format.md
 //! "slam".
 
 use super::bounds;
@@ -8,7 +8,7 @@ use crate::units::Dim;
 use crate::validate::{Fields, Q};
 use serde::Deserialize;
 
-/// Pulse duration, s, when the file gives none (seed 003 Fig. 10).
+/// Pulse duration, s, when the file gives none (Lavis & Bartholomew 1975 Fig. 10).
 const DEFAULT_PULSE_DURATION_S: f64 = 0.09;
 
 /// The `slam` section as written.

@@ -1,5 +1,5 @@
 //! The step after reading a craft that needs the dynamic model: the skirt bedspring matched
-//! to a measured pitch natural frequency (`match_pitch_mode`, seed 000's pitch eigenvalue),
+//! to a measured pitch natural frequency (`match_pitch_mode`, Lavis, Bartholomew & Jones 1972's pitch eigenvalue),
 //! and every weight condition's free motion checked for stability. It sits here, above
 //! `craft`, so that reading a craft depends on nothing but the units.
 

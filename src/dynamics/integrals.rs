@@ -1,7 +1,7 @@
 //! Closed-form integrals of e^{−iks} over a segment, accurate as k → 0.
 //!
-//! Everything the wave integrals (seed 000 Eqs. A4–A6) and the sectional-load integrator
-//! (seed 000 Eqs. 18–28) need reduces to
+//! Everything the wave integrals (Lavis, Bartholomew & Jones 1972 Eqs. A4–A6) and the sectional-load integrator
+//! (Lavis, Bartholomew & Jones 1972 Eqs. 18–28) need reduces to
 //! F0(s) = ∫_{s0}^{s} e^{−ikσ} dσ and F1(s) = ∫_{s0}^{s} (s − σ) e^{−ikσ} dσ,
 //! written with the exponential-integrator functions φ1(z) = (e^z − 1)/z and
 //! φ2(z) = (e^z − 1 − z)/z², z = −ik(s − s0), whose Taylor series replace the cancelling
@@ -94,7 +94,7 @@ pub fn first_moment(k: f64, s0: f64, s1: f64) -> Complex64 {
 }
 
 /// The planform integrals of e^{−i(k_x x + k_y y)} over [x0, x1] × [y0, y1]:
-/// I1 = ∫∫ e dA, I2 = ∫∫ x e dA, I3 = ∫∫ y e dA (seed 000 Eqs. A4–A6, there for a
+/// I1 = ∫∫ e dA, I2 = ∫∫ x e dA, I3 = ∫∫ y e dA (Lavis, Bartholomew & Jones 1972 Eqs. A4–A6, there for a
 /// planform centred in y; here for any rectangle in c.g. axes).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WaveIntegrals {
@@ -178,7 +178,7 @@ mod tests {
 
     #[test]
     fn closed_form_beam_seas_matches_seed() {
-        // k_x = 0: I1 = (2L/k_y) sin(k_y B/2) (seed 000 A4, second case).
+        // k_x = 0: I1 = (2L/k_y) sin(k_y B/2) (Lavis, Bartholomew & Jones 1972 A4, second case).
         let (l, b, ky) = (25.0, 12.8, 0.37);
         let w = WaveIntegrals::new(0.0, ky, (-12.0, 13.0), (-b / 2.0, b / 2.0));
         let expect = 2.0 * l / ky * (ky * b / 2.0).sin();

@@ -1,6 +1,6 @@
 //! The linear heave–pitch–roll–cushion-flow model of an ACV in waves or over terrain.
 //!
-//! Source: Lavis, Bartholomew & Jones 1972 (seed 000) Eqs. 1–15 and A1–A23, restated in
+//! Source: Lavis, Bartholomew & Jones 1972 Eqs. 1–15 and A1–A23, restated in
 //! docs/DESIGN.md §4: `[−ω_e² A + iω_e B + C] X = D`, X = [z, θ, φ, m_B] per unit surface
 //! amplitude η0, with the pressure perturbation of Eq. A18. The rigid-body blocks are built
 //! in general form from the shape functions ψ = (1, −x, y) of w = z − xθ + yφ, so an
@@ -58,7 +58,7 @@ pub struct Motion {
     pub roll: Complex64,
     /// Cushion air mass perturbation m_B (kg/m).
     pub air_mass: Complex64,
-    /// Cushion pressure perturbation P_B (Pa/m), seed 000 Eq. A18.
+    /// Cushion pressure perturbation P_B (Pa/m), Lavis, Bartholomew & Jones (1972) Eq. A18.
     pub pressure: Complex64,
     pub integrals: WaveIntegrals,
 }
@@ -260,7 +260,7 @@ impl Model {
         })
     }
 
-    /// P_B = (C_B/ρ_A) m_B + C_B ∫∫ w dA + C_B I1 η0 (seed 000 Eq. A18 in general form).
+    /// P_B = (C_B/ρ_A) m_B + C_B ∫∫ w dA + C_B I1 η0 (Lavis, Bartholomew & Jones 1972 Eq. A18 in general form).
     pub fn pressure(&self, x: &[Complex64; 4], i1: Complex64) -> Complex64 {
         let cb = self.cfg.cb_pa_per_m3;
         let vol = x[0] * self.shape[0] + x[1] * self.shape[1] + x[2] * self.shape[2];
@@ -460,7 +460,7 @@ impl Model {
     }
 
     /// Static perturbation [z_s, θ_s, φ_s, m_Bs] that balances the moment the nominal
-    /// pressure p̄_B exerts about the c.g. (seed 003 Eqs. 8–13; DESIGN §5): C X = f with
+    /// pressure p̄_B exerts about the c.g. (Lavis & Bartholomew 1975 Eqs. 8–13; DESIGN §5): C X = f with
     /// f = −p̄_B ∫∫ ψ dA + (M g, 0, 0), whose heave part is zero by p̄_B = M g / A_B.
     pub fn static_state(&self) -> Result<[f64; 4]> {
         let p = self.cfg.pressure_pa;

@@ -1,7 +1,7 @@
 //! Sectional loads: one closed-form integrator for every load case.
 //!
-//! Source: seed 000 Eqs. 18–33 (distributed load equations, their boundary conditions 29–32),
-//! seed 003 Eqs. 8–13 (static loads); docs/DESIGN.md §5. Every load case is a field of vertical
+//! Source: Lavis, Bartholomew & Jones (1972) Eqs. 18–33 (distributed load equations, their boundary conditions 29–32),
+//! Lavis & Bartholomew (1975) Eqs. 8–13 (static loads); docs/DESIGN.md §5. Every load case is a field of vertical
 //! force per unit planform area — a polynomial c0 + c_x x + c_y y over the rectangle plus
 //! plane-wave terms a·e^{−i(k_x x + k_y y)} — plus point forces; the D'Alembert inertia of the
 //! distributed and discrete masses is part of the field. The integrator returns, at stations
@@ -630,7 +630,7 @@ pub fn seaway_field_into(model: &Model, motion: &Motion, gross: bool, field: &mu
     });
 }
 
-/// The static load field (seed 003 Eqs. 8–13, DESIGN §5): weight μg and W_k down, the
+/// The static load field (Lavis & Bartholomew 1975 Eqs. 8–13, DESIGN §5): weight μg and W_k down, the
 /// nominal pressure p̄_B plus the static perturbation P_BS and the bedspring −k_a w_s up.
 pub fn static_field(model: &Model, state: &[f64; 4]) -> LoadField {
     let cfg = &model.cfg;
@@ -677,7 +677,7 @@ pub fn transfer_functions(model: &Model, motion: &Motion, st: &Stations) -> Sect
     integrate(&seaway_field(model, motion), &model.cfg.planform, st)
 }
 
-/// The closure check of seed 000 Eqs. 29–32: the largest free-end value (at either end) of
+/// The closure check of Lavis, Bartholomew & Jones (1972) Eqs. 29–32: the largest free-end value (at either end) of
 /// any distribution, relative to the gross load the integrals sum — the total magnitude of
 /// the field's terms, ∫∫|q| dA + Σ|F| (times the lever, L or B, for the moments).
 ///

@@ -4,7 +4,7 @@
 //! statistics per condition and station) → [`DesignLoads`] ([`DesignLoads::compute`]: slam,
 //! static per weight condition, quasi-static and structural-dynamic slam, landing, the
 //! combined and design envelopes with their governing cases; Lavis & Bartholomew 1975,
-//! seed 003 §§E–F, DESIGN §§6–7) → `report` (text, CSV, JSON, SVG as bytes, formatting
+//! Lavis & Bartholomew (1975) §§E–F, DESIGN §§6–7) → `report` (text, CSV, JSON, SVG as bytes, formatting
 //! only). A library user gets the design envelopes from here without building a report, and
 //! `DesignLoads` serialises (serde) for a notebook or another program.
 //!

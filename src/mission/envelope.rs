@@ -1,6 +1,6 @@
 //! A water regime's `envelope`: the joint speed–significant-height probabilities, as a
 //! matrix of cells in the mission file or a CSV beside it (Lavis & Bartholomew 1975,
-//! seed 003 §II.D). Each cell's probability is placed at its upper-right corner (highest
+//! Lavis & Bartholomew (1975) §II.D). Each cell's probability is placed at its upper-right corner (highest
 //! speed, highest wave height) for conservatism; the probabilities sum to one.
 
 use super::{Resolver, PROBABILITY_TOLERANCE};

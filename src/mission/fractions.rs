@@ -1,5 +1,5 @@
 //! The `fractions` section of a mission file: the share of operating time on water and on
-//! terrain, and of the water time on and off cushion (Lavis & Bartholomew 1975, seed 003
+//! terrain, and of the water time on and off cushion (Lavis Lavis & Bartholomew 1975, Lavis & Bartholomew 1975 Bartholomew 1975
 //! §II.D: P_w, P_t, P_on, P_off). Each pair sums to one.
 
 use crate::error::Result;

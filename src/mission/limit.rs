@@ -1,5 +1,5 @@
 //! Limit loads of a mission: slam statistics, static, quasi-static slam, structural-dynamic
-//! slam and seaway combined into upper/lower envelopes (seed 003 §§E–F, DESIGN §§6–7), with
+//! slam and seaway combined into upper/lower envelopes (Lavis & Bartholomew 1975 §§E–F, DESIGN §§6–7), with
 //! the deterministic landing cases beside them.
 //!
 //! Choices (stated in the outputs): the slam statistics use the on-cushion conditions only
@@ -9,7 +9,7 @@
 //! the first (design) weight condition; the static load enters each envelope side with the
 //! weight condition that is worst for that side.
 //!
-//! Off-centre slams (seed 003 §E.2: "for asymmetric slamming the long term induced roll
+//! Off-centre slams (Lavis & Bartholomew 1975 §E.2: "for asymmetric slamming the long term induced roll
 //! acceleration was also computed … and weighted for mission profile, heading angle, and craft
 //! weight in the same way"; DESIGN §6): every point's 1/50-hr roll acceleration and torsional
 //! moment are long-term levels of their own, r = s_c·F with a per-condition factor s_c, solved
@@ -145,7 +145,7 @@ impl DesignCase {
 
 /// The limit-load envelope of one load kind: at every station the larger of the
 /// seaway-and-slam envelope and each deterministic landing case, on each side (landing is
-/// a separate load case, not combined with the seaway: seed 003 Figs. 13–14).
+/// a separate load case, not combined with the seaway: Lavis & Bartholomew (1975) Figs. 13–14).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct DesignEnvelope {
     /// Upper side (hog, positive) at every station, SI.

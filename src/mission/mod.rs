@@ -1,6 +1,6 @@
-//! Missions: the operating profile of seed 003 §II.D and the conditions it implies.
+//! Missions: the operating profile of Lavis & Bartholomew (1975) §II.D and the conditions it implies.
 //!
-//! Source: Lavis & Bartholomew 1975 (seed 003): water/terrain fractions P_w, P_t; on/off
+//! Source: Lavis & Bartholomew 1975: water/terrain fractions P_w, P_t; on/off
 //! cushion fractions P_on, P_off; joint speed–significant-height envelopes per regime with
 //! each cell's probability placed at its upper-right corner (highest speed, highest wave
 //! height) for conservatism; heading probabilities (Table 1) and weight-condition

@@ -1,6 +1,6 @@
 //! The scalar options of a mission file: the return period of the design level (default
 //! 50 operating hours, MIL-A-8866), how seaway levels are spread along the hull, the
-//! combination rule of the envelopes (seed 003 §F as published, or DESIGN §7's consistent
+//! combination rule of the envelopes (Lavis & Bartholomew 1975 §F as published, or DESIGN §7's consistent
 //! one), the modal superposition of the structural-dynamic slam, the landing deceleration
 //! (default 2 g) and whether oblique headings stand for waves from either side.
 

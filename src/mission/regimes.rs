@@ -1,5 +1,5 @@
 //! The `regimes` section of a mission file: the three operating regimes of Lavis &
-//! Bartholomew 1975 (seed 003 §II.D) — on-cushion water, off-cushion (hull-borne) water and
+//! Bartholomew 1975 (§II.D) — on-cushion water, off-cushion (hull-borne) water and
 //! on-cushion terrain — each with its surface (sea spectrum rule and speed–height envelope,
 //! or terrain spectrum and speed), heading probabilities (Table 1) and weight-condition
 //! probabilities (Table 2). A regime's fraction of operating time comes from `fractions`.
@@ -77,7 +77,7 @@ pub enum SpectrumIn {
     },
 }
 
-/// The three operating regimes of seed 003.
+/// The three operating regimes of Lavis & Bartholomew (1975).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Regime {

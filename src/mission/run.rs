@@ -3,7 +3,7 @@
 //! Every condition (regime × cell × heading × weight) is solved once by
 //! `stats::condition_moments`, which yields the rms and mean frequency of every sectional load
 //! at every station and of the relative motion at every hard-structure point. The long-term
-//! rate (seed 003 Eq. 16) and the 1/50-hr level then come from those moments alone.
+//! rate (Lavis & Bartholomew 1975 Eq. 16) and the 1/50-hr level then come from those moments alone.
 //! Conditions run in parallel (rayon) and are collected in enumeration order, so the result
 //! does not depend on the thread count.
 
@@ -48,7 +48,7 @@ pub struct ConditionResult {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SeawayLevels {
-    /// The long-term sum over every condition at every station (seed 003 Eq. 16).
+    /// The long-term sum over every condition at every station (Lavis & Bartholomew 1975 Eq. 16).
     #[default]
     Full,
     /// The paper's shortcut: Kσ = L / σ at mid-section (centreline for the transverse

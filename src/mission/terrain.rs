@@ -1,6 +1,6 @@
 //! The on-cushion terrain regime of a mission file: an Arctic ridge field (Hibler, Weeks
 //! & Mock 1972 truncated-Gaussian heights, Poisson spacings, triangular sails) or a
-//! tabulated roughness spectrum, crossed at one speed (seed 003 §II.D, DESIGN §6).
+//! tabulated roughness spectrum, crossed at one speed (Lavis & Bartholomew 1975 §II.D, DESIGN §6).
 //!
 //! Terrain headings must lie in 90° < χ ≤ 180°: a stationary surface gives no encounter at
 //! beam heading, and following repeats head.

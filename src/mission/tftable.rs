@@ -1,4 +1,4 @@
-//! User-supplied sectional-load transfer functions for the hull-borne regime (seed 003 used
+//! User-supplied sectional-load transfer functions for the hull-borne regime (Lavis & Bartholomew 1975 used
 //! Lewis' displacement-ship transfer functions off cushion; DESIGN §5 lets users bring their
 //! own, e.g. from a BEM code such as Capytaine), in place of the built-in floating-box model.
 //!

@@ -1,5 +1,5 @@
 //! Runs of the nonlinear model: regular-wave time series, runs to a detected steady state
-//! with the first harmonic of every channel (seed 001 §III: "as the craft approached
+//! with the first harmonic of every channel (Carrier, Magnuson & Swift 1978 §III: "as the craft approached
 //! steady-state motion, the time response was Fourier analyzed"), sweeps over frequency in
 //! parallel, and their CSV forms (bytes; the CLI writes them).
 //!
@@ -353,7 +353,7 @@ pub fn time_series_csv(
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "# nonlinear regular-wave time series (seed 001 model, docs/nonlinear.md); x forward, y starboard, z down; heave from the calm equilibrium; gap = hem clearance above the water (negative: immersed)"
+        "# nonlinear regular-wave time series (Carrier, Magnuson & Swift 1978 model, docs/nonlinear.md); x forward, y starboard, z down; heave from the calm equilibrium; gap = hem clearance above the water (negative: immersed)"
     );
     s.push_str(&head.join(","));
     s.push('\n');
@@ -389,7 +389,7 @@ fn deg(z: Complex64) -> f64 {
     z.arg().to_degrees()
 }
 
-/// The sweep as CSV: per wave frequency the nondimensional first harmonics (seed 001
+/// The sweep as CSV: per wave frequency the nondimensional first harmonics (Carrier, Magnuson & Swift 1978
 /// Figs. 3–9: ω_e√(L/g), |z|/a, |θ|/(ka), |φ|/(ka), |P|/(ρ_w g a)), their phases, the
 /// dimensional amplitudes, the linear model of the same craft beside them, and every cell's
 /// pressure amplitude and phase.
@@ -437,7 +437,7 @@ pub fn sweep_csv(
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "# first-harmonic response of the nonlinear model (seed 001) beside the linear model of the same craft (docs/nonlinear.md); phases relative to the wave elevation at the c.g.; nondim: heave |z|/a, pitch and roll |angle|/(k a), pressure |P|/(rho_w g a); steady = 0 marks a run that did not settle within the period limit (its harmonics are those of the last periods, last_period_change their change per period)"
+        "# first-harmonic response of the nonlinear model (Carrier, Magnuson & Swift 1978) beside the linear model of the same craft (docs/nonlinear.md); phases relative to the wave elevation at the c.g.; nondim: heave |z|/a, pitch and roll |angle|/(k a), pressure |P|/(rho_w g a); steady = 0 marks a run that did not settle within the period limit (its harmonics are those of the last periods, last_period_change their change per period)"
     );
     s.push_str(&head.join(","));
     s.push('\n');
@@ -485,7 +485,7 @@ pub fn sweep_csv(
 const CHANNELS: [(&str, ()); 4] = [("heave", ()), ("pitch", ()), ("roll", ()), ("pressure", ())];
 
 /// Wave frequencies whose encounter frequencies span [lo, hi] evenly (head-sea side:
-/// ω_e increases with ω), for a sweep laid out like seed 001's figures.
+/// ω_e increases with ω), for a sweep laid out like Carrier, Magnuson & Swift (1978)'s figures.
 pub fn frequencies_for_encounter(
     speed_mps: f64,
     heading_rad: f64,

@@ -1,5 +1,5 @@
 //! Nonlinear time-domain simulation of a single-cushion, peripheral-cell ACV in regular
-//! waves: Carrier, Magnuson & Swift 1978 (seed 001) §II, Eqs. 1–17, rebuilt from first
+//! waves: Carrier, Magnuson & Swift 1978 §II, Eqs. 1–17, rebuilt from first
 //! principles (the OCR garbles the equations; docs/nonlinear.md says where and how each was
 //! reconstructed).
 //!
@@ -167,7 +167,7 @@ impl NonlinearModel {
     pub fn new(craft: &Craft, condition: usize) -> Result<NonlinearModel> {
         let cells_in = craft.cells.as_ref().ok_or_else(|| {
             Error::Request(format!(
-                "craft `{}` has no `cells:` section; the nonlinear simulation models every peripheral cell (seed 001 Table 1) — add one (see data/craft/aalc-150.yaml and docs/nonlinear.md)",
+                "craft `{}` has no `cells:` section; the nonlinear simulation models every peripheral cell (Carrier, Magnuson & Swift 1978 Table 1) — add one (see data/craft/aalc-150.yaml and docs/nonlinear.md)",
                 craft.name
             ))
         })?;

@@ -1,4 +1,4 @@
-//! Section geometry of the beam-on hull (seed 004 Figs. 12–14, Appendix I): the hull
+//! Section geometry of the beam-on hull (Prasad 1978 Figs. 12–14, Appendix I): the hull
 //! cross-section as a polygon, rolled about the trailing edge O, clipped by the water line.
 //!
 //! The thesis writes closed forms for every immersion regime (φ_A < φ < φ_B, φ > φ_B,
@@ -35,7 +35,7 @@ impl Pt {
     }
 }
 
-/// The four corners of the hull section (body frame), from seed 004 Fig. 12.
+/// The four corners of the hull section (body frame), from Prasad (1978) Fig. 12.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Section {
     /// Trailing end of the hull bottom, (0, h_S).
@@ -64,19 +64,19 @@ impl Section {
     }
 }
 
-/// δ = 1 − (h_B/B)/tanθ, the hull bottom as a fraction of the beam (seed 004 Eq. 12).
+/// δ = 1 − (h_B/B)/tanθ, the hull bottom as a fraction of the beam (Prasad 1978 Eq. 12).
 pub fn bottom_fraction(beam_m: f64, hull_depth_m: f64, hull_angle_rad: f64) -> f64 {
     1.0 - hull_depth_m / (beam_m * hull_angle_rad.tan())
 }
 
 /// φ_A: the roll at which the face's lower edge P reaches the water, tan φ_A = (h_S/B)/δ
-/// (seed 004 Eq. 13).
+/// (Prasad 1978 Eq. 13).
 pub fn roll_a_rad(s: &Section) -> f64 {
     (s.p.h / s.p.y).atan()
 }
 
 /// φ_B: the roll at which the gunwale C reaches the water, tan φ_B = h_S/B + h_B/B
-/// (seed 004 Eq. 14).
+/// (Prasad 1978 Eq. 14).
 pub fn roll_b_rad(s: &Section) -> f64 {
     (s.c.h / s.c.y).atan()
 }

@@ -1,4 +1,4 @@
-//! Neutral-stability lines (seed 004 §5.3.2, Figs. 44–45): for each initial sideslip speed
+//! Neutral-stability lines (Prasad 1978 §5.3.2, Figs. 44–45): for each initial sideslip speed
 //! and each value of a first design parameter, the value of a second at which the outcome
 //! turns from recovery (recovered or ploughed-in) to overturn, found by bisection.
 //!
@@ -27,7 +27,7 @@ pub enum SweepParam {
     HullDepth,
     /// h_S; plain numbers are h_S/B.
     SkirtDepth,
-    /// A factor on the fan slope dQ/dp (seed 004 §5.3.3, fan characteristics).
+    /// A factor on the fan slope dQ/dp (Prasad 1978 §5.3.3, fan characteristics).
     FanSlope,
 }
 

@@ -3,7 +3,7 @@
 //! Emphasis on Plough-in* (MSc thesis, Loughborough University of Technology, 1978; seed
 //! 004), and its neutral-stability lines (the thesis's Figs. 44–45).
 //!
-//! The model (seed 004 §3.0): the craft travels beam-on with some initial sideslip speed,
+//! The model (Prasad 1978 §3.0): the craft travels beam-on with some initial sideslip speed,
 //! its leading skirt fully collapsed (exposing the planing hull face), and rolls about its
 //! trailing skirt hem O, which stays fixed vertically (no heave, valid to about 30° of
 //! roll). Two equations:

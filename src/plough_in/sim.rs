@@ -1,4 +1,4 @@
-//! Time integration of the roll and sideslip equations (seed 004 §3.1.11, §3.2.7, Ch. 4).
+//! Time integration of the roll and sideslip equations (Prasad 1978 §3.1.11, §3.2.7, Ch. 4).
 //!
 //! Scheme: classical fixed-step fourth-order Runge–Kutta. The thesis compared SLAM's
 //! integration routines (§5.2.2, Fig. 39) and kept a fixed-step one; a fixed step also makes
@@ -8,11 +8,11 @@
 //! their effort without a matching gain; the convergence test is the accuracy check.
 //!
 //! State: roll φ, roll rate φ̇, sideslip speed v, and the speed v_w of the cushion wave
-//! system. The wave system lags the decelerating craft (seed 004 §2.2 (7), §3.2.4: "suitable
+//! system. The wave system lags the decelerating craft (Prasad 1978 §2.2 (7), §3.2.4: "suitable
 //! phase lag … depending upon the deceleration"): dv_w/dt = (v − v_w)/τ with τ = B/v, the
 //! time the craft takes to cross its own beam, so in steady deceleration a the waves are
 //! those of the speed v + a·B/v — the shift of the primary hump speed with deceleration of
-//! Doctors & Sharma (seed 004 Figs. 8, 26). Reconstruction: the thesis's lag law is not in
+//! Doctors & Sharma (Prasad 1978 Figs. 8, 26). Reconstruction: the thesis's lag law is not in
 //! the OCR.
 //!
 //! Classification (stated criteria):

@@ -1,4 +1,4 @@
-//! The terms of the roll and sideslip equations of seed 004 Ch. 3, one function each.
+//! The terms of the roll and sideslip equations of Prasad (1978) Ch. 3, one function each.
 //!
 //! Moments are about the trailing edge O, positive in the direction of positive roll
 //! (leading edge down, overturning); drags are positive against the sideslip. Forces are in
@@ -9,21 +9,21 @@ use super::geometry::{self, Pt, Section};
 use super::table::Table;
 use super::Params;
 
-/// Force coefficient limit of a flat plate broadside to the stream, C_N → 2.0 (seed 004
+/// Force coefficient limit of a flat plate broadside to the stream, C_N → 2.0 (Prasad 1978
 /// §3.1.4, constraint (a); Appendix II).
 pub const CN_MAX: f64 = 2.0;
-/// Normal-force limit at negative incidence, C_N → −0.14 (seed 004 Eq. 37, the 0.14
+/// Normal-force limit at negative incidence, C_N → −0.14 (Prasad 1978 Eq. 37, the 0.14
 /// factor; constraint (b)).
 pub const CN_NEG: f64 = 0.14;
 /// Lift slope at small incidence, dC_L/dα = π: the planing (half-plane) value of the 2-D
-/// plate's 2π (seed 004 §3.1.4, constraint (c)).
+/// plate's 2π (Prasad 1978 §3.1.4, constraint (c)).
 pub const LIFT_SLOPE: f64 = std::f64::consts::PI;
-/// Centre of pressure at the quarter chord from the plate's leading edge (seed 004 §3.1.5).
+/// Centre of pressure at the quarter chord from the plate's leading edge (Prasad 1978 §3.1.5).
 pub const CP_FRACTION: f64 = 0.25;
 /// Kinematic viscosity of sea water at 15 °C (ITTC), m²/s, for the wetting drag.
 pub const NU_SEA_WATER_M2_S: f64 = 1.188_31e-6;
 
-/// Normal-force coefficient of a flat plate at high incidence α (rad), seed 004 §3.1.4 /
+/// Normal-force coefficient of a flat plate at high incidence α (rad), Prasad (1978) §3.1.4 /
 /// Appendix II. Reconstructed from the OCR's C_L = 2.0(1 − e^{−(π/2)α})cos α (Eq. 34),
 /// C_D = C_L tan α (Eq. 35) and the derivative π e^{−(π/2)α} (Eq. 74): so C_N = C_L/cos α
 /// = 2(1 − e^{−(π/2)α}), slope π at zero, 2.0 broadside. Negative incidence (Eq. 37,
@@ -36,7 +36,7 @@ pub fn normal_coefficient(alpha_rad: f64) -> f64 {
     }
 }
 
-/// dC_N/dα, seed 004 Eq. 74 (C'_NH = π e^{−(π/2)(θ−φ)}) and its negative-incidence twin
+/// dC_N/dα, Prasad (1978) Eq. 74 (C'_NH = π e^{−(π/2)(θ−φ)}) and its negative-incidence twin
 /// (Eq. 77).
 pub fn normal_coefficient_slope(alpha_rad: f64) -> f64 {
     if alpha_rad >= 0.0 {
@@ -47,7 +47,7 @@ pub fn normal_coefficient_slope(alpha_rad: f64) -> f64 {
 }
 
 /// Lift and drag coefficients (perpendicular and parallel to the stream): C_L = C_N cos α,
-/// C_D = C_N sin α = C_L tan α (seed 004 Eqs. 34–35, 37–38).
+/// C_D = C_N sin α = C_L tan α (Prasad 1978 Eqs. 34–35, 37–38).
 pub fn lift_drag_coefficients(alpha_rad: f64) -> (f64, f64) {
     let cn = normal_coefficient(alpha_rad);
     (cn * alpha_rad.cos(), cn * alpha_rad.sin())
@@ -288,7 +288,7 @@ pub fn drag_aero_n(p: &Params, speed_mps: f64) -> f64 {
 }
 
 /// 3.2.2: cushion-air momentum drag, ρ_a·Q·U: the fan's intake air is brought to the craft's
-/// speed (Stanton Jones's "air momentum drag", seed 004 §2.1.2).
+/// speed (Stanton Jones's "air momentum drag", Prasad 1978 §2.1.2).
 pub fn drag_momentum_n(p: &Params, speed_mps: f64) -> f64 {
     p.air_density_kg_m3 * p.flow_m3_s * speed_mps
 }
@@ -309,9 +309,9 @@ pub fn drag_wetting_n(p: &Params, speed_mps: f64) -> f64 {
 /// The non-dimensional 2-D wave resistance of a uniform pressure patch of chord l moving at
 /// U (Newman & Poole 1962, two-dimensional limit): R·ρ_w·g/(p²·span) = 2(1 − cos x),
 /// x = g·l/U² = 1/F², primary hump 4 at x = π (F = 0.564). Below the hump speed (x > π)
-/// the secondary humps are suppressed, as in decelerating motion (Doctors & Sharma, seed 004
+/// the secondary humps are suppressed, as in decelerating motion (Doctors & Sharma, Prasad 1978
 /// Fig. 8), by the decay 4(π/x)², which keeps value and slope-sign continuous at the hump.
-/// Reconstruction: seed 004 uses Barratt's and Doctors & Sharma's curves (Figs. 7–8), whose
+/// Reconstruction: Prasad (1978) uses Barratt's and Doctors & Sharma's curves (Figs. 7–8), whose
 /// values the OCR does not carry.
 pub fn wave_function(froude: f64) -> f64 {
     if froude <= 0.0 {
@@ -325,7 +325,7 @@ pub fn wave_function(froude: f64) -> f64 {
     }
 }
 
-/// The tabulated [`wave_function`] over the beam Froude number (seed 004 §5.2.1, "function
+/// The tabulated [`wave_function`] over the beam Froude number (Prasad 1978 §5.2.1, "function
 /// generation": non-linear functions stored on a grid and interpolated during the run).
 pub fn wave_table() -> Table {
     Table::generate(0.0, 4.0, 801, wave_function)

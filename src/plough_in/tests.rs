@@ -1,4 +1,4 @@
-//! Unit tests of the seed 004 terms: hand calculations from the thesis's equations (the OCR
+//! Unit tests of the Prasad (1978) terms: hand calculations from the thesis's equations (the OCR
 //! text carries no worked example with numbers, so each check is the equation evaluated by
 //! hand for the basic configuration, cited by number) and the limiting cases.
 
@@ -9,7 +9,7 @@ use crate::craft::plough_in::RollInertiaFrom;
 use approx::assert_relative_eq;
 use std::f64::consts::PI;
 
-/// The basic configuration (seed 004 §2.2) on an assumed 2 m × 4 m, 400 kg craft:
+/// The basic configuration (Prasad 1978 §2.2) on an assumed 2 m × 4 m, 400 kg craft:
 /// h_B/B = 0.1, h_S/B = 0.15, h_G/B = 0.2, θ = 21°.
 fn basic() -> Params {
     Params {

@@ -28,7 +28,7 @@ pub(crate) fn header(m: &Mission, c: &mut Csv) {
         m.craft_file
     ));
     c.comment(format!(
-        "design level: exceeded once per {} operating hours (seed 003 Eq. 16); seaway levels: {}",
+        "design level: exceeded once per {} operating hours (Lavis & Bartholomew 1975 Eq. 16); seaway levels: {}",
         num(m.return_period_h),
         match m.seaway_levels {
             SeawayLevels::Full => "full long-term sum at every station".to_string(),

@@ -395,7 +395,7 @@ impl MissionReport<'_> {
                 let _ = writeln!(s, "  warning: hull-borne, at {} the rms relative motion exceeds a quarter of the mean draft in {} of {hull_borne} off-cushion conditions: the hull emerges there and the linear floating-box model is doubtful; it matters where an off-cushion condition dominates a seaway level (listed below)", p.name, p.hull_borne_doubtful_conditions.len());
             }
             if !p.doubtful_conditions.is_empty() {
-                let _ = writeln!(s, "  warning: at {} the rms relative motion exceeds a quarter of the skirt depth in {} conditions: the linear model is doubtful there (seed 002)", p.name, p.doubtful_conditions.len());
+                let _ = writeln!(s, "  warning: at {} the rms relative motion exceeds a quarter of the skirt depth in {} conditions: the linear model is doubtful there (Ochi & Moran 1979)", p.name, p.doubtful_conditions.len());
             }
         }
     }

@@ -1,4 +1,4 @@
-//! Slam and landing load cases (seed 003 §E.2 quasi-static slam, §E.3 structural-dynamic slam,
+//! Slam and landing load cases (Lavis & Bartholomew 1975 §E.2 quasi-static slam, §E.3 structural-dynamic slam,
 //! Figs. 10–11 and the landing cases of Figs. 13–14; DESIGN §7).
 //!
 //! Every rigid-body case is a [`LoadField`] turned into V, M, T by the one integrator
@@ -29,7 +29,7 @@ use crate::slam::SlamError;
 use nalgebra::{Matrix3, Vector3};
 use num_complex::Complex64;
 
-/// Bending modes of the structural-dynamic slam (seed 003 §E.3).
+/// Bending modes of the structural-dynamic slam (Lavis & Bartholomew 1975 §E.3).
 pub const BENDING_MODES: usize = 4;
 /// Torsion modes of the structural-dynamic slam.
 pub const TORSION_MODES: usize = 5;
@@ -90,7 +90,7 @@ fn balance(field: &mut LoadField, cfg: &Configuration, extra: [f64; 3]) -> Resul
 
 /// Quasi-static slam: an upward slam force `force_n` (≥ 0 by convention, any finite value
 /// accepted) at (x_m, y_m) in c.g. axes, the point force −F, balanced by the rigid-body heave,
-/// pitch and roll inertia of the mass distribution (seed 003 §E.2).
+/// pitch and roll inertia of the mass distribution (Lavis & Bartholomew 1975 §E.2).
 ///
 /// A slam at the bow end (x = l_b, where the hard-structure points sit) sags the hull,
 /// M ≤ 0 at every station, for any mass distribution of a laterally symmetric craft hit on
@@ -216,7 +216,7 @@ pub fn landing_reactions(
     })
 }
 
-/// Deterministic landing (seed 003 Figs. 13–14, DESIGN §7): cushion pressure zero, the
+/// Deterministic landing (Lavis & Bartholomew 1975 Figs. 13–14, DESIGN §7): cushion pressure zero, the
 /// reactions of [`landing_reactions`] (total n·M·g up, n = 1 + a/g, a the upward heave
 /// deceleration, paper a = 2g), the weight μg per area and the discrete weights W_k down,
 /// balanced by the rigid-body inertia from M·a = Q(weight + reactions).
@@ -346,7 +346,7 @@ fn amplification(r: f64, zeta: f64) -> Result<f64> {
     half_sine_amplification_damped(r, zeta).map_err(slam_err)
 }
 
-/// Structural-dynamic slam (seed 003 §E.3, DESIGN §7): a half-sine force pulse of duration
+/// Structural-dynamic slam (Lavis & Bartholomew 1975 §E.3, DESIGN §7): a half-sine force pulse of duration
 /// τ and amplitude F (upward slam force, applied as −F) at the bending point's station, and a
 /// half-sine torque pulse (DESIGN: amplitude F_1/50·|y_i|) at the off-centre point's own
 /// station (see [`SdPulse`]), on the uniform free-free beam (EI from `craft.hull_beam`, mass

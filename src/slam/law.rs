@@ -1,5 +1,5 @@
 //! Slam force laws F(v): the peak vertical slam force on a hard-structure point as a function
-//! of the downward relative (impact) velocity v (seed 003 §E.1; DESIGN §6, "a slam force law
+//! of the downward relative (impact) velocity v (Lavis & Bartholomew 1975 §E.1; DESIGN §6, "a slam force law
 //! F(v) (user table, or a documented pressure-coefficient law F = ½ρ_w C A v²)").
 //!
 //! Sign convention: v ≥ 0 is the downward velocity of the hull point relative to the water

@@ -1,4 +1,4 @@
-//! Slam rates and their long-term statistics: seed 000 Eqs. 34–35 (= seed 003 Eqs. 18 and 17);
+//! Slam rates and their long-term statistics: Lavis, Bartholomew & Jones (1972) Eqs. 34–35 (= Lavis & Bartholomew 1975 Eqs. 18 and 17);
 //! DESIGN §6 (slamming paragraph).
 //!
 //! Sign convention: the relative submergence of a hard-structure point is s = η + w (surface
@@ -15,7 +15,7 @@
 //!   stationary Gaussian process are independent). Not to be confused with the probability per
 //!   immersion that the impact velocity exceeds v, exp(−v²/(2σ'²)) = ν(v)/ν(0) (the crossing
 //!   slopes are Rayleigh distributed), given by [`velocity_exceedance_per_immersion`].
-//! - Long term (like seed 003 Eq. 16): the rate of slam forces ≥ F per operating hour is
+//! - Long term (like Lavis & Bartholomew 1975 Eq. 16): the rate of slam forces ≥ F per operating hour is
 //!   3600 Σ_c P_c ν_c(v(F)), v(F) the inverse force law; [`force_at_rate`] solves it for the
 //!   force exceeded once per return period (the 1/50-hr slam), 0 when the slam never reaches
 //!   that rate ([`NOT_REACHED`]).

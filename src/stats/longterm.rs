@@ -1,4 +1,4 @@
-//! Long-term exceedance (seed 003 Eq. 16) and the level exceeded once per return period.
+//! Long-term exceedance (Lavis & Bartholomew 1975 Eq. 16) and the level exceeded once per return period.
 //!
 //! Each condition c contributes narrow-band Rayleigh peaks: the rate of loads at or above L
 //! is P(c)·f_e(c)·exp(−L²/2σ(c)²) per unit operating time, f_e the mean (zero-upcrossing)

@@ -1,6 +1,6 @@
 //! Spectral moments of every response, and the long-term exceedance statistics built on them.
 //!
-//! Source: Lavis & Bartholomew 1975 (seed 003) Eq. 14 (rms response from the transfer
+//! Source: Lavis & Bartholomew 1975 Eq. 14 (rms response from the transfer
 //! function and the input spectrum), Eq. 15 (mean frequency of response f_e = √m2/(2πσ)),
 //! Eq. 16 (long-term rate of loads at or above L: f_L(L) = Σ_c P(c) f_e(c) exp(−L²/2σ(c)²)),
 //! the MIL-A-8866 criterion of one exceedance per 50 operating hours. docs/DESIGN.md §6.
@@ -37,7 +37,7 @@ impl Moments {
     pub fn rms(&self) -> f64 {
         self.m0.sqrt()
     }
-    /// Mean frequency of response f_e = √m2 / (2π σ), Hz (seed 003 Eq. 15); zero-upcrossing rate.
+    /// Mean frequency of response f_e = √m2 / (2π σ), Hz (Lavis & Bartholomew 1975 Eq. 15); zero-upcrossing rate.
     pub fn mean_frequency_hz(&self) -> f64 {
         if self.m0 > 0.0 {
             (self.m2 / self.m0).sqrt() / (2.0 * std::f64::consts::PI)
