@@ -97,13 +97,20 @@ fn the_section_is_optional_and_changes_nothing_else() {
         let text = std::fs::read_to_string(f).unwrap();
         let with = acv_loads::read_craft(f, &text).unwrap();
         assert!(with.plough_in.is_some());
-        let cut = text.find("plough_in:").unwrap();
-        let mut without = acv_loads::read_craft(f, &text[..cut]).unwrap();
+        // The `plough_in:` block alone: up to the next top-level key (other optional
+        // sections, e.g. `cells:`, may follow it).
+        let start = text.find("\nplough_in:").unwrap() + 1;
+        let end = text[start..]
+            .match_indices('\n')
+            .map(|(i, _)| start + i + 1)
+            .find(|&i| text[i..].starts_with(|c: char| !c.is_whitespace() && c != '#'))
+            .unwrap_or(text.len());
+        let cut_text = format!("{}{}", &text[..start], &text[end..]);
+        let mut without = acv_loads::read_craft(f, &cut_text).unwrap();
         assert!(without.plough_in.is_none());
         without.plough_in = with.plough_in.clone();
         assert_eq!(with, without, "{f}");
-        let e =
-            Params::from_craft(&acv_loads::read_craft(f, &text[..cut]).unwrap(), 0).unwrap_err();
+        let e = Params::from_craft(&acv_loads::read_craft(f, &cut_text).unwrap(), 0).unwrap_err();
         assert!(e.to_string().contains("plough_in"), "{e}");
     }
 }

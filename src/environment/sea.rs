@@ -341,24 +341,24 @@ fn ochi_hubble_breakpoints(oh: &OchiHubble, tail_fraction: f64) -> Vec<f64> {
     };
     let m0 = oh.moment(0).unwrap_or(0.0);
     let target = 0.5 * tail_fraction * m0;
-    let below = |w: f64| -> f64 {
+    // Energy below ω (upper incomplete gamma of t = q ωm⁴/ω⁴) or above it (lower).
+    let tail = |w: f64, above: bool| -> f64 {
         oh.components
             .iter()
             .map(|c| {
                 let q = (4.0 * c.lambda + 1.0) / 4.0;
-                c.hs_m * c.hs_m / 16.0 * gamma_ur(c.lambda, q * (c.omega_m_rad_s / w).powi(4))
+                let t = q * (c.omega_m_rad_s / w).powi(4);
+                let share = if above {
+                    gamma_lr(c.lambda, t)
+                } else {
+                    gamma_ur(c.lambda, t)
+                };
+                c.hs_m * c.hs_m / 16.0 * share
             })
             .sum()
     };
-    let above = |w: f64| -> f64 {
-        oh.components
-            .iter()
-            .map(|c| {
-                let q = (4.0 * c.lambda + 1.0) / 4.0;
-                c.hs_m * c.hs_m / 16.0 * gamma_lr(c.lambda, q * (c.omega_m_rad_s / w).powi(4))
-            })
-            .sum()
-    };
+    let below = |w: f64| tail(w, false);
+    let above = |w: f64| tail(w, true);
     let [a, b] = oh.components.map(|c| c.omega_m_rad_s);
     let (w_min, w_max) = (a.min(b), a.max(b));
     // Bisection in ln ω: `below` rises with ω, `above` falls; 200 halvings of a factor

@@ -195,12 +195,22 @@ pub(crate) fn check_sea_states(
         }
     };
     for c in cells {
-        if c.hs_hi_m > HS_HARD_BOUND_M {
-            let msg = format!(
-                "a significant wave height of {} is above any measured sea ({}): {hint}",
-                show(c.hs_hi_m, Dim::Length),
+        let hs = show(c.hs_hi_m, Dim::Length);
+        let skirt_limit_m = on_cushion_skirt_depth_m.map(|s| ON_CUSHION_HS_PER_SKIRT_DEPTH * s);
+        let hs_problem = if c.hs_hi_m > HS_HARD_BOUND_M {
+            Some(format!(
+                "a significant wave height of {hs} is above any measured sea ({}): {hint}",
                 show(HS_HARD_BOUND_M, Dim::Length)
-            );
+            ))
+        } else {
+            skirt_limit_m.filter(|&l| c.hs_hi_m > l).map(|l| {
+                format!(
+                    "on cushion at a significant wave height of {hs}, more than {ON_CUSHION_HS_PER_SKIRT_DEPTH} skirt depths ({}): no craft stays on cushion there and the linear model does not hold; {hint}",
+                    show(l, Dim::Length)
+                )
+            })
+        };
+        if let Some(msg) = hs_problem {
             return Err(at(
                 &e.wave_height_edges,
                 c.hs_hi_m,
@@ -208,23 +218,6 @@ pub(crate) fn check_sea_states(
                 "wave_height_edges",
                 msg,
             ));
-        }
-        if let Some(skirt_m) = on_cushion_skirt_depth_m {
-            let limit = ON_CUSHION_HS_PER_SKIRT_DEPTH * skirt_m;
-            if c.hs_hi_m > limit {
-                let msg = format!(
-                    "on cushion at a significant wave height of {}, more than {ON_CUSHION_HS_PER_SKIRT_DEPTH} skirt depths ({}): no craft stays on cushion there and the linear model does not hold; {hint}",
-                    show(c.hs_hi_m, Dim::Length),
-                    show(limit, Dim::Length)
-                );
-                return Err(at(
-                    &e.wave_height_edges,
-                    c.hs_hi_m,
-                    Dim::Length,
-                    "wave_height_edges",
-                    msg,
-                ));
-            }
         }
         if c.speed_hi_mps > SPEED_HARD_BOUND_MPS {
             let msg = format!(
