@@ -10,16 +10,21 @@ use common::*;
 use nalgebra::SVector;
 use proptest::prelude::*;
 
-/// Classical RK4 on ṡ = S s + g from s(0) = 0: an integration independent of the matrix
-/// exponential it checks.
-fn rk4(m: &Model, q: [f64; 3], t_end: f64, steps: usize) -> SVector<f64, 7> {
-    let s = m.state_matrix().unwrap();
+/// M⁻¹Q: the accelerations a generalised force gives the craft at rest.
+fn acceleration(m: &Model, q: [f64; 3]) -> nalgebra::Vector3<f64> {
     let minv =
         m.a.fixed_view::<3, 3>(0, 0)
             .into_owned()
             .try_inverse()
             .unwrap();
-    let acc = minv * nalgebra::Vector3::new(q[0], q[1], q[2]);
+    minv * nalgebra::Vector3::new(q[0], q[1], q[2])
+}
+
+/// Classical RK4 on ṡ = S s + g from s(0) = 0: an integration independent of the matrix
+/// exponential it checks.
+fn rk4(m: &Model, q: [f64; 3], t_end: f64, steps: usize) -> SVector<f64, 7> {
+    let s = m.state_matrix().unwrap();
+    let acc = acceleration(m, q);
     let mut g = SVector::<f64, 7>::zeros();
     for i in 0..3 {
         g[3 + i] = acc[i];
@@ -101,12 +106,7 @@ fn the_response_starts_with_the_acceleration_of_the_applied_force() {
     let m = aalc_heavy();
     let (dw, x, y) = (1.0e4, -4.0, 2.0);
     let q = weight_change_force(dw, x, y);
-    let minv =
-        m.a.fixed_view::<3, 3>(0, 0)
-            .into_owned()
-            .try_inverse()
-            .unwrap();
-    let acc = minv * nalgebra::Vector3::new(q[0], q[1], q[2]);
+    let acc = acceleration(&m, q);
     let d = 1e-4;
     let p = m.step_response(dw, x, y, &[d]).unwrap().points[0];
     for (got, a) in [
