@@ -1,6 +1,7 @@
 //! Plough-in and overturn of a beam-on sideslipping ACV: the two-degree-of-freedom roll and
 //! sideslip model of Prasad, *A Study of the Hydrodynamics of ACV Hulls with Particular
-//! Emphasis on Plough-in* (MSc thesis, Loughborough University of Technology, 1978), and its neutral-stability lines (the thesis's Figs. 44–45).
+//! Emphasis on Plough-in* (MSc thesis, Loughborough University of Technology, 1978), and
+//! its neutral-stability lines (the thesis's Figs. 44–45).
 //!
 //! The model (Prasad 1978 §3.0): the craft travels beam-on with some initial sideslip speed,
 //! its leading skirt fully collapsed (exposing the planing hull face), and rolls about its
