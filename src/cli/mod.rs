@@ -635,7 +635,7 @@ fn linear_model_warnings(s: &Setup, motions: &[stats::Moments]) -> Vec<String> {
             Dim::Length,
             "bow relative motion",
             s.craft.skirt_depth_m,
-            (4.0, "a quarter of the skirt depth"),
+            (stats::DOUBTFUL_RELATIVE_MOTION_SIGMAS, "a quarter of the skirt depth"),
             "the skirt contacts the water often and the linear model is doubtful here (Ochi & Moran 1979)",
         ),
         (

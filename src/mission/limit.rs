@@ -305,7 +305,12 @@ pub(crate) fn slam_points(m: &Mission, r: &MissionResult) -> Result<Vec<PointSla
             .iter()
             .enumerate()
             .filter(|(_, c)| on_cushion(c) && c.condition.probability > 0.0)
-            .filter(|(_, c)| 4.0 * c.moments.motions[is].rms() > craft.skirt_depth_m)
+            .filter(|(_, c)| {
+                crate::stats::relative_motion_is_doubtful(
+                    c.moments.motions[is].rms(),
+                    craft.skirt_depth_m,
+                )
+            })
             .map(|(ci, _)| ci)
             .collect();
         let hull_borne_doubtful = r
@@ -313,7 +318,12 @@ pub(crate) fn slam_points(m: &Mission, r: &MissionResult) -> Result<Vec<PointSla
             .iter()
             .enumerate()
             .filter(|(_, c)| !on_cushion(c) && c.condition.probability > 0.0)
-            .filter(|(ci, c)| 4.0 * c.moments.motions[is].rms() > g.surface_depth_m[*ci])
+            .filter(|(ci, c)| {
+                crate::stats::relative_motion_is_doubtful(
+                    c.moments.motions[is].rms(),
+                    g.surface_depth_m[*ci],
+                )
+            })
             .map(|(ci, _)| ci)
             .collect();
         points.push(PointSlam {

@@ -19,6 +19,18 @@ use crate::environment::Component;
 use crate::loads::{self, Integrator, LoadKind, Stations};
 use num_complex::Complex64;
 
+/// The linear model is taken as doubtful where this many rms of a relative motion exceed the
+/// depth it has to stay within: the skirt depth on cushion (Ochi & Moran 1979 found the
+/// response non-linear from Hs of about one skirt depth), the mean draft hull-borne. The
+/// one criterion of the mission's warnings and of `acv-loads response`.
+pub const DOUBTFUL_RELATIVE_MOTION_SIGMAS: f64 = 4.0;
+
+/// Whether a relative motion of rms `rms_m` puts the linear model out of its range for a
+/// depth `depth_m` (see [`DOUBTFUL_RELATIVE_MOTION_SIGMAS`]).
+pub fn relative_motion_is_doubtful(rms_m: f64, depth_m: f64) -> bool {
+    DOUBTFUL_RELATIVE_MOTION_SIGMAS * rms_m > depth_m
+}
+
 /// Zeroth and second spectral moments of one response.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Moments {
