@@ -26,6 +26,7 @@
 //! the same unit (N or N·m). Every envelope carries the [`Rule`] that produced it.
 
 use crate::error::{Error, Result};
+use crate::governing::Prefer;
 use crate::loads::LoadKind;
 use crate::slam::cases::SdLoads;
 
@@ -212,6 +213,7 @@ pub fn combine(rule: Rule, kind: LoadKind, parts: &Parts) -> Result<Envelope> {
         lower: Vec::with_capacity(n),
         governing: Vec::with_capacity(n),
     };
+    let mut parts_at: Vec<([f64; 4], [f64; 4])> = Vec::with_capacity(n);
     for i in 0..n {
         let (qs_i, d_i) = if transverse {
             (0.0, 0.0)
@@ -236,20 +238,32 @@ pub fn combine(rule: Rule, kind: LoadKind, parts: &Parts) -> Result<Envelope> {
         let (u, l) = (up.iter().sum::<f64>(), low.iter().sum::<f64>());
         env.upper.push(u);
         env.lower.push(l);
-        let (side, total, c) = if u.abs() >= l.abs() {
+        parts_at.push((up, low));
+    }
+    // Which side and component govern, judged to round-off of the column's largest term
+    // (crate::governing): at a free end, where everything vanishes to round-off, a ulp must
+    // not flip the label. Ties go to the upper side and to the first component in order.
+    let floor = parts_at
+        .iter()
+        .flat_map(|(u, l)| u.iter().chain(l))
+        .fold(0.0, |m: f64, x| m.max(x.abs()));
+    for (i, (up, low)) in parts_at.iter().enumerate() {
+        let (u, l) = (env.upper[i], env.lower[i]);
+        let upper = crate::governing::largest([u.abs(), l.abs()], floor, Prefer::First) == Some(0);
+        let (side, total, c) = if upper {
             (Side::Upper, u, up)
         } else {
             (Side::Lower, l, low)
         };
         env.governing.push(Governing {
             side,
-            component: governing_component(total, &c),
+            component: governing_component(total, c, floor),
         });
     }
     Ok(env)
 }
 
-fn governing_component(total: f64, c: &[f64; 4]) -> Component {
+fn governing_component(total: f64, c: &[f64; 4], floor: f64) -> Component {
     const ORDER: [Component; 4] = [
         Component::Static,
         Component::QuasiStaticSlam,
@@ -263,13 +277,8 @@ fn governing_component(total: f64, c: &[f64; 4]) -> Component {
             x * total.signum()
         }
     };
-    let mut best = 0;
-    for k in 1..4 {
-        if score(c[k]) > score(c[best]) {
-            best = k;
-        }
-    }
-    ORDER[best]
+    let best = crate::governing::largest(c.iter().map(|&x| score(x)), floor, Prefer::First);
+    ORDER[best.unwrap_or(0)]
 }
 
 #[cfg(test)]

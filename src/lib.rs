@@ -40,6 +40,7 @@ pub mod dynamics;
 pub mod environment;
 pub mod error;
 pub mod fmt;
+pub mod governing;
 pub mod hydro;
 pub mod loads;
 pub mod mission;

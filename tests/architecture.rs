@@ -17,6 +17,7 @@ use std::path::{Path, PathBuf};
 const LAYERS: &[(&str, usize)] = &[
     ("error", 0),
     ("fmt", 0),
+    ("governing", 0),
     ("units", 0),
     ("validate", 0),
     ("warning", 0),

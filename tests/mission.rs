@@ -1495,3 +1495,41 @@ fn speed_above_any_acv_is_refused() {
     );
     assert!(e.contains("(200 kn) is above any ACV's (150 kn)"), "{e}");
 }
+
+/// `frequency_grid` (issue 12): the grid is the mission's, its step sets the number of
+/// frequencies, the results converge as it is refined, and a value out of range names the
+/// key and its place.
+#[test]
+fn frequency_grid_is_read_from_the_mission_and_checked() {
+    let m = parse("one.yaml", ONE).unwrap();
+    assert_eq!(m.frequency_grid, GridSpec::default());
+    let coarse = parse(
+        "one.yaml",
+        &format!("{ONE}frequency_grid: {{ ln_step: 0.1, points_per_panel: 3 }}\n"),
+    )
+    .unwrap();
+    assert_eq!(coarse.frequency_grid.ln_step, 0.1);
+    assert_eq!(coarse.frequency_grid.points_per_panel, 3);
+    let (a, b) = (m.run(&|_, _| {}).unwrap(), coarse.run(&|_, _| {}).unwrap());
+    let fine = parse(
+        "one.yaml",
+        &format!("{ONE}frequency_grid: {{ ln_step: 0.025 }}\n"),
+    )
+    .unwrap()
+    .run(&|_, _| {})
+    .unwrap();
+    // Coarser grid, larger error against the fine grid (the default converges to < 1e-3).
+    let mid = a.mid_index;
+    let level = |r: &MissionResult| r.level(LoadKind::Bending)[mid];
+    let (ea, eb) = (rel(level(&a), level(&fine)), rel(level(&b), level(&fine)));
+    assert!(ea < 1e-3 && ea < eb, "default {ea} vs coarse {eb}");
+    let t = format!("{ONE}frequency_grid: {{ ln_step: 2.0 }}\n");
+    let e = error_of("one.yaml", &t);
+    let place = at("one.yaml", &t, "2.0 }");
+    assert!(
+        e.contains(&place) && e.contains("frequency_grid.ln_step") && e.contains("[1e-6, 1]"),
+        "{e}"
+    );
+    let t = format!("{ONE}frequency_grid: {{ points: 4 }}\n");
+    assert!(error_of("one.yaml", &t).contains("points"));
+}

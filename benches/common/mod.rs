@@ -8,6 +8,13 @@ use std::path::Path;
 pub fn load(path: &str) -> Mission {
     let p = Path::new(env!("CARGO_MANIFEST_DIR")).join(path);
     let text = std::fs::read_to_string(&p).expect("shipped mission");
+    load_text(path, &text)
+}
+
+/// Loads mission text as if it were the shipped file `path` (its craft file resolved beside
+/// it): the scaling benchmark's variants of the equal-work mission.
+pub fn load_text(path: &str, text: &str) -> Mission {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join(path);
     let dir = p.parent().expect("mission directory").to_path_buf();
     let mut resolve = |rel: &str| {
         let f = dir.join(rel);
@@ -15,7 +22,7 @@ pub fn load(path: &str) -> Mission {
             .map(|t| (f.display().to_string(), t))
             .map_err(|e| e.to_string())
     };
-    Mission::from_yaml(path, &text, &mut resolve).expect("shipped mission validates")
+    Mission::from_yaml(path, text, &mut resolve).expect("shipped mission validates")
 }
 
 pub const EQUAL_WORK: &str = "benches/data/equal-work.yaml";
@@ -31,11 +38,7 @@ pub fn cells(m: &Mission) -> (usize, usize, usize) {
     };
     let env = acv_loads::environment::Environment::Sea(rule.spectrum(c.hs_m).expect("spectrum"));
     let comps = env
-        .components(
-            c.speed_mps,
-            c.heading_deg.to_radians(),
-            &acv_loads::environment::GridSpec::default(),
-        )
+        .components(c.speed_mps, c.heading_deg.to_radians(), &m.frequency_grid)
         .expect("components");
     (conditions.len(), comps.len(), xs.len())
 }

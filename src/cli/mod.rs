@@ -1002,12 +1002,14 @@ fn print_response_loads(s: &Setup, st: &Stations, res: &ConditionMoments) -> Res
     let cl = st.centreline_index(&s.cfg);
     for kind in LoadKind::ALL {
         let v = res.load(kind);
-        let (imax, mmax) = v
-            .iter()
-            .enumerate()
-            .max_by(|a, b| a.1.m0.total_cmp(&b.1.m0))
-            .map(|(i, m)| (i, *m))
-            .unwrap_or((0, Default::default()));
+        // Of stations equal to round-off (a symmetric craft's port and starboard), the first.
+        let (imax, mmax) = acv_loads::governing::largest(
+            v.iter().map(|m| m.m0),
+            0.0,
+            acv_loads::governing::Prefer::First,
+        )
+        .map(|i| (i, v[i]))
+        .unwrap_or((0, Default::default()));
         let (at, pos) = if kind.is_transverse() {
             (v[cl], st.y_m[imax] + s.cfg.cg_y_m)
         } else {

@@ -43,29 +43,45 @@ fn series(z: Complex64, p: u32) -> Complex64 {
     sum
 }
 
-/// (φ1(z), φ2(z)) for z = −it, together: one sin/cos pair, or one series for |t| < 1
-/// (stopped once a term is below 1e-17 of the sum). φ2 = (φ1 − 1)/z loses at most a factor
-/// 2 in relative accuracy at |z| = 1, where the series takes over.
+/// (φ1(z), φ2(z)) for z = −it, together, in real arithmetic. With u = t²,
+/// φ1 = A(u) − i t B(u) and φ2 = B(u) − i t C(u), where A = Σ (−u)ᵐ/(2m+1)! = sin t / t,
+/// B = Σ (−u)ᵐ/(2m+2)! = (1 − cos t)/t² and C = Σ (−u)ᵐ/(2m+3)! = (t − sin t)/t³.
+///
+/// For |t| < 1 the three series run to a fixed 11 terms by Horner's rule: the first term
+/// left out is below u¹¹/23! < 4e-23, against A ≥ 0.84, B ≥ 0.45, C ≥ 0.158 — under 3e-22 of
+/// each sum, far below one ulp — and the alternating terms decrease, so Horner loses no
+/// digits. From |t| = 1 on, the closed forms: one sin/cos pair, whose cancellation
+/// (t − sin t at t = 1) costs at most a factor 1/C(1) ≈ 6.3 in relative accuracy.
 pub fn phi12_imag(t: f64) -> (Complex64, Complex64) {
-    let z = Complex64::new(0.0, -t);
     if t.abs() < 1.0 {
-        let mut term = Complex64::new(1.0, 0.0); // zⁿ/n!
-        let (mut p1, mut p2) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
-        for n in 0..30 {
-            let a = term / (n + 1) as f64; // zⁿ/(n+1)!
-            let b = a / (n + 2) as f64; // zⁿ/(n+2)!
-            p1 += a;
-            p2 += b;
-            if b.norm() < 1e-17 * p2.norm() && n > 1 {
-                break;
+        let u = t * t;
+        // 1/(n)! for n = 1..=23, the coefficients of A (odd n), B and C.
+        const INV_FACT: [f64; 24] = {
+            let mut f = [1.0; 24];
+            let mut n = 1;
+            while n < 24 {
+                f[n] = f[n - 1] / n as f64;
+                n += 1;
             }
-            term = term * z / (n + 1) as f64;
-        }
-        (p1, p2)
+            f
+        };
+        let horner = |first: usize| {
+            let mut acc = 0.0;
+            let mut m = 11;
+            while m > 0 {
+                m -= 1;
+                acc = INV_FACT[2 * m + first] - u * acc;
+            }
+            acc
+        };
+        let (a, b, c) = (horner(1), horner(2), horner(3));
+        (Complex64::new(a, -t * b), Complex64::new(b, -t * c))
     } else {
         let (sin, cos) = t.sin_cos();
-        let p1 = (Complex64::new(cos, -sin) - 1.0) / z;
-        (p1, (p1 - 1.0) / z)
+        let it = 1.0 / t;
+        let p1 = Complex64::new(sin * it, (cos - 1.0) * it);
+        let p2 = Complex64::new((1.0 - cos) * it * it, (sin - t) * it * it);
+        (p1, p2)
     }
 }
 
@@ -78,19 +94,23 @@ pub fn f01_from(phase0: Complex64, k: f64, d: f64) -> (Complex64, Complex64) {
 
 /// ∫_{s0}^{s} e^{−ikσ} dσ.
 pub fn f0(k: f64, s0: f64, s: f64) -> Complex64 {
-    let d = s - s0;
-    Complex64::from_polar(1.0, -k * s0) * d * phi1(Complex64::new(0.0, -k * d))
+    f01(k, s0, s).0
 }
 
 /// ∫_{s0}^{s} (s − σ) e^{−ikσ} dσ.
 pub fn f1(k: f64, s0: f64, s: f64) -> Complex64 {
-    let d = s - s0;
-    Complex64::from_polar(1.0, -k * s0) * d * d * phi2(Complex64::new(0.0, -k * d))
+    f01(k, s0, s).1
+}
+
+/// (F0, F1) over [s0, s] together: one phase and one [`phi12_imag`].
+pub fn f01(k: f64, s0: f64, s: f64) -> (Complex64, Complex64) {
+    f01_from(Complex64::from_polar(1.0, -k * s0), k, s - s0)
 }
 
 /// ∫_{s0}^{s1} σ e^{−ikσ} dσ = s1·F0 − F1.
 pub fn first_moment(k: f64, s0: f64, s1: f64) -> Complex64 {
-    f0(k, s0, s1) * s1 - f1(k, s0, s1)
+    let (e0, e1) = f01(k, s0, s1);
+    e0 * s1 - e1
 }
 
 /// The planform integrals of e^{−i(k_x x + k_y y)} over [x0, x1] × [y0, y1]:
@@ -118,10 +138,10 @@ impl WaveIntegrals {
     /// The integrals over the rectangle x ∈ [x.0, x.1], y ∈ [y.0, y.1] (m, c.g. axes) of a
     /// component of wavenumber (kx, ky) rad/m; attenuation 1.
     pub fn new(kx: f64, ky: f64, x: (f64, f64), y: (f64, f64)) -> Self {
-        let x0 = f0(kx, x.0, x.1);
-        let x1 = first_moment(kx, x.0, x.1);
-        let y0 = f0(ky, y.0, y.1);
-        let y1 = first_moment(ky, y.0, y.1);
+        let (x0, fx1) = f01(kx, x.0, x.1);
+        let x1 = x0 * x.1 - fx1;
+        let (y0, fy1) = f01(ky, y.0, y.1);
+        let y1 = y0 * y.1 - fy1;
         WaveIntegrals {
             i1: x0 * y0,
             i2: x1 * y0,

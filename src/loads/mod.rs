@@ -21,7 +21,7 @@
 //! M(y_stbd) are the residuals of the equations of motion: they vanish to round-off.
 
 use crate::craft::{Configuration, Planform};
-use crate::dynamics::integrals::{f0, f01_from, f1};
+use crate::dynamics::integrals::{f0, f01, f01_from};
 use crate::dynamics::{hull_spring, surface_spring, Model, Motion};
 use crate::error::{Error, Result};
 use num_complex::Complex64;
@@ -300,6 +300,19 @@ fn nearest(v: &[f64], t: f64) -> usize {
         .unwrap_or(0)
 }
 
+/// The station factors of the polynomial part of a field along one direction (Eqs. 18–28
+/// for q = c0 + c1 s): with d = s − s0 the distance from the edge, V = a d + b d (s + s0)/2
+/// and M = a d²/2 + b d² (s + 2 s0)/6, so per station [d, d (s + s0)/2, d²/2, d² (s + 2s0)/6].
+fn poly_factors(d: &[f64], s: &[f64], s0: f64) -> [Vec<f64>; 4] {
+    let f = |g: &dyn Fn(f64, f64) -> f64| d.iter().zip(s).map(|(&d, &s)| g(d, s)).collect();
+    [
+        f(&|d, _| d),
+        f(&|d, s| d * (s + s0) / 2.0),
+        f(&|d, _| d * d / 2.0),
+        f(&|d, s| d * d * (s + 2.0 * s0) / 6.0),
+    ]
+}
+
 /// The one integrator: a load field → V, M, T along and V, M across, at the stations.
 pub fn integrate(field: &LoadField, pf: &Planform, st: &Stations) -> Sectional {
     let mut integrator = Integrator::new(pf, st);
@@ -307,22 +320,58 @@ pub fn integrate(field: &LoadField, pf: &Planform, st: &Stations) -> Sectional {
     integrator.out.to_sectional()
 }
 
-/// The factors of one plane-wave term e^{−i(k_x x + k_y y)} at the stations of an
-/// [`Integrator`]: F0 = ∫_{x0}^{x} e^{−ik_x ξ} dξ and F1 = ∫_{x0}^{x} (x − ξ) e^{−ik_x ξ} dξ at each
-/// longitudinal station (likewise across with k_y), and the factors across the other
-/// direction, Y0, Y1 (about the c.g.) and X0. They depend on the wave numbers and the
-/// geometry only, not on speed, so the conditions of one sea state, heading and weight share
-/// them.
+/// The station factors of one plane-wave term e^{−ik_x x} (and e^{−ik_y y}) measured from
+/// the planform's aft (port) edge: E0 = ∫_0^d e^{−ik_x ξ} dξ = d φ1(−ik_x d) and
+/// E1 = ∫_0^d (d − ξ) e^{−ik_x ξ} dξ = d² φ2(−ik_x d) at each station's distance d from the
+/// edge. F0 and F1 of the module's integrals are these times the phase e^{−ik_x x0} at the
+/// edge ([`WavePhases`]). They depend on the wave numbers and the edge distances only — not
+/// on speed, nor on the weight condition, which moves the c.g. axes but not the stations
+/// along the hull — so every condition of one sea state and heading shares them.
 #[derive(Debug, Clone, Default, PartialEq)]
-pub struct WaveFactors {
+pub struct StationWaves {
     along: Soa2,
     across: Soa2,
+}
+
+/// The factors of one plane-wave term that depend on where the planform lies in c.g. axes:
+/// the phases e^{−ik_x x0}, e^{−ik_y y0} at the aft and port edges, and the integrals across
+/// the other direction, Y0 = ∫ e^{−ik_y y} dy, Y1 = ∫ y e^{−ik_y y} dy (about the c.g.) and
+/// X0 = ∫ e^{−ik_x x} dx.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct WavePhases {
+    x: Complex64,
+    y: Complex64,
     yf0: Complex64,
     yf1: Complex64,
     xf0: Complex64,
 }
 
-/// (F0, F1) per station, structure of arrays.
+impl WavePhases {
+    /// The factors of wave numbers (k_x, k_y) on planform `pf` (c.g. axes).
+    pub fn new(pf: &Planform, kx: f64, ky: f64) -> WavePhases {
+        let (x0, x1, y0, y1) = (pf.x_aft_m, pf.x_fwd_m, pf.y_port_m, pf.y_stbd_m);
+        let (yf0, yf1) = f01(ky, y0, y1);
+        WavePhases {
+            x: Complex64::from_polar(1.0, -kx * x0),
+            y: Complex64::from_polar(1.0, -ky * y0),
+            yf0,
+            yf1: yf0 * y1 - yf1,
+            xf0: f0(kx, x0, x1),
+        }
+    }
+}
+
+/// What the integrator needs of one wave term of a field: its station factors (shared) and
+/// its phases on this planform.
+#[derive(Debug, Clone, Copy)]
+pub struct WaveFactors<'a> {
+    /// The station factors, from the edges.
+    pub stations: &'a StationWaves,
+    /// The planform's phases.
+    pub phases: WavePhases,
+}
+
+/// (E0, E1) per station, structure of arrays.
 #[derive(Debug, Clone, Default, PartialEq)]
 struct Soa2 {
     f0_re: Vec<f64>,
@@ -332,9 +381,8 @@ struct Soa2 {
 }
 
 impl Soa2 {
-    fn fill(&mut self, k: f64, s0: f64, d: &[f64]) {
-        // The phase at the segment start, once per wave term rather than per station.
-        let phase0 = Complex64::from_polar(1.0, -k * s0);
+    fn fill(&mut self, k: f64, d: &[f64]) {
+        let one = Complex64::new(1.0, 0.0);
         for v in [
             &mut self.f0_re,
             &mut self.f0_im,
@@ -342,9 +390,10 @@ impl Soa2 {
             &mut self.f1_im,
         ] {
             v.clear();
+            v.reserve_exact(d.len());
         }
         for &d in d {
-            let (e0, e1) = f01_from(phase0, k, d);
+            let (e0, e1) = f01_from(one, k, d);
             self.f0_re.push(e0.re);
             self.f0_im.push(e0.im);
             self.f1_re.push(e1.re);
@@ -353,17 +402,12 @@ impl Soa2 {
     }
 }
 
-impl WaveFactors {
-    /// The factors of wave numbers (k_x, k_y) at the integrator's stations.
-    pub fn new(integrator: &Integrator, kx: f64, ky: f64) -> WaveFactors {
-        let pf = &integrator.pf;
-        let (x0, x1, y0, y1) = (pf.x_aft_m, pf.x_fwd_m, pf.y_port_m, pf.y_stbd_m);
-        let mut w = WaveFactors::default();
-        w.along.fill(kx, x0, &integrator.dx);
-        w.across.fill(ky, y0, &integrator.dy);
-        w.yf0 = f0(ky, y0, y1);
-        w.yf1 = w.yf0 * y1 - f1(ky, y0, y1);
-        w.xf0 = f0(kx, x0, x1);
+impl StationWaves {
+    /// The factors of wave numbers (k_x, k_y) at the integrator's edge distances.
+    pub fn new(integrator: &Integrator, kx: f64, ky: f64) -> StationWaves {
+        let mut w = StationWaves::default();
+        w.along.fill(kx, &integrator.dx);
+        w.across.fill(ky, &integrator.dy);
         w
     }
 }
@@ -413,14 +457,106 @@ pub struct Integrator {
     dx: Vec<f64>,
     y: Vec<f64>,
     dy: Vec<f64>,
-    /// x + x0, x + 2 x0 per longitudinal station; y + y0, y + 2 y0 per transverse one.
-    xp: [Vec<f64>; 2],
-    yp: [Vec<f64>; 2],
+    /// The polynomial part's station factors along: d, d (x + x0)/2, d²/2, d² (x + 2x0)/6
+    /// (d = x − x0); across likewise in y ([`poly_factors`]).
+    xp: [Vec<f64>; 4],
+    yp: [Vec<f64>; 4],
     /// The result of the last `integrate_into`.
     pub out: SectionalSoa,
-    own_factors: Vec<WaveFactors>,
-    /// Whether the longitudinal stations increase (then each point's stations are a suffix).
-    x_sorted: bool,
+    own_factors: Vec<StationWaves>,
+    /// Where the last field's point forces stood, and which lie aft of / to port of each
+    /// station (rebuilt only when the positions change: one craft's masses stay put).
+    points: PointOrder,
+    /// Prefix sums of the point forces, in the order of `points` (scratch, reused).
+    sums: PointSums,
+}
+
+/// The point forces' positions sorted along x and across y, and per station the number of
+/// them (in that order) that lie aft of it (to port of it): the forces acting on the part
+/// of the hull aft of a station are a prefix of the sorted list, so the loads of every
+/// point force at every station are prefix sums, O(points + stations) instead of
+/// O(points × stations).
+#[derive(Debug, Clone, Default)]
+struct PointOrder {
+    /// (x, y) of each point as last seen, bit for bit.
+    at: Vec<(u64, u64)>,
+    /// Point indices by increasing x (by y for `by_y`); ties in field order.
+    by_x: Vec<usize>,
+    by_y: Vec<usize>,
+    /// Per longitudinal (transverse) station: how many of `by_x` (`by_y`) lie aft (port).
+    count_x: Vec<usize>,
+    count_y: Vec<usize>,
+}
+
+/// Prefix sums of the sorted point forces F, F·x_p and F·y_p (the first entry is 0).
+#[derive(Debug, Clone, Default)]
+struct PointSums {
+    f: Vec<Complex64>,
+    fx: Vec<Complex64>,
+    fy: Vec<Complex64>,
+}
+
+impl PointSums {
+    fn fill(&mut self, points: &[PointForce], order: &[usize]) {
+        let zero = Complex64::new(0.0, 0.0);
+        for v in [&mut self.f, &mut self.fx, &mut self.fy] {
+            v.clear();
+            v.push(zero);
+        }
+        let (mut f, mut fx, mut fy) = (zero, zero, zero);
+        for &i in order {
+            let p = &points[i];
+            f += p.force_n;
+            fx += p.force_n * p.x_m;
+            fy += p.force_n * p.y_m;
+            self.f.push(f);
+            self.fx.push(fx);
+            self.fy.push(fy);
+        }
+    }
+}
+
+impl PointOrder {
+    /// Brings the order up to date with `points` at the integrator's stations.
+    fn update(&mut self, points: &[PointForce], x: &[f64], x0: f64, y: &[f64], y0: f64) {
+        let same = self.at.len() == points.len()
+            && self
+                .at
+                .iter()
+                .zip(points)
+                .all(|(a, p)| *a == (p.x_m.to_bits(), p.y_m.to_bits()));
+        if same && self.count_x.len() == x.len() && self.count_y.len() == y.len() {
+            return;
+        }
+        self.at = points
+            .iter()
+            .map(|p| (p.x_m.to_bits(), p.y_m.to_bits()))
+            .collect();
+        let sorted = |key: fn(&PointForce) -> f64| {
+            let mut o: Vec<usize> = (0..points.len()).collect();
+            o.sort_by(|&a, &b| key(&points[a]).total_cmp(&key(&points[b])));
+            o
+        };
+        self.by_x = sorted(|p| p.x_m);
+        self.by_y = sorted(|p| p.y_m);
+        // At the free end itself nothing lies aft, even a force standing on the edge; a
+        // force exactly at a station counts as aft of it.
+        let count = |order: &[usize], s: f64, s0: f64, key: fn(&PointForce) -> f64| {
+            if s > s0 {
+                order.partition_point(|&i| key(&points[i]) <= s)
+            } else {
+                0
+            }
+        };
+        self.count_x = x
+            .iter()
+            .map(|&s| count(&self.by_x, s, x0, |p| p.x_m))
+            .collect();
+        self.count_y = y
+            .iter()
+            .map(|&s| count(&self.by_y, s, y0, |p| p.y_m))
+            .collect();
+    }
 }
 
 impl Integrator {
@@ -433,18 +569,44 @@ impl Integrator {
             dx: st.x_m.iter().map(|x| x - x0).collect(),
             y: st.y_m.clone(),
             dy: st.y_m.iter().map(|y| y - y0).collect(),
-            xp: [
-                st.x_m.iter().map(|x| x + x0).collect(),
-                st.x_m.iter().map(|x| x + 2.0 * x0).collect(),
-            ],
-            yp: [
-                st.y_m.iter().map(|y| y + y0).collect(),
-                st.y_m.iter().map(|y| y + 2.0 * y0).collect(),
-            ],
+            xp: Default::default(),
+            yp: Default::default(),
             out: SectionalSoa::default(),
             own_factors: Vec::new(),
-            x_sorted: st.x_m.windows(2).all(|w| w[0] <= w[1]),
+            points: PointOrder::default(),
+            sums: PointSums::default(),
         }
+        .with_poly_factors()
+    }
+
+    fn with_poly_factors(mut self) -> Integrator {
+        self.xp = poly_factors(&self.dx, &self.x, self.pf.x_aft_m);
+        self.yp = poly_factors(&self.dy, &self.y, self.pf.y_port_m);
+        self
+    }
+
+    /// [`Integrator::new`] with each station's distance from the aft and port edges given
+    /// (`dx[i]` for `st.x_m[i]`, `dy[j]` for `st.y_m[j]`), as measured in the user's axes:
+    /// then they are the same to the bit for every weight condition, whose c.g. axes differ,
+    /// and one [`StationWaves`] table serves them all.
+    ///
+    /// # Panics
+    /// If the distance lists do not match the stations in length.
+    pub fn with_edge_distances(pf: &Planform, st: &Stations, dx: &[f64], dy: &[f64]) -> Integrator {
+        assert!(
+            dx.len() == st.x_m.len() && dy.len() == st.y_m.len(),
+            "one distance per station"
+        );
+        let mut i = Integrator::new(pf, st);
+        i.dx = dx.to_vec();
+        i.dy = dy.to_vec();
+        i.with_poly_factors()
+    }
+
+    /// Each station's distance from the aft edge (longitudinal) and the port edge
+    /// (transverse), m: what its [`StationWaves`] depend on.
+    pub fn edge_distances(&self) -> (&[f64], &[f64]) {
+        (&self.dx, &self.dy)
     }
 
     /// Station counts (along, across).
@@ -455,23 +617,31 @@ impl Integrator {
     /// Integrates `field` into `self.out`. `factors`: the [`WaveFactors`] of each of the
     /// field's wave terms for this integrator, if the caller holds them; otherwise they are
     /// computed here.
-    pub fn integrate_into(&mut self, field: &LoadField, factors: Option<&[&WaveFactors]>) {
+    pub fn integrate_into(&mut self, field: &LoadField, factors: Option<&[WaveFactors<'_>]>) {
         if factors.is_none() {
-            let own: Vec<WaveFactors> = field
+            let own: Vec<StationWaves> = field
                 .waves
                 .iter()
-                .map(|w| WaveFactors::new(self, w.kx_rad_per_m, w.ky_rad_per_m))
+                .map(|w| StationWaves::new(self, w.kx_rad_per_m, w.ky_rad_per_m))
                 .collect();
             self.own_factors = own;
         }
         // The result is written through a moved-out buffer so the stages below can borrow
         // the integrator's tables (and its own factors) while they fill it.
         let mut out = std::mem::take(&mut self.out);
-        let own: Vec<&WaveFactors>;
+        let own: Vec<WaveFactors<'_>>;
         let factors = match factors {
             Some(f) => f,
             None => {
-                own = self.own_factors.iter().collect();
+                own = self
+                    .own_factors
+                    .iter()
+                    .zip(&field.waves)
+                    .map(|(s, w)| WaveFactors {
+                        stations: s,
+                        phases: WavePhases::new(&self.pf, w.kx_rad_per_m, w.ky_rad_per_m),
+                    })
+                    .collect();
                 &own
             }
         };
@@ -486,9 +656,16 @@ impl Integrator {
             out.re[k].resize(n, 0.0);
             out.im[k].resize(n, 0.0);
         }
+        let (x0, y0) = (self.pf.x_aft_m, self.pf.y_port_m);
+        self.points.update(&field.points, &self.x, x0, &self.y, y0);
+        let mut sums = std::mem::take(&mut self.sums);
         self.along_distributed(field, factors, &mut out);
-        self.along_points(field, &mut out);
+        sums.fill(&field.points, &self.points.by_x);
+        self.along_points(&sums, &mut out);
         self.across(field, factors, &mut out);
+        sums.fill(&field.points, &self.points.by_y);
+        self.across_points(&sums, &mut out);
+        self.sums = sums;
         self.out = out;
     }
 
@@ -497,7 +674,7 @@ impl Integrator {
     fn along_distributed(
         &self,
         field: &LoadField,
-        factors: &[&WaveFactors],
+        factors: &[WaveFactors<'_>],
         out: &mut SectionalSoa,
     ) {
         let (y0, y1) = (self.pf.y_port_m, self.pf.y_stbd_m);
@@ -515,18 +692,21 @@ impl Integrator {
         let cxb = cx * bw;
         let t0 = c0 * sy1 + cy * sy2;
         let cxs = cx * sy1;
+        // In real arithmetic over the station factors, so the loop vectorises.
+        let [p1, p2, q1, q2] = &self.xp;
         for s in 0..nx {
-            let (d, xp, x2) = (self.dx[s], self.xp[0][s], self.xp[1][s]);
-            let a0d = a0 * d;
-            let cxbd = cxb * d;
-            let v = a0d + cxbd * xp / 2.0;
-            let m = a0d * d / 2.0 + cxbd * d * x2 / 6.0;
-            let t = t0 * d + cxs * d * xp / 2.0;
-            (vr[s], vi[s], mr[s], mi[s], tr[s], ti[s]) = (v.re, v.im, m.re, m.im, t.re, t.im);
+            let (p1, p2, q1, q2) = (p1[s], p2[s], q1[s], q2[s]);
+            vr[s] = a0.re * p1 + cxb.re * p2;
+            vi[s] = a0.im * p1 + cxb.im * p2;
+            mr[s] = a0.re * q1 + cxb.re * q2;
+            mi[s] = a0.im * q1 + cxb.im * q2;
+            tr[s] = t0.re * p1 + cxs.re * p2;
+            ti[s] = t0.im * p1 + cxs.im * p2;
         }
         for (w, f) in field.waves.iter().zip(factors) {
-            let (a, b) = (w.amplitude_pa * f.yf0, w.amplitude_pa * f.yf1);
-            let e = &f.along;
+            let ax = w.amplitude_pa * f.phases.x;
+            let (a, b) = (ax * f.phases.yf0, ax * f.phases.yf1);
+            let e = &f.stations.along;
             for s in 0..nx {
                 let (e0r, e0i, e1r, e1i) = (e.f0_re[s], e.f0_im[s], e.f1_re[s], e.f1_im[s]);
                 vr[s] += a.re * e0r - a.im * e0i;
@@ -539,49 +719,44 @@ impl Integrator {
         }
     }
 
-    /// Adds the field's point forces to the loads along the hull (rows 0–2 of `out`).
-    fn along_points(&self, field: &LoadField, out: &mut SectionalSoa) {
-        let x0 = self.pf.x_aft_m;
+    /// Adds the field's point forces to the loads along the hull (rows 0–2 of `out`), from
+    /// their prefix sums in x order: the forces aft of station x give V = ΣF,
+    /// M = Σ F (x − x_p) = x ΣF − Σ F x_p and T = Σ F y_p.
+    fn along_points(&self, sums: &PointSums, out: &mut SectionalSoa) {
         let [vr, mr, tr, _, _] = &mut out.re;
         let [vi, mi, ti, _, _] = &mut out.im;
-        // Point forces in field order; at the aft end itself nothing lies aft, even a force
-        // standing on the edge.
-        for p in &field.points {
-            let f = p.force_n;
-            // Sorted stations: the ones aft of which the point lies are a suffix, so the
-            // loop runs without a test (the same additions, in the same order).
-            let from = if self.x_sorted {
-                self.x.partition_point(|&x| !(p.x_m <= x && x > x0))
-            } else {
-                0
-            };
-            let rows = self.x[from..]
-                .iter()
-                .zip(&mut vr[from..])
-                .zip(&mut vi[from..])
-                .zip(&mut mr[from..])
-                .zip(&mut mi[from..])
-                .zip(&mut tr[from..])
-                .zip(&mut ti[from..]);
-            for ((((((&x, vr), vi), mr), mi), tr), ti) in rows {
-                if self.x_sorted || (p.x_m <= x && x > x0) {
-                    let l = x - p.x_m;
-                    *vr += f.re;
-                    *vi += f.im;
-                    *mr += f.re * l;
-                    *mi += f.im * l;
-                    *tr += f.re * p.y_m;
-                    *ti += f.im * p.y_m;
-                }
-            }
+        for (s, &k) in self.points.count_x.iter().enumerate() {
+            let (f, fx, fy) = (sums.f[k], sums.fx[k], sums.fy[k]);
+            let x = self.x[s];
+            vr[s] += f.re;
+            vi[s] += f.im;
+            mr[s] += f.re * x - fx.re;
+            mi[s] += f.im * x - fx.im;
+            tr[s] += fy.re;
+            ti[s] += fy.im;
         }
     }
 
-    /// Transverse shear and bending (rows 3–4 of `out`) of the whole field, overwriting
-    /// `out`: distributed pressure, wave terms and point forces.
-    fn across(&self, field: &LoadField, factors: &[&WaveFactors], out: &mut SectionalSoa) {
+    /// Adds the field's point forces to the transverse loads (rows 3–4 of `out`), from
+    /// their prefix sums in y order: V = ΣF, M = y ΣF − Σ F y_p.
+    fn across_points(&self, sums: &PointSums, out: &mut SectionalSoa) {
+        let [_, _, _, svr, smr] = &mut out.re;
+        let [_, _, _, svi, smi] = &mut out.im;
+        for (s, &k) in self.points.count_y.iter().enumerate() {
+            let (f, fy) = (sums.f[k], sums.fy[k]);
+            let y = self.y[s];
+            svr[s] += f.re;
+            svi[s] += f.im;
+            smr[s] += f.re * y - fy.re;
+            smi[s] += f.im * y - fy.im;
+        }
+    }
+
+    /// Transverse shear and bending (rows 3–4 of `out`) of the field's distributed pressure
+    /// and wave terms, overwriting `out`.
+    fn across(&self, field: &LoadField, factors: &[WaveFactors<'_>], out: &mut SectionalSoa) {
         let pf = self.pf;
-        let (x0, x1, y0) = (pf.x_aft_m, pf.x_fwd_m, pf.y_port_m);
+        let (x0, x1) = (pf.x_aft_m, pf.x_fwd_m);
         let [c0, cx, cy] = field.poly;
         let lw = x1 - x0;
         let sx1 = (x1 * x1 - x0 * x0) / 2.0;
@@ -592,36 +767,23 @@ impl Integrator {
         // Across: V = a0 d + c_y L d (y + y0)/2, M = a0 d²/2 + c_y L d² (y + 2y0)/6.
         let a0 = c0 * lw + cx * sx1;
         let cyl = cy * lw;
+        let [p1, p2, q1, q2] = &self.yp;
         for s in 0..ny {
-            let (d, yp, y2) = (self.dy[s], self.yp[0][s], self.yp[1][s]);
-            let a0d = a0 * d;
-            let cyld = cyl * d;
-            let v = a0d + cyld * yp / 2.0;
-            let m = a0d * d / 2.0 + cyld * d * y2 / 6.0;
-            (svr[s], svi[s], smr[s], smi[s]) = (v.re, v.im, m.re, m.im);
+            let (p1, p2, q1, q2) = (p1[s], p2[s], q1[s], q2[s]);
+            svr[s] = a0.re * p1 + cyl.re * p2;
+            svi[s] = a0.im * p1 + cyl.im * p2;
+            smr[s] = a0.re * q1 + cyl.re * q2;
+            smi[s] = a0.im * q1 + cyl.im * q2;
         }
         for (w, f) in field.waves.iter().zip(factors) {
-            let a = w.amplitude_pa * f.xf0;
-            let e = &f.across;
+            let a = w.amplitude_pa * f.phases.y * f.phases.xf0;
+            let e = &f.stations.across;
             for s in 0..ny {
                 let (e0r, e0i, e1r, e1i) = (e.f0_re[s], e.f0_im[s], e.f1_re[s], e.f1_im[s]);
                 svr[s] += a.re * e0r - a.im * e0i;
                 svi[s] += a.re * e0i + a.im * e0r;
                 smr[s] += a.re * e1r - a.im * e1i;
                 smi[s] += a.re * e1i + a.im * e1r;
-            }
-        }
-        for p in &field.points {
-            let f = p.force_n;
-            for s in 0..ny {
-                let y = self.y[s];
-                if p.y_m <= y && y > y0 {
-                    let l = y - p.y_m;
-                    svr[s] += f.re;
-                    svi[s] += f.im;
-                    smr[s] += f.re * l;
-                    smi[s] += f.im * l;
-                }
             }
         }
     }

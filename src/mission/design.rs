@@ -24,19 +24,22 @@ use crate::loads::{LoadKind, Stations};
 use crate::slam::cases::{Contact, SdResult};
 
 /// Index and value of the largest (`sign` = 1) or smallest (`sign` = −1) entry, the first
-/// one on ties (so the station reported is deterministic); (0, 0) for an empty or all-NaN
-/// slice.
+/// of those equal to round-off of the slice's largest magnitude ([`crate::governing`]: so
+/// the station reported is deterministic and a round-off change cannot move it); (0, 0) for
+/// an empty or all-NaN slice.
 pub fn extreme(v: &[f64], sign: f64) -> (usize, f64) {
-    let mut best = (0, f64::NAN);
-    for (i, x) in v.iter().enumerate() {
-        if best.1.is_nan() || sign * x > sign * best.1 {
-            best = (i, *x);
-        }
+    let floor = v
+        .iter()
+        .filter(|x| !x.is_nan())
+        .fold(0.0, |m: f64, x| m.max(x.abs()));
+    match crate::governing::largest(
+        v.iter().map(|x| sign * x),
+        floor,
+        crate::governing::Prefer::First,
+    ) {
+        Some(i) => (i, v[i]),
+        None => (0, 0.0),
     }
-    if best.1.is_nan() {
-        best.1 = 0.0;
-    }
-    best
 }
 
 /// Kσ = design level / σ of one condition, with the condition it belongs to.

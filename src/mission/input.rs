@@ -52,6 +52,10 @@ pub struct MissionFile {
     /// probability split between χ and −χ (default true).
     #[serde(default)]
     pub headings_from_both_sides: Option<bool>,
+    /// The frequency grid of the sea regimes' spectral sums (default ln_step 0.05, 4 points
+    /// per panel, tail fraction 1e-7); terrain regimes keep their own (ln_step 0.1).
+    #[serde(default)]
+    pub frequency_grid: Option<FrequencyGridIn>,
 }
 
 /// The JSON Schema of the mission file (see `docs/input-format.md`), as `acv-loads schema
@@ -61,4 +65,21 @@ pub fn schema() -> String {
         "acv-loads mission file",
         "A mission for acv-loads: the craft file, the operating fractions, regimes and options. A number is plain (in the file's `units`, else the craft's) or a string with its unit (\"35 kn\"). See docs/input-format.md.",
     )
+}
+
+/// `frequency_grid:` the quadrature of the sea regimes' spectral sums (Lavis & Bartholomew
+/// 1975 Eq. 14 as a sum over absolute wave frequency), each key optional with its default.
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FrequencyGridIn {
+    /// Panel width as a step in ln(frequency), Δω/ω (default 0.05; 1e-6 to 1).
+    #[serde(default)]
+    pub ln_step: Option<Spanned<f64>>,
+    /// Gauss–Legendre points per panel (default 4; 1 to 64).
+    #[serde(default)]
+    pub points_per_panel: Option<Spanned<usize>>,
+    /// Fraction of the spectrum's variance left outside the grid, both tails together
+    /// (default 1e-7; 1e-15 to 1e-3).
+    #[serde(default)]
+    pub tail_fraction: Option<Spanned<f64>>,
 }

@@ -240,6 +240,7 @@ impl DesignEnvelope {
         landing: &[(Contact, PerKind<Vec<f64>>)],
         kind: LoadKind,
     ) -> DesignEnvelope {
+        use crate::governing::{largest, smallest, Prefer};
         let n = e.upper.len();
         let mut d = DesignEnvelope {
             upper: e.upper.clone(),
@@ -247,16 +248,27 @@ impl DesignEnvelope {
             upper_case: vec![DesignCase::SeawayAndSlam; n],
             lower_case: vec![DesignCase::SeawayAndSlam; n],
         };
-        for (contact, loads) in landing {
-            for (i, &v) in loads[kind].iter().enumerate().take(n) {
-                if v > d.upper[i] {
-                    d.upper[i] = v;
-                    d.upper_case[i] = DesignCase::Landing(*contact);
-                }
-                if v < d.lower[i] {
-                    d.lower[i] = v;
-                    d.lower_case[i] = DesignCase::Landing(*contact);
-                }
+        let at = |l: &PerKind<Vec<f64>>, i: usize| l[kind].get(i).copied().unwrap_or(f64::NAN);
+        // Round-off is judged against the column's largest magnitude over every case (the
+        // free ends, where all cases vanish, stay seaway-and-slam); of cases equal to
+        // round-off the first listed governs: seaway-and-slam, then landing in order.
+        let floor = (0..n)
+            .flat_map(|i| {
+                let land = landing.iter().map(move |(_, l)| at(l, i));
+                [e.upper[i], e.lower[i]].into_iter().chain(land)
+            })
+            .filter(|v| !v.is_nan())
+            .fold(0.0, |m: f64, v| m.max(v.abs()));
+        for i in 0..n {
+            let column =
+                |own: f64| std::iter::once(own).chain(landing.iter().map(|(_, l)| at(l, i)));
+            if let Some(k) = largest(column(e.upper[i]), floor, Prefer::First).filter(|&k| k > 0) {
+                d.upper[i] = at(&landing[k - 1].1, i);
+                d.upper_case[i] = DesignCase::Landing(landing[k - 1].0);
+            }
+            if let Some(k) = smallest(column(e.lower[i]), floor, Prefer::First).filter(|&k| k > 0) {
+                d.lower[i] = at(&landing[k - 1].1, i);
+                d.lower_case[i] = DesignCase::Landing(landing[k - 1].0);
             }
         }
         d
@@ -620,12 +632,19 @@ fn simulated_point_laws(
 /// The point driving the bending slam (`centre`: the largest design force on the
 /// centreline) or the torsion slam (the largest off the centreline).
 pub(crate) fn pick_point(points: &[PointSlam], centre: bool) -> Option<usize> {
-    points
+    // Of points equal to round-off (a symmetric pair), the first listed.
+    let candidates = points
         .iter()
         .enumerate()
         .filter(|(_, p)| (p.y_m.abs() < 1e-9) == centre)
-        .max_by(|a, b| a.1.design_force_n.total_cmp(&b.1.design_force_n))
-        .map(|(i, _)| i)
+        .map(|(i, p)| (i, p.design_force_n))
+        .collect::<Vec<_>>();
+    let best = crate::governing::largest(
+        candidates.iter().map(|c| c.1),
+        0.0,
+        crate::governing::Prefer::First,
+    );
+    best.map(|b| candidates[b].0)
 }
 
 /// The static loads of every weight condition (craft order) at the stations.

@@ -69,6 +69,8 @@ pub struct Mission {
     /// Each oblique heading's probability is split between waves from port (χ) and from
     /// starboard (−χ): a symmetric craft then gets symmetric loads and bow-corner slams.
     pub headings_from_both_sides: bool,
+    /// The frequency grid of the sea regimes (`frequency_grid`, default `GridSpec::default()`).
+    pub frequency_grid: crate::environment::GridSpec,
     /// The craft file's and the mission file's values outside their plausible range (each
     /// inside its hard bound), craft first, in file order.
     pub warnings: Vec<crate::warning::Warning>,
@@ -112,6 +114,7 @@ impl Mission {
             },
             craft.gravity_mps2,
         )?;
+        let frequency_grid = options::frequency_grid(&v, raw.frequency_grid.as_ref())?;
         warnings.extend(v.into_warnings());
         Ok(Mission {
             name: raw.name,
@@ -127,6 +130,7 @@ impl Mission {
             modal_combination: opts.modal_combination,
             landing_deceleration_mps2: opts.landing_deceleration_mps2,
             headings_from_both_sides: raw.headings_from_both_sides.unwrap_or(true),
+            frequency_grid,
             warnings,
         })
     }

@@ -2,10 +2,13 @@
 //! 50 operating hours, MIL-A-8866), how seaway levels are spread along the hull, the
 //! combination rule of the envelopes (Lavis & Bartholomew 1975 §F as published, or DESIGN §7's consistent
 //! one), the modal superposition of the structural-dynamic slam, the landing deceleration
-//! (default 2 g) and whether oblique headings stand for waves from either side.
+//! (default 2 g), whether oblique headings stand for waves from either side, and the
+//! frequency grid of the sea regimes' spectral sums (`frequency_grid`, default
+//! [`GridSpec::default`]).
 
 use super::run::SeawayLevels;
 use crate::combine::Rule;
+use crate::environment::GridSpec;
 use crate::error::Result;
 use crate::error::Spanned;
 use crate::slam::modes::ModalCombination;
@@ -124,4 +127,45 @@ fn named<T: Copy>(
         Some((_, t)) => Ok(*t),
         None => Err(v.src.invalid(s, field, message(&s.value))),
     }
+}
+
+/// The sea regimes' frequency grid: the defaults with the keys given, each checked against
+/// the grid's own bounds (`GridSpec::validate`), an error naming the key.
+pub(crate) fn frequency_grid(
+    v: &Fields,
+    raw: Option<&super::input::FrequencyGridIn>,
+) -> Result<GridSpec> {
+    let mut g = GridSpec::default();
+    let Some(raw) = raw else {
+        return Ok(g);
+    };
+    let check = |g: &GridSpec, field: &str, place: &dyn Fn(String) -> crate::error::Error| match g
+        .validate()
+    {
+        Err(crate::environment::SpectrumError::InvalidGrid { name, reason, .. })
+            if field.ends_with(name) =>
+        {
+            Err(place(format!("the grid's `{name}` {reason}")))
+        }
+        _ => Ok(()),
+    };
+    if let Some(s) = &raw.ln_step {
+        g.ln_step = s.value;
+        check(&g, "frequency_grid.ln_step", &|m| {
+            v.src.invalid(s, "frequency_grid.ln_step", m)
+        })?;
+    }
+    if let Some(s) = &raw.points_per_panel {
+        g.points_per_panel = s.value;
+        check(&g, "frequency_grid.points_per_panel", &|m| {
+            v.src.invalid(s, "frequency_grid.points_per_panel", m)
+        })?;
+    }
+    if let Some(s) = &raw.tail_fraction {
+        g.tail_fraction = s.value;
+        check(&g, "frequency_grid.tail_fraction", &|m| {
+            v.src.invalid(s, "frequency_grid.tail_fraction", m)
+        })?;
+    }
+    Ok(g)
 }

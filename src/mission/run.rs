@@ -83,9 +83,10 @@ impl SeawayLevels {
 /// Which condition a Kσ belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum KSigmaCondition {
-    /// The most probable condition (the last of equals, in enumeration order).
+    /// The most probable condition (the last of equals to round-off, in enumeration order).
     MostFrequent,
-    /// The condition with the largest σ at the reference station (the last of equals).
+    /// The condition with the largest σ at the reference station (the last of equals to
+    /// round-off).
     MostSevere,
 }
 
@@ -132,7 +133,8 @@ pub struct MissionResult {
     /// Hard-structure point names, in motion-channel order (submergence, velocity pairs).
     pub hard_points: Vec<String>,
     /// Frequency-grid check on the condition dominating mid-section bending: the largest
-    /// relative rms change when the step is halved (Err: it did not converge, and why).
+    /// relative change of an rms or rate rms (√m0, √m2) when the step is halved (Err: it did
+    /// not converge, and why).
     pub grid_check: Option<(usize, std::result::Result<f64, std::sync::Arc<Error>>)>,
 }
 
@@ -205,7 +207,8 @@ impl MissionResult {
             KSigmaCondition::MostFrequent => self.conditions[c].condition.probability,
             KSigmaCondition::MostSevere => self.conditions[c].moments.load(kind)[i].rms(),
         };
-        (0..n).max_by(|a, b| key(*a).total_cmp(&key(*b)))
+        // The last of equals (to round-off: crate::governing), as documented on the variants.
+        crate::governing::largest((0..n).map(key), 0.0, crate::governing::Prefer::Last)
     }
 
     /// Kσ = L_1/50 / σ at mid-section for the most frequent and the most severe condition
@@ -390,6 +393,17 @@ impl Mission {
         (xs, ys)
     }
 
+    /// Each station's distance from the cushion's aft edge (along) and port edge (across),
+    /// m, in the order of [`Mission::station_lists`]: the same for every weight condition.
+    pub fn edge_distances(&self) -> (Vec<f64>, Vec<f64>) {
+        let (l, b) = (self.craft.length_m, self.craft.beam_m);
+        let (xs, ys) = self.station_lists();
+        (
+            xs.iter().map(|x| x.clamp(0.0, l)).collect(),
+            ys.iter().map(|y| (y + b / 2.0).clamp(0.0, b)).collect(),
+        )
+    }
+
     /// Runs every condition. `progress(done, total)` is called as conditions finish (from
     /// worker threads); the library itself never prints.
     pub fn run(&self, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<MissionResult> {
@@ -532,6 +546,10 @@ impl Mission {
         tick: &(dyn Fn() + Sync),
     ) -> Vec<(usize, Result<ConditionResult>)> {
         let mut geometries: Vec<Geometry> = Vec::new();
+        // The station wave factors of the group, by the stations' edge distances (one
+        // table for every weight and regime: the distances are measured in user axes).
+        let mut waves: Vec<(EdgeBits, WaveTables)> = Vec::new();
+        let distances = self.edge_distances();
         let mut out = Vec::with_capacity(members.len());
         for &i in members {
             let c = &conditions[i];
@@ -550,17 +568,26 @@ impl Mission {
                             let g = match geometries.iter().position(|g| g.fits(p, &channels)) {
                                 Some(g) => g,
                                 None => {
-                                    geometries.push(Geometry::new(&model, p, channels));
+                                    let g = Geometry::new(&model, p, channels, &distances);
+                                    geometries.push(g);
                                     geometries.len() - 1
                                 }
                             };
                             let g = &mut geometries[g];
+                            let key = edge_bits(&g.integrator);
+                            let w = match waves.iter().position(|(k, _)| *k == key) {
+                                Some(w) => w,
+                                None => {
+                                    waves.push((key, WaveTables::new(&p.comps, &g.integrator)));
+                                    waves.len() - 1
+                                }
+                            };
                             Ok(model_moments(
                                 &model,
                                 &p.comps,
                                 &g.channels,
                                 &g.tables,
-                                Some((&mut g.integrator, &g.waves)),
+                                Some((&mut g.integrator, &waves[w].1)),
                             ))
                         }
                     };
@@ -584,7 +611,7 @@ impl Mission {
         Ok(match &self.regimes[c.regime_index].surface {
             Surface::Sea { rule, .. } => (
                 Environment::Sea(rule.spectrum(c.hs_m)?),
-                GridSpec::default(),
+                self.frequency_grid,
             ),
             // The ridge spectrum spans many decades of μ; a coarser log step still converges
             // (environment tests: 6e-4 at ln_step 0.1).
@@ -687,20 +714,39 @@ struct Geometry {
     st: Stations,
     channels: Vec<MotionChannel>,
     tables: GeometryTables,
-    waves: WaveTables,
     integrator: Integrator,
 }
 
+/// The bits of an integrator's edge distances: the key of its station wave factors.
+type EdgeBits = (Vec<u64>, Vec<u64>);
+
+fn edge_bits(i: &Integrator) -> EdgeBits {
+    let (dx, dy) = i.edge_distances();
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect();
+    (bits(dx), bits(dy))
+}
+
 impl Geometry {
-    fn new(model: &Model, p: &Prepared, channels: Vec<MotionChannel>) -> Self {
+    /// `distances`: the stations' distances from the aft and port edges (user axes), used
+    /// when they match the condition's stations one to one.
+    fn new(
+        model: &Model,
+        p: &Prepared,
+        channels: Vec<MotionChannel>,
+        distances: &(Vec<f64>, Vec<f64>),
+    ) -> Self {
         let pf = p.cfg.planform;
-        let integrator = Integrator::new(&pf, &p.st);
+        let (dx, dy) = distances;
+        let integrator = if dx.len() == p.st.x_m.len() && dy.len() == p.st.y_m.len() {
+            Integrator::with_edge_distances(&pf, &p.st, dx, dy)
+        } else {
+            Integrator::new(&pf, &p.st)
+        };
         Geometry {
             planform: pf,
             surface_depth_m: p.cfg.surface_depth_m,
             st: p.st.clone(),
             tables: GeometryTables::new(model, &p.comps, &channels),
-            waves: WaveTables::new(&p.comps, &integrator),
             channels,
             integrator,
         }

@@ -172,7 +172,8 @@ impl From<&crate::warning::Warning> for InputWarning {
 pub struct GridCheck {
     /// Index of the condition checked (in conditions.csv).
     pub condition: usize,
-    /// Largest relative rms change when the frequency step is halved.
+    /// Largest relative change of an rms or rate rms (√m0, √m2) when the frequency step is
+    /// halved.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub relative_rms_change_on_halving: Option<f64>,
     /// Why the grid did not converge.

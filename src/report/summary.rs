@@ -103,7 +103,7 @@ impl MissionReport<'_> {
         }
         match &r.grid_check {
             Some((d, Ok(change))) => {
-                let _ = writeln!(s, "  frequency-grid check on condition {d} (dominant at mid-section bending): the rms changes by {change:.1e} when the step is halved");
+                let _ = writeln!(s, "  frequency-grid check on condition {d} (dominant at mid-section bending): the rms of a response or of its rate changes by {change:.1e} when the step is halved");
             }
             Some((d, Err(e))) => {
                 w.push(format!("the frequency-grid check on condition {d} (dominant at mid-section bending) did not converge: {e}; the spectral sums may be under-resolved"));

@@ -310,33 +310,36 @@ pub fn condition_moments(
 }
 
 /// The station wave factors of every component of an input at an integrator's stations:
-/// they depend on the wave numbers and the geometry only, so every condition of one sea
-/// state, heading and geometry (all its speeds) shares one table.
+/// they depend on the wave numbers and the stations' distances from the edges only, so
+/// every condition of one sea state and heading (all its speeds and weights) shares one
+/// table ([`loads::StationWaves`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct WaveTables {
     /// One per component, in the input's order.
-    pub factors: Vec<loads::WaveFactors>,
+    pub stations: Vec<loads::StationWaves>,
 }
 
 impl WaveTables {
     /// The tables of `components` at the stations of `integrator`.
     pub fn new(components: &[Component], integrator: &Integrator) -> WaveTables {
         WaveTables {
-            factors: components
+            stations: components
                 .iter()
-                .map(|c| loads::WaveFactors::new(integrator, c.kx_rad_per_m, c.ky_rad_per_m))
+                .map(|c| loads::StationWaves::new(integrator, c.kx_rad_per_m, c.ky_rad_per_m))
                 .collect(),
         }
     }
 }
 
 /// What one geometry (planform in c.g. axes, surface depth, motion channels) needs per
-/// component whatever the speed: the planform integrals and each channel's footprint-averaged
-/// surface elevation.
+/// component whatever the speed: the planform integrals, the wave phases on the planform and
+/// each channel's footprint-averaged surface elevation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GeometryTables {
     /// The planform integrals per component.
     pub integrals: Vec<WaveIntegrals>,
+    /// The wave phases on the planform per component (for the sectional loads).
+    pub phases: Vec<loads::WavePhases>,
     /// Per component, per motion channel (0 for channels without a surface).
     pub surfaces: Vec<Complex64>,
 }
@@ -370,10 +373,15 @@ impl GeometryTables {
                 surfaces.push(surface);
             }
         }
+        let pf = &model.cfg.planform;
         GeometryTables {
             integrals: components
                 .iter()
                 .map(|c| model.integrals(c.kx_rad_per_m, c.ky_rad_per_m))
+                .collect(),
+            phases: components
+                .iter()
+                .map(|c| loads::WavePhases::new(pf, c.kx_rad_per_m, c.ky_rad_per_m))
                 .collect(),
             surfaces,
         }
@@ -413,7 +421,11 @@ pub fn model_moments(
         let s = match loads.as_mut() {
             Some((integrator, tables)) => {
                 loads::seaway_field_into(model, &motion, false, &mut field);
-                integrator.integrate_into(&field, Some(&[&tables.factors[j]]));
+                let f = loads::WaveFactors {
+                    stations: &tables.stations[j],
+                    phases: shared.phases[j],
+                };
+                integrator.integrate_into(&field, Some(&[f]));
                 Some(LoadValues::Split(&integrator.out))
             }
             None => None,
@@ -430,16 +442,25 @@ pub fn model_moments(
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub struct Convergence {
-    /// Largest relative change of any rms (motions: of the channel; loads: of the
-    /// distribution's largest rms) when the grid step was last halved.
+    /// Largest relative change of any rms or rate rms, √m0 or √m2 (motions: of the
+    /// channel; loads: of the distribution's largest) when the grid step was last halved
+    /// ([`largest_change`]).
     pub relative_change: f64,
     /// The grid the returned moments were computed on.
     pub grid: crate::environment::GridSpec,
 }
 
 /// The largest relative change of any rms between two results of one condition (the
-/// grid-convergence measure).
+/// grid-convergence measure), of the responses (√m0) and of their rates (√m2, the rms of
+/// the time derivative): the mean frequency f_e = √m2 / 2π√m0 that the long-term rates
+/// (Eq. 16) carry has settled when both have.
 pub fn largest_change(a: &ConditionMoments, b: &ConditionMoments) -> f64 {
+    let rms2 = |m: &Moments| m.m2.sqrt();
+    largest_change_of(a, b, Moments::rms).max(largest_change_of(a, b, rms2))
+}
+
+/// [`largest_change`] of one root moment `of` (√m0 or √m2).
+fn largest_change_of(a: &ConditionMoments, b: &ConditionMoments, of: fn(&Moments) -> f64) -> f64 {
     let rel = |x: f64, y: f64, scale: f64| {
         if scale > 0.0 {
             (x - y).abs() / scale
@@ -449,20 +470,20 @@ pub fn largest_change(a: &ConditionMoments, b: &ConditionMoments) -> f64 {
     };
     let mut worst: f64 = 0.0;
     // A response that is zero by symmetry (roll in head seas) is round-off; 1e-10 in SI
-    // (m, rad, Pa, m/s²) is far below any real response to a sea state.
+    // (m, rad, Pa, m/s², and per second for the rates) is far below any real response.
     for (p, q) in a.motions.iter().zip(&b.motions) {
-        worst = worst.max(rel(p.rms(), q.rms(), q.rms().max(1e-10)));
+        worst = worst.max(rel(of(p), of(q), of(q).max(1e-10)));
     }
-    // Loads: relative to the distribution's largest rms, but not below 1e-6 of the largest
-    // load of the same kind (force or moment), for the same reason.
-    let peak = |k: usize| b.loads[k].iter().map(|m| m.rms()).fold(0.0, f64::max);
+    // Loads: relative to the distribution's largest value, but not below 1e-6 of the
+    // largest load of the same kind (force or moment), for the same reason.
+    let peak = |k: usize| b.loads[k].iter().map(of).fold(0.0, f64::max);
     let force = peak(0).max(peak(3));
     let moment = peak(1).max(peak(2)).max(peak(4));
     for (k, (pa, qa)) in a.loads.iter().zip(&b.loads).enumerate() {
         let floor = 1e-6 * if matches!(k, 0 | 3) { force } else { moment };
         let scale = peak(k).max(floor);
         for (p, q) in pa.iter().zip(qa) {
-            worst = worst.max(rel(p.rms(), q.rms(), scale));
+            worst = worst.max(rel(of(p), of(q), scale));
         }
     }
     worst
