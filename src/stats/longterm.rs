@@ -225,6 +225,10 @@ mod tests {
                 .collect();
             for target in [1.0 / 50.0, 1e-3, 1.0] {
                 let l = level_at_rate(&terms, target);
+                if exceedance_rate_per_hour(&terms, 0.0) <= target {
+                    assert_eq!(l, 0.0);
+                    continue;
+                }
                 let b = bisect(&terms, target);
                 assert!((l - b).abs() <= 1e-13 * b, "case {case}: {l} vs {b}");
             }
