@@ -1,6 +1,6 @@
 //! Where `acv-loads mission` writes, and what it refuses to overwrite.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

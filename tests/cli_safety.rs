@@ -1,7 +1,7 @@
 //! Issue 9, data loss: the command line never destroys a user's file. Each test is named
 //! after its case and failed before the fix.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

@@ -3,7 +3,7 @@
 //! transfer function of Eq. A22, the k → 0 and long-wave limits, the pitch-mode match,
 //! unit invariance and heading symmetry.
 
-mod common;
+use crate::common;
 
 use acv_loads::craft::Configuration;
 use acv_loads::dynamics::{Encounter, Model, Motion};

@@ -2,7 +2,7 @@
 //! the shipped files, against stored copies in `tests/golden/`.
 //!
 //! A physics change must show up here as a deliberate update of the stored copies:
-//! `ACV_LOADS_BLESS=1 cargo test --test golden` rewrites them, and the diff of
+//! `ACV_LOADS_BLESS=1 cargo test --test integration golden::` rewrites them, and the diff of
 //! `tests/golden/` in the commit is the record of what moved.
 //!
 //! Text must match to the letter; numbers match within one unit of their last printed digit,
@@ -361,7 +361,7 @@ fn check(case: &str, out: &Path, stdout: &str) {
     assert!(
         errors.is_empty(),
         "{} differences from tests/golden/{case} (if the change is deliberate, bless with \
-         ACV_LOADS_BLESS=1 cargo test --test golden and commit the diff):\n{}",
+         ACV_LOADS_BLESS=1 cargo test --test integration golden:: and commit the diff):\n{}",
         errors.len(),
         errors
             .iter()

@@ -3,7 +3,7 @@
 //! hand results, an independent quadrature of the per-area load, heading symmetry, unit
 //! invariance and bad requests.
 
-mod common;
+use crate::common;
 
 use acv_loads::craft::{Configuration, SkirtDamping};
 use acv_loads::dynamics::{Encounter, Model, Motion};

@@ -398,7 +398,7 @@ const DURATION_S: f64 = 330.0;
 /// Carrier, Magnuson & Swift (1978) Figs. 3–6: the first-harmonic sweep at steepness 1/80 in
 /// head seas at Fr 1.15 (35 kn) and 1.65 (50 kn), printed for the closing note (nothing is
 /// tuned to the figures, which the OCR does not hold). Minutes in a debug build:
-/// `cargo test --release --test nonlinear -- --ignored --nocapture seed_001`.
+/// `cargo test --release --test integration -- --ignored --nocapture seed_001`.
 #[test]
 #[ignore]
 fn seed_001_findings_at_fr_1_15_and_1_65() {

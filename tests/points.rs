@@ -1,7 +1,7 @@
 //! Motions anywhere (`--point NAME=x,y`, `stats::point_channels`): the point channels
 //! against the existing c.g. and bow channels and against w = z − xθ + yφ.
 
-mod common;
+use crate::common;
 
 use acv_loads::dynamics::{Encounter, Model};
 use acv_loads::stats::{point_channels, MotionChannel};

@@ -1,7 +1,7 @@
 //! Two craft in one sea (`stats::relative`, `acv-loads relative`): the relative vertical
 //! motion against its limits and symmetries.
 
-mod common;
+use crate::common;
 
 use acv_loads::dynamics::Model;
 use acv_loads::environment::{Environment, GridSpec, SeaSpectrum};

@@ -834,7 +834,9 @@ fn hull_borne_conditions_beyond_the_draft_are_counted_and_warned() {
 
 /// The design envelope is, per side and station, the larger of the seaway-and-slam envelope
 /// and every landing case (recomputed here), names the case that governs, and is what the
-/// `design_*` columns hold. Landing torsion has both signs (either diagonal).
+/// `design_*` columns hold. Landing torsion has both signs (either diagonal). Cases equal to
+/// round-off (1e-9 of the column's largest magnitude, `governing`) leave the seaway-and-slam
+/// value in place: the exact maximum may then be a landing case larger by an ulp.
 #[test]
 fn design_envelope_is_the_larger_of_envelope_and_landing() {
     use acv_loads::mission::limit::DesignCase;
@@ -845,19 +847,48 @@ fn design_envelope_is_the_larger_of_envelope_and_landing() {
     for kind in LoadKind::ALL.iter() {
         let k = *kind;
         let (e, d) = (&lim.envelopes[k], &lim.design[k]);
+        let column_peak = (0..e.upper.len())
+            .flat_map(|i| {
+                let land = lim.landing.iter().map(move |(_, v)| v[k][i]);
+                [e.upper[i], e.lower[i]].into_iter().chain(land)
+            })
+            .fold(0.0, |m: f64, v| m.max(v.abs()));
+        let tie = 1e-9 * column_peak;
         for i in 0..e.upper.len() {
             let land = lim.landing.iter().map(|(_, v)| v[k][i]);
             let hi = land.clone().fold(e.upper[i], f64::max);
             let lo = land.fold(e.lower[i], f64::min);
-            assert_eq!((d.upper[i], d.lower[i]), (hi, lo), "{kind:?} station {i}");
+            let at = format!("{kind:?} station {i}");
+            assert!(
+                (d.upper[i] - hi).abs() <= tie,
+                "{at}: {} vs {hi}",
+                d.upper[i]
+            );
+            assert!(
+                (d.lower[i] - lo).abs() <= tie,
+                "{at}: {} vs {lo}",
+                d.lower[i]
+            );
+            // The seaway-and-slam envelope governs exactly when it is the maximum to
+            // round-off, and then its value is kept as it stands.
+            let seaway_hi = e.upper[i] >= hi - tie;
+            let seaway_lo = e.lower[i] <= lo + tie;
             assert_eq!(
                 d.upper_case[i] == DesignCase::SeawayAndSlam,
-                hi == e.upper[i]
+                seaway_hi,
+                "{at}"
             );
             assert_eq!(
                 d.lower_case[i] == DesignCase::SeawayAndSlam,
-                lo == e.lower[i]
+                seaway_lo,
+                "{at}"
             );
+            if seaway_hi {
+                assert_eq!(d.upper[i], e.upper[i], "{at}");
+            }
+            if seaway_lo {
+                assert_eq!(d.lower[i], e.lower[i], "{at}");
+            }
             landing_governs += (d.upper_case[i] != DesignCase::SeawayAndSlam) as usize;
         }
     }

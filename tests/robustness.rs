@@ -5,7 +5,7 @@
 //! craft is also flown through a one-cell mission, so its hull beam, hard points and slam
 //! law are exercised too.
 
-mod common;
+use crate::common;
 
 use acv_loads::craft::Craft;
 use acv_loads::dynamics::Model;

@@ -1,7 +1,7 @@
 //! The craft file's `roll:` section (craft::roll): the roll spring given directly or by its
 //! natural frequency, matched to the model's roll eigenvalue; units; load closure.
 
-mod common;
+use crate::common;
 
 use acv_loads::dynamics::Model;
 use acv_loads::loads;

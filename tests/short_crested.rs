@@ -8,7 +8,7 @@ use acv_loads::loads::{LoadKind, StationSpec, Stations};
 use acv_loads::stats::{condition_moments, ConditionMoments, MotionChannel};
 use std::f64::consts::PI;
 
-mod common;
+use crate::common;
 
 const KN: f64 = 1852.0 / 3600.0;
 

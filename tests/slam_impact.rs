@@ -2,7 +2,7 @@
 //! port/starboard symmetry, and the physics it must keep (Wagner above von Kármán, force
 //! rising with the impact velocity).
 
-mod common;
+use crate::common;
 
 use acv_loads::craft::{Bow, Configuration};
 use acv_loads::slam::impact::{simulate, Impact, ImpactCase, ImpactOptions};

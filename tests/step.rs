@@ -2,7 +2,7 @@
 //! change, computed exactly by the matrix exponential, checked against a time stepper, its
 //! static limit, its initial slope and the craft's symmetry.
 
-mod common;
+use crate::common;
 
 use acv_loads::dynamics::step::weight_change_force;
 use acv_loads::dynamics::Model;

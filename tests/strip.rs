@@ -3,7 +3,7 @@
 //! strip theory with the box's constants as section coefficients, the long-wave limit,
 //! heading symmetry, US = SI, the `hull:` section's errors.
 
-mod common;
+use crate::common;
 
 use acv_loads::craft::hull::{Hull, HullSection};
 use acv_loads::craft::Craft;

@@ -176,21 +176,23 @@ def _dask_example():
 def test_dask_sweep_equals_the_serial_loop_and_the_cli(tmp_path):
     sweep_file = tmp_path / "sweep.yaml"
     sweep_file.write_text(
-        f"""name: twenty
+        # Three parameters, the middle one fixed: enough to check the variants' order
+        # (first parameter slowest) while keeping CI's four-fold run of the AALC short.
+        f"""name: four
 mission: {AALC_MISSION}
 parameters:
   - craft: cushion.depth
     unit: ft
-    values: [4, 4.5, 5, 5.5, 6]
+    values: [4, 6]
   - craft: lift.fan.coefficients.f1
-    values: [4800, 5219.6]
+    values: [5219.6]
   - craft: hull_beam.ei
     values: [1.2e10, 1.57e10]
 """,
         encoding="utf-8",
     )
     sweep = acv_loads.Sweep.from_yaml(sweep_file)
-    assert len(sweep) == 20
+    assert len(sweep) == 4
     ex = _dask_example()
     serial = ex.run_serial(sweep)
     client = ex.local_client(2)
@@ -199,14 +201,14 @@ parameters:
     finally:
         client.close()
     assert on_dask == serial
-    assert [r["variant"] for r in serial] == list(range(20))
-    assert [r["values"] for r in serial] == [sweep.values(i) for i in range(20)]
+    assert [r["variant"] for r in serial] == list(range(4))
+    assert [r["values"] for r in serial] == [sweep.values(i) for i in range(4)]
     out = tmp_path / "cli.csv"
     cli("sweep", str(sweep_file), "-o", str(out), "--quiet")
     cli_lines = [l for l in out.read_text(encoding="utf-8").splitlines() if not l.startswith("#")]
     py_lines = [l for l in sweep.csv(on_dask).splitlines() if not l.startswith("#")]
     assert py_lines == cli_lines
-    assert len(cli_lines) == 21
+    assert len(cli_lines) == 5
     # The same rows from the rayon run inside Python, and a tidy table.
     assert sweep.run() == serial
     t = sweep.table(serial)

@@ -1,0 +1,44 @@
+//! Every integration test, in one test binary: each `tests/<name>.rs` is a module here, so
+//! the library and its dependencies are linked once instead of once per file (the test
+//! build of a fresh clone is dominated by those links). Run one file's tests with
+//! `cargo test --test integration <name>::`.
+
+mod common;
+
+mod architecture;
+mod cli;
+mod cli_args;
+mod cli_output;
+mod cli_provenance;
+mod cli_safety;
+mod cli_stations;
+mod cli_validity;
+mod craft;
+mod craft_bounds;
+mod dynamics;
+mod errors;
+mod golden;
+mod hydro_wamit;
+mod loads;
+mod mission;
+mod nonlinear;
+mod offcushion_table;
+mod plough_in;
+mod points;
+mod readme;
+mod relative;
+mod report;
+mod robustness;
+mod roll_inputs;
+mod schema;
+mod short_crested;
+mod slam;
+mod slam_bow;
+mod slam_cli;
+mod slam_impact;
+mod slam_statistics;
+mod step;
+mod strip;
+mod strip_validation;
+mod sweep;
+mod yaml_errors;
