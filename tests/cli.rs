@@ -396,3 +396,83 @@ fn response_takes_bretschneider_by_tz_and_ochi_hubble_members() {
     let two = run(&["--spectrum", "bretschneider", "--tp", "8", "--tz", "6"]);
     assert!(String::from_utf8_lossy(&two.stderr).contains("not several"));
 }
+
+/// `response --exposure --risk`: the probable extreme and the extreme with risk α of every
+/// motion and load (Ochi 1973) — the many-cycle value √(2 m0 ln(N₀/α)) with N₀ the
+/// up-crossings, recomputed here from the printed cycle count and rms — and the linearity
+/// line; `--spectrum-file` with a table in Hz equals the same table in rad/s.
+#[test]
+fn response_prints_short_term_extremes_and_reads_a_spectrum_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let tau = std::f64::consts::TAU;
+    let (mut rad, mut hz) = (
+        "omega_rad_s,s_ft2_s_per_rad\n".to_string(),
+        "# in Hz\nf_hz,s_ft2_per_hz\n".to_string(),
+    );
+    for i in 0..60 {
+        let w = 0.3 + 0.05 * f64::from(i);
+        let s = (w * 2.0).powi(2) * (-(w * 2.0)).exp();
+        rad.push_str(&format!("{w:.17e},{s:.17e}\n"));
+        hz.push_str(&format!("{:.17e},{:.17e}\n", w / tau, s * tau));
+    }
+    let (pr, ph) = (dir.path().join("rad.csv"), dir.path().join("hz.csv"));
+    std::fs::write(&pr, rad).unwrap();
+    std::fs::write(&ph, hz).unwrap();
+    let run = |extra: &[&str]| {
+        let mut c = bin();
+        c.args(["response", "data/craft/aalc-150.yaml", "--speed", "35kn"]);
+        c.args(extra);
+        let o = c.output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8(o.stdout).unwrap()
+    };
+    let rms_lines = |t: &str| -> Vec<String> {
+        t.lines()
+            .filter(|l| l.trim_start().starts_with("rms"))
+            .map(String::from)
+            .collect()
+    };
+    let a = run(&["--spectrum-file", pr.to_str().unwrap()]);
+    let b = run(&["--spectrum-file", ph.to_str().unwrap()]);
+    assert_eq!(rms_lines(&a), rms_lines(&b));
+    assert!(
+        a.contains("measured spectrum") && a.contains("as measured"),
+        "{a}"
+    );
+    let t = run(&["--hs", "4ft", "--exposure", "3h", "--risk", "0.01"]);
+    assert!(t.contains("linearity: Hs / skirt depth = 0.80"), "{t}");
+    let line = t
+        .lines()
+        .find(|l| l.trim_start().starts_with("heave ") && l.contains("probable"))
+        .unwrap_or_else(|| panic!("{t}"));
+    let nums: Vec<f64> = line
+        .split([' ', ','])
+        .filter_map(|w| w.parse::<f64>().ok())
+        .collect();
+    // eps, cycles, probable, risk, design value.
+    let (eps, n, probable, risk, design) = (nums[0], nums[1], nums[2], nums[3], nums[4]);
+    assert!((0.0..1.0).contains(&eps), "{line}");
+    assert_eq!(risk, 0.01);
+    let ratio = design / probable;
+    let want = ((n / 0.01).ln() / n.ln()).sqrt();
+    assert!(
+        (ratio / want - 1.0).abs() < 2e-3,
+        "{line}: {ratio} vs {want}"
+    );
+    // Refused: a bare number, a risk of 1.
+    for bad in [["--exposure", "3"], ["--risk", "1"]] {
+        let o = bin()
+            .args([
+                "response",
+                "data/craft/aalc-150.yaml",
+                "--speed",
+                "35kn",
+                "--hs",
+                "4ft",
+            ])
+            .args(bad)
+            .output()
+            .unwrap();
+        assert!(!o.status.success());
+    }
+}

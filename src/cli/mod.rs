@@ -169,8 +169,15 @@ pub enum Family {
 #[derive(Args)]
 pub struct SeaArgs {
     /// Significant wave height with unit: 4ft, 1.2m (above 0, at most 20 m = 65.6 ft).
+    /// Required, except with --spectrum-file (there it scales the table to this Hs).
     #[arg(long, value_parser = parse_hs, allow_hyphen_values = true)]
-    pub hs: f64,
+    pub hs: Option<f64>,
+    /// A measured sea spectrum instead of --spectrum: CSV with a frequency column
+    /// `omega_rad_s` or `f_hz` and a density column `s_m2_s_per_rad`, `s_ft2_s_per_rad`,
+    /// `s_m2_per_hz` or `s_ft2_per_hz`; linear between rows, zero outside. Used as measured
+    /// unless --hs is given.
+    #[arg(long)]
+    pub spectrum_file: Option<PathBuf>,
     /// Spectrum family (Pierson–Moskowitz by significant height alone, as in the papers).
     #[arg(long, value_enum, default_value_t = Family::Pm, allow_hyphen_values = true)]
     pub spectrum: Family,
@@ -193,7 +200,36 @@ pub struct SeaArgs {
 }
 
 impl SeaArgs {
+    /// The spectrum, and the file it was read from (for provenance).
+    pub fn spectrum_and_input(&self) -> Result<(SeaSpectrum, Option<Input>)> {
+        let Some(path) = &self.spectrum_file else {
+            return Ok((self.spectrum()?, None));
+        };
+        if self.spectrum != Family::Pm
+            || self.tp.is_some()
+            || self.t1.is_some()
+            || self.tz.is_some()
+        {
+            bail!("--spectrum-file replaces --spectrum, --tp, --t1 and --tz: give either the file or a spectrum family");
+        }
+        let bytes = std::fs::read(path)
+            .with_context(|| format!("--spectrum-file {}: cannot read it", path.display()))?;
+        let text = String::from_utf8_lossy(&bytes);
+        let table =
+            acv_loads::environment::MeasuredSpectrum::parse(&path.display().to_string(), &text)?;
+        let table = match self.hs {
+            Some(hs) => table.scaled_to_hs(hs),
+            None => table,
+        };
+        let s =
+            SeaSpectrum::measured(table).map_err(|e| anyhow::anyhow!("--spectrum-file: {e}"))?;
+        Ok((s, Some(Input::new(path.clone(), &bytes))))
+    }
+
     pub fn spectrum(&self) -> Result<SeaSpectrum> {
+        let Some(hs) = self.hs else {
+            bail!("--hs (significant wave height with unit, e.g. 4ft) is needed, unless the sea is a --spectrum-file");
+        };
         let need_tp = || {
             self.tp
                 .context("--tp (peak period, s) is needed for this spectrum family")
@@ -203,21 +239,21 @@ impl SeaArgs {
             |r: std::result::Result<SeaSpectrum, acv_loads::environment::SpectrumError>,
              flags: &str| { r.map_err(|e| anyhow::anyhow!("{flags}: {e}")) };
         match self.spectrum {
-            Family::Pm => sea(SeaSpectrum::pierson_moskowitz(self.hs), "--hs"),
+            Family::Pm => sea(SeaSpectrum::pierson_moskowitz(hs), "--hs"),
             Family::Bretschneider => match (self.tp, self.t1, self.tz) {
-                (Some(tp), None, None) => sea(SeaSpectrum::bretschneider(self.hs, tp), "--hs/--tp"),
-                (None, Some(t1), None) => sea(SeaSpectrum::bretschneider_from_t1(self.hs, t1), "--hs/--t1"),
-                (None, None, Some(tz)) => sea(SeaSpectrum::bretschneider_from_tz(self.hs, tz), "--hs/--tz"),
+                (Some(tp), None, None) => sea(SeaSpectrum::bretschneider(hs, tp), "--hs/--tp"),
+                (None, Some(t1), None) => sea(SeaSpectrum::bretschneider_from_t1(hs, t1), "--hs/--t1"),
+                (None, None, Some(tz)) => sea(SeaSpectrum::bretschneider_from_tz(hs, tz), "--hs/--tz"),
                 (None, None, None) => bail!("Bretschneider needs one period: --tp (peak), --t1 (mean) or --tz (zero-crossing), s"),
                 _ => bail!("give one of --tp, --t1, --tz for Bretschneider, not several"),
             },
             Family::OchiHubble => {
                 let member = acv_loads::environment::ochi_hubble::OchiHubbleMember::try_from(self.member.clone())
                     .map_err(|e| anyhow::anyhow!("--member: {e}"))?;
-                sea(SeaSpectrum::ochi_hubble(self.hs, member), "--hs")
+                sea(SeaSpectrum::ochi_hubble(hs, member), "--hs")
             }
             Family::Jonswap => sea(
-                SeaSpectrum::jonswap(self.hs, need_tp()?, self.gamma),
+                SeaSpectrum::jonswap(hs, need_tp()?, self.gamma),
                 "--hs/--tp/--gamma",
             ),
         }
@@ -232,6 +268,13 @@ pub struct ResponseArgs {
     pub sea: SeaArgs,
     #[command(flatten)]
     pub stations: StationArgs,
+    /// Exposure time for short-term extremes, with unit (3h, 30min, 600s): prints the
+    /// probable extreme value and the value exceeded with risk --risk (Ochi 1973).
+    #[arg(long, value_parser = parse_exposure, allow_hyphen_values = true)]
+    pub exposure: Option<f64>,
+    /// Risk α that the largest value in --exposure exceeds the design extreme (0 < α < 1).
+    #[arg(long, default_value_t = 0.01, value_parser = parse_risk, allow_hyphen_values = true)]
+    pub risk: f64,
     /// Write the rms load distributions here (longitudinal; `_transverse` beside it).
     /// Existing files are replaced only with --force.
     #[arg(short, long)]
@@ -508,6 +551,30 @@ fn parse_number(s: &str) -> std::result::Result<f64, String> {
     }
 }
 
+fn parse_exposure(s: &str) -> std::result::Result<f64, String> {
+    let t = s.trim();
+    if t.parse::<f64>().is_ok() {
+        return Err(format!(
+            "`{s}`: give the exposure with its unit, e.g. 3h, 30min, 600s"
+        ));
+    }
+    let v = Dim::Time.parse_si(t)?;
+    if !(v.is_finite() && v > 0.0) {
+        return Err(format!("`{s}`: an exposure time must be above 0"));
+    }
+    Ok(v)
+}
+
+fn parse_risk(s: &str) -> std::result::Result<f64, String> {
+    let v = parse_number(s)?;
+    if !(v > 0.0 && v < 1.0) {
+        return Err(format!(
+            "`{s}`: a risk is a probability between 0 and 1 (exclusive), e.g. 0.01"
+        ));
+    }
+    Ok(v)
+}
+
 fn parse_positive(s: &str) -> std::result::Result<f64, String> {
     let v = parse_number(s)?;
     if v <= 0.0 {
@@ -603,7 +670,12 @@ impl Setup {
 }
 
 /// The condition a frequency command computed, for its output's provenance.
-fn condition_text(s: &Setup, speed: f64, heading_deg: f64, sea: Option<&SeaArgs>) -> String {
+fn condition_text(
+    s: &Setup,
+    speed: f64,
+    heading_deg: f64,
+    sea: Option<(&SeaArgs, &SeaSpectrum)>,
+) -> String {
     let u = s.units;
     let mut t = format!(
         "speed {} {} ({:.2} kn), heading {heading_deg} deg, weight condition `{}`",
@@ -612,31 +684,46 @@ fn condition_text(s: &Setup, speed: f64, heading_deg: f64, sea: Option<&SeaArgs>
         speed / units::KNOT_MPS,
         s.cfg.condition
     );
-    if let Some(sea) = sea {
-        let name = match sea.spectrum {
-            Family::Pm => "Pierson-Moskowitz",
-            Family::Bretschneider => "Bretschneider",
-            Family::Jonswap => "JONSWAP",
-            Family::OchiHubble => "Ochi-Hubble",
+    if let Some((sea, spectrum)) = sea {
+        t.push_str(&format!(", sea state {}", sea_text(sea, spectrum, u)));
+    }
+    t
+}
+
+/// The sea state as the user chose it: family (or file), Hs and parameters.
+fn sea_text(sea: &SeaArgs, spectrum: &SeaSpectrum, u: UnitSystem) -> String {
+    let hs = format!(
+        "Hs {} {}",
+        report::num(Dim::Length.from_si(spectrum.hs_m(), u)),
+        Dim::Length.label(u)
+    );
+    if let Some(f) = &sea.spectrum_file {
+        let how = if sea.hs.is_some() {
+            "scaled to"
+        } else {
+            "as measured,"
         };
-        t.push_str(&format!(
-            ", sea state {name} Hs {} {}",
-            report::num(Dim::Length.from_si(sea.hs, u)),
-            Dim::Length.label(u)
-        ));
-        if matches!(sea.spectrum, Family::Bretschneider | Family::Jonswap) {
-            for (p, name) in [(sea.tp, "Tp"), (sea.t1, "T1"), (sea.tz, "Tz")] {
-                if let Some(v) = p {
-                    t.push_str(&format!(" {name} {v} s"));
-                }
+        return format!("measured spectrum {} {how} {hs}", f.display());
+    }
+    let name = match sea.spectrum {
+        Family::Pm => "Pierson-Moskowitz",
+        Family::Bretschneider => "Bretschneider",
+        Family::Jonswap => "JONSWAP",
+        Family::OchiHubble => "Ochi-Hubble",
+    };
+    let mut t = format!("{name} {hs}");
+    if matches!(sea.spectrum, Family::Bretschneider | Family::Jonswap) {
+        for (p, name) in [(sea.tp, "Tp"), (sea.t1, "T1"), (sea.tz, "Tz")] {
+            if let Some(v) = p {
+                t.push_str(&format!(" {name} {v} s"));
             }
         }
-        if sea.spectrum == Family::OchiHubble {
-            t.push_str(&format!(" member {}", sea.member));
-        }
-        if sea.spectrum == Family::Jonswap {
-            t.push_str(&format!(" gamma {}", sea.gamma));
-        }
+    }
+    if sea.spectrum == Family::OchiHubble {
+        t.push_str(&format!(" member {}", sea.member));
+    }
+    if sea.spectrum == Family::Jonswap {
+        t.push_str(&format!(" gamma {}", sea.gamma));
     }
     t
 }
@@ -917,28 +1004,48 @@ pub fn step(a: StepArgs) -> Result<()> {
 
 pub fn response(a: ResponseArgs) -> Result<()> {
     let s = setup(&a.cond.craft, &a.cond.weight, a.cond.units)?;
-    let s = hull_borne::apply(s, &a.cond)?;
+    let mut s = hull_borne::apply(s, &a.cond)?;
+    let (spectrum, table_input) = a.sea.spectrum_and_input()?;
+    s.inputs.extend(table_input);
     check_output(&a.output, true, &s.inputs)?;
     let heading = check_heading(a.cond.heading)?;
-    warn_implausible(&s, a.cond.speed, Some(a.sea.hs));
-    let env = Environment::Sea(a.sea.spectrum()?);
+    warn_implausible(&s, a.cond.speed, Some(spectrum.hs_m()));
+    let env = Environment::Sea(spectrum.clone());
     let st = Stations::new(&s.cfg, &a.stations.spec(&s)?)?;
     let channels = motion_channels(&s.craft, &s.cfg);
     let (res, grid_change) = s.converged_moments(&env, a.cond.speed, heading, &channels, &st)?;
-    print_response_header(&s, &a, &res, grid_change)?;
+    print_response_header(&s, &a, &spectrum, &res, grid_change)?;
     print_response_motions(&s, &res)?;
     print_response_loads(&s, &st, &res)?;
+    if let Some(t) = a.exposure {
+        let m4 = (s.strip.is_none())
+            .then(|| {
+                stats::extremes::fourth_moments(
+                    &s.model,
+                    &env,
+                    a.cond.speed,
+                    heading,
+                    &acv_loads::environment::GridSpec::default().refined(),
+                    &channels,
+                    Some(&st),
+                )
+            })
+            .transpose()?;
+        print_response_extremes(&s, &st, &res, m4.as_ref(), t, a.risk)?;
+    }
     if let Some(p) = &a.output {
-        write_response_csv(&s, &a, &st, &res, p)?;
+        write_response_csv(&s, &a, &spectrum, &st, &res, p)?;
     }
     Ok(())
 }
 
-/// The condition, sea and grid lines above the `response` tables (standard output), and the
-/// warning for frequencies the model could not be solved at.
+/// The condition, sea and grid lines above the `response` tables (standard output), the
+/// sea state's place among seed 002's linearity tests, and the warning for frequencies the
+/// model could not be solved at.
 fn print_response_header(
     s: &Setup,
     a: &ResponseArgs,
+    spectrum: &SeaSpectrum,
     res: &ConditionMoments,
     grid_change: f64,
 ) -> Result<()> {
@@ -946,12 +1053,19 @@ fn print_response_header(
     for l in condition_lines(s, a.cond.speed, a.cond.heading) {
         sayln!("{l}");
     }
-    sayln!(
-        "sea: {:?}, Hs = {} {}",
-        a.sea.spectrum,
-        report::num(Dim::Length.from_si(a.sea.hs, u)),
-        Dim::Length.label(u)
-    );
+    sayln!("sea: {}", sea_text(&a.sea, spectrum, u));
+    if s.cfg.on_cushion {
+        if let Some((r, range)) =
+            stats::linearity::hs_over_skirt_depth(spectrum.hs_m(), s.craft.skirt_depth_m)
+        {
+            sayln!(
+                "linearity: Hs / skirt depth = {:.2} ({}), {}",
+                r,
+                range.bounds(),
+                range.meaning()
+            );
+        }
+    }
     sayln!(
         "frequency grid: converged, halving the step changed every rms by at most {:.4} %",
         100.0 * grid_change
@@ -965,28 +1079,106 @@ fn print_response_header(
     Ok(())
 }
 
-/// The rms motions table of `response`, and the linear model's validity warnings.
-fn print_response_motions(s: &Setup, res: &ConditionMoments) -> Result<()> {
+/// The short-term extremes of `response --exposure`: per motion and per load at its
+/// reference station, the bandwidth ε, the cycles counted, the probable extreme and the
+/// value exceeded with risk α (Ochi 1973, `stats::extremes`).
+fn print_response_extremes(
+    s: &Setup,
+    st: &Stations,
+    res: &ConditionMoments,
+    m4: Option<&stats::extremes::FourthMoments>,
+    exposure_s: f64,
+    risk: f64,
+) -> Result<()> {
     let u = s.units;
+    sayln!(
+        "short-term extremes in {} h (Ochi 1973: probable extreme; extreme with risk {risk} of being exceeded; eps from m0, m2, m4):",
+        report::num(exposure_s / 3600.0)
+    );
+    let line = |name: &str, unit: &str, scale: f64, m: &stats::Moments, m4: Option<Option<f64>>| {
+        let x = stats::extremes::ExtremeInput {
+            m0: m.m0,
+            m2: m.m2,
+            m4: m4.flatten(),
+            exposure_s,
+        };
+        let Some(e) = x.extreme() else {
+            return format!("  {name:<34} no response");
+        };
+        let eps = match m4 {
+            None => "eps not computed (strip theory)".to_string(),
+            Some(None) => "eps -> 1 (m4 diverges)".to_string(),
+            Some(Some(_)) => format!("eps {:.2}", e.bandwidth),
+        };
+        format!(
+            "  {name:<34} {eps}, {} cycles, probable {} {unit}, at risk {risk} = {} {unit}",
+            tables::fmt_sig(e.factor * e.cycles),
+            tables::fmt_sig(e.probable() * scale),
+            tables::fmt_sig(e.with_risk(risk) * scale),
+        )
+    };
+    for (i, (name, unit, scale)) in response_motion_names(u).into_iter().enumerate() {
+        if let Some(m) = res.motions.get(i) {
+            sayln!("{}", line(name, &unit, scale, m, m4.map(|f| f.motions[i])));
+        }
+    }
+    let (mid, cl) = (st.mid_index(&s.cfg), st.centreline_index(&s.cfg));
+    for (k, kind) in LoadKind::ALL.into_iter().enumerate() {
+        let (i, at) = if kind.is_transverse() {
+            (cl, "centreline")
+        } else {
+            (mid, "mid-section")
+        };
+        let name = format!("{} at {at}", kind.name());
+        let scale = 1.0 / Dim::factor(kind.dim(), u);
+        sayln!(
+            "{}",
+            line(
+                &name,
+                kind.dim().label(u),
+                scale,
+                &res.load(kind)[i],
+                m4.map(|f| f.loads[k][i])
+            )
+        );
+    }
+    Ok(())
+}
+
+/// The motion channels of `response` in the order of [`motion_channels`]: name, output unit
+/// and factor from SI.
+fn response_motion_names(u: UnitSystem) -> Vec<(&'static str, String, f64)> {
     let g = units::G_STANDARD_MPS2;
     let l = Dim::Length.label(u);
-    let names = vec![
-        ("rms heave", l.to_string(), 1.0 / Dim::Length.factor(u)),
-        ("rms pitch", "deg".into(), 1f64.to_degrees()),
-        ("rms roll", "deg".into(), 1f64.to_degrees()),
+    vec![
+        ("heave", l.to_string(), 1.0 / Dim::Length.factor(u)),
+        ("pitch", "deg".into(), 1f64.to_degrees()),
+        ("roll", "deg".into(), 1f64.to_degrees()),
         (
-            "rms cushion pressure",
+            "cushion pressure",
             Dim::Pressure.label(u).into(),
             1.0 / Dim::Pressure.factor(u),
         ),
-        ("rms bow acceleration", "g".into(), 1.0 / g),
-        ("rms c.g. acceleration", "g".into(), 1.0 / g),
+        ("bow acceleration", "g".into(), 1.0 / g),
+        ("c.g. acceleration", "g".into(), 1.0 / g),
         (
-            "rms bow relative submergence",
+            "bow relative submergence",
             l.to_string(),
             1.0 / Dim::Length.factor(u),
         ),
-    ];
+    ]
+}
+
+/// The rms motions table of `response`, and the linear model's validity warnings.
+fn print_response_motions(s: &Setup, res: &ConditionMoments) -> Result<()> {
+    let names: Vec<(String, String, f64)> = response_motion_names(s.units)
+        .into_iter()
+        .map(|(n, unit, f)| (format!("rms {n}"), unit, f))
+        .collect();
+    let names: Vec<(&str, String, f64)> = names
+        .iter()
+        .map(|(n, unit, f)| (n.as_str(), unit.clone(), *f))
+        .collect();
     say!("{}", tables::response_summary(&names, &res.motions));
     for w in linear_model_warnings(s, &res.motions) {
         eprintln!("warning: {w}");
@@ -1037,6 +1229,7 @@ fn print_response_loads(s: &Setup, st: &Stations, res: &ConditionMoments) -> Res
 fn write_response_csv(
     s: &Setup,
     a: &ResponseArgs,
+    spectrum: &SeaSpectrum,
     st: &Stations,
     res: &ConditionMoments,
     p: &Path,
@@ -1066,7 +1259,7 @@ fn write_response_csv(
         s,
         a.cond.speed,
         a.cond.heading,
-        Some(&a.sea),
+        Some((&a.sea, spectrum)),
     )));
     write_files_atomic(&[
         (p.to_path_buf(), prov.csv(&lon.to_bytes())),

@@ -11,11 +11,13 @@
 //! σ² = Σ weight·|H(ω_e, k)|² for any linear response.
 
 pub mod grid;
+pub mod measured;
 pub mod ochi_hubble;
 pub mod sea;
 pub mod terrain;
 
 pub use grid::{FrequencyGrid, GridSpec, Node};
+pub use measured::MeasuredSpectrum;
 pub use sea::{bretschneider_t1_over_tp, bretschneider_tz_over_tp, SeaFamily, SeaSpectrum, G_MPS2};
 pub use terrain::{
     hwm_lambda_for_mean, RidgeField, RidgeParams, TabulatedPsd, TabulatedRows, TerrainSpectrum,
@@ -60,6 +62,12 @@ pub enum SpectrumError {
     /// A tabulated terrain PSD that cannot be used.
     #[error("terrain PSD table: {reason}")]
     InvalidTable {
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// A measured sea-spectrum table that cannot be used.
+    #[error("sea spectrum table: {reason}")]
+    InvalidSeaTable {
         /// What is wrong with it.
         reason: String,
     },

@@ -14,6 +14,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::grid::gauss_legendre_16;
+use super::measured::MeasuredSpectrum;
 use super::ochi_hubble::{OchiHubble, OchiHubbleMember};
 use super::SpectrumError;
 
@@ -28,7 +29,7 @@ const SIGMA_BELOW: f64 = 0.07;
 const SIGMA_ABOVE: f64 = 0.09;
 
 /// Spectral family and its defining parameters, as a user states them.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "family", rename_all = "snake_case", deny_unknown_fields)]
 pub enum SeaFamily {
     /// S = A/ω⁵ exp(−B/ω⁴), A = 8.1e-3 g², B = 4A/Hs²: fully developed sea fixed by Hs alone.
@@ -62,6 +63,13 @@ pub enum SeaFamily {
         /// `most_probable` or `bounding_1` … `bounding_10`.
         member: OchiHubbleMember,
     },
+    /// A measured or tabulated spectrum (`measured.rs`), used as tabulated: its Hs is
+    /// 4√m0 of the table (scale it first with [`MeasuredSpectrum::scaled_to_hs`] to meet a
+    /// given Hs).
+    Measured {
+        /// The table, SI.
+        table: MeasuredSpectrum,
+    },
 }
 
 /// A validated sea spectrum with its normalisation precomputed.
@@ -77,6 +85,8 @@ pub struct SeaSpectrum {
     /// The two components, for an Ochi–Hubble member (the fields above then describe the
     /// dominant peak only).
     ochi_hubble: Option<OchiHubble>,
+    /// The table, for a measured spectrum (the fields above then describe its peak only).
+    measured: Option<MeasuredSpectrum>,
 }
 
 impl TryFrom<SeaFamily> for SeaSpectrum {
@@ -173,33 +183,46 @@ fn shape_integral(gamma: f64) -> f64 {
 impl SeaSpectrum {
     /// Validates `family` and precomputes its normalisation.
     pub fn new(family: SeaFamily) -> Result<Self, SpectrumError> {
-        let (hs_m, omega_p_rad_s, gamma) = match family {
+        let (hs_m, omega_p_rad_s, gamma) = match &family {
+            SeaFamily::Measured { table } => {
+                let (hs_m, wp) = (table.hs_m(), table.peak_omega_rad_s());
+                let measured = Some(table.clone());
+                return Ok(Self {
+                    family,
+                    hs_m,
+                    omega_p_rad_s: wp,
+                    gamma: 1.0,
+                    shape_integral: 0.2,
+                    ochi_hubble: None,
+                    measured,
+                });
+            }
             SeaFamily::PiersonMoskowitz { hs_m } => {
-                let hs_m = check_hs(hs_m)?;
+                let hs_m = check_hs(*hs_m)?;
                 // Peak of A ω⁻⁵ e^(−B ω⁻⁴) is where ω⁴ = 4B/5, B = 4A/Hs².
                 let a = PHILLIPS_ALPHA * G_MPS2 * G_MPS2;
                 let b = 4.0 * a / (hs_m * hs_m);
                 (hs_m, (0.8 * b).powf(0.25), 1.0)
             }
             SeaFamily::Bretschneider { hs_m, tp_s } => {
-                let hs_m = check_hs(hs_m)?;
-                let tp_s = check_period("tp_s", tp_s)?;
+                let hs_m = check_hs(*hs_m)?;
+                let tp_s = check_period("tp_s", *tp_s)?;
                 (hs_m, std::f64::consts::TAU / tp_s, 1.0)
             }
             SeaFamily::Jonswap { hs_m, tp_s, gamma } => {
-                let hs_m = check_hs(hs_m)?;
-                let tp_s = check_period("tp_s", tp_s)?;
+                let hs_m = check_hs(*hs_m)?;
+                let tp_s = check_period("tp_s", *tp_s)?;
                 // γ above 100 is far beyond any measured sea and would let the peak excess
                 // dominate the tail estimates used for grid bounds.
-                if !(gamma.is_finite() && (1.0..=100.0).contains(&gamma)) {
-                    return Err(SpectrumError::InvalidGamma { gamma });
+                if !(gamma.is_finite() && (1.0..=100.0).contains(gamma)) {
+                    return Err(SpectrumError::InvalidGamma { gamma: *gamma });
                 }
-                (hs_m, std::f64::consts::TAU / tp_s, gamma)
+                (hs_m, std::f64::consts::TAU / tp_s, *gamma)
             }
             SeaFamily::OchiHubble { hs_m, member } => {
-                let hs_m = check_hs(hs_m)?;
+                let hs_m = check_hs(*hs_m)?;
                 let oh =
-                    OchiHubble::member(member, hs_m).ok_or(SpectrumError::InvalidHs { hs_m })?;
+                    OchiHubble::member(*member, hs_m).ok_or(SpectrumError::InvalidHs { hs_m })?;
                 // The dominant peak: the modal frequency where the density is larger.
                 let [a, b] = oh.components.map(|c| c.omega_m_rad_s);
                 let wp = if oh.density(a) >= oh.density(b) { a } else { b };
@@ -210,6 +233,7 @@ impl SeaSpectrum {
                     gamma: 1.0,
                     shape_integral: 0.2,
                     ochi_hubble: Some(oh),
+                    measured: None,
                 });
             }
         };
@@ -220,6 +244,7 @@ impl SeaSpectrum {
             gamma,
             shape_integral: shape_integral(gamma),
             ochi_hubble: None,
+            measured: None,
         })
     }
 
@@ -236,6 +261,11 @@ impl SeaSpectrum {
     /// Bretschneider at `hs_m` (m) and peak period `tp_s` (s).
     pub fn bretschneider(hs_m: f64, tp_s: f64) -> Result<Self, SpectrumError> {
         Self::new(SeaFamily::Bretschneider { hs_m, tp_s })
+    }
+
+    /// A measured spectrum, used as tabulated.
+    pub fn measured(table: MeasuredSpectrum) -> Result<Self, SpectrumError> {
+        Self::new(SeaFamily::Measured { table })
     }
 
     /// Bretschneider from the mean period T1 = 2π m0/m1 (Tp = T1 / [`bretschneider_t1_over_tp`]).
@@ -270,6 +300,9 @@ impl SeaSpectrum {
         if let Some(oh) = &self.ochi_hubble {
             return oh.density(omega_rad_s);
         }
+        if let Some(t) = &self.measured {
+            return t.density(omega_rad_s);
+        }
         let x = omega_rad_s / self.omega_p_rad_s;
         self.m0_m2() / (self.omega_p_rad_s * self.shape_integral) * shape(x, self.gamma)
     }
@@ -286,9 +319,10 @@ impl SeaSpectrum {
 
     /// Zeroth moment, m²: Hs²/16 by construction (an Ochi–Hubble member: (Hs₁² + Hs₂²)/16).
     pub fn m0_m2(&self) -> f64 {
-        match &self.ochi_hubble {
-            Some(oh) => oh.moment(0).unwrap_or(0.0),
-            None => self.hs_m * self.hs_m / 16.0,
+        match (&self.ochi_hubble, &self.measured) {
+            (Some(oh), _) => oh.moment(0).unwrap_or(0.0),
+            (None, Some(t)) => t.m0_m2(),
+            (None, None) => self.hs_m * self.hs_m / 16.0,
         }
     }
 
@@ -307,6 +341,10 @@ impl SeaSpectrum {
     pub(crate) fn breakpoints_rad_s(&self, tail_fraction: f64) -> Vec<f64> {
         if let Some(oh) = &self.ochi_hubble {
             return ochi_hubble_breakpoints(oh, tail_fraction);
+        }
+        // A table has no tails beyond its rows, and each row is a kink of the density.
+        if let Some(t) = &self.measured {
+            return t.omegas_rad_s().to_vec();
         }
         let eps = 0.5 * tail_fraction * 5.0 * self.shape_integral;
         let x_lo = (1.25 / (1.0 / eps).ln()).powf(0.25);

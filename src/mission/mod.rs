@@ -25,6 +25,7 @@ pub(crate) mod options;
 pub mod per_kind;
 pub mod regimes;
 pub mod run;
+pub mod short_term;
 pub mod speed_limit;
 pub mod stations;
 pub mod terrain;

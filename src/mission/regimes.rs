@@ -11,9 +11,11 @@ use super::fractions::Fractions;
 use super::terrain::{terrain_surface, TerrainRegimeIn};
 use super::{tftable, Resolver};
 use crate::craft::Craft;
-use crate::environment::{SeaSpectrum, TerrainSpectrum};
+use crate::environment::ochi_hubble::OchiHubbleMember;
+use crate::environment::{MeasuredSpectrum, SeaSpectrum, SpectrumError, TerrainSpectrum};
 use crate::error::Spanned;
 use crate::error::{Error, Result};
+pub use crate::stats::family::FamilyBound;
 use crate::units::Dim;
 use crate::validate::Fields;
 use crate::validate::Q;
@@ -39,7 +41,8 @@ pub struct RegimesIn {
 #[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct WaterRegimeIn {
-    /// pierson_moskowitz (default) or bretschneider / jonswap with a peak-period rule.
+    /// pierson_moskowitz (default), bretschneider / jonswap with a peak-period rule, an
+    /// Ochi–Hubble member or family bound, or a measured table (docs/input-format.md §3.4).
     #[serde(default)]
     pub spectrum: Option<SpectrumIn>,
     /// The joint speed–height probabilities.
@@ -78,6 +81,18 @@ pub enum SpectrumIn {
         /// Peak enhancement γ, 1 to 100.
         gamma: Q,
     },
+    /// One member of the Ochi–Hubble family at each cell's Hs.
+    OchiHubble {
+        /// `most_probable`, or 1 … 10 (`bounding_1` … `bounding_10`).
+        member: Q,
+    },
+    /// Per station and load, the bound over the eleven Ochi–Hubble members.
+    OchiHubbleFamily {
+        /// `upper_95` or `lower_95`.
+        bound: Spanned<String>,
+    },
+    /// A measured spectrum, CSV beside the mission, scaled to each cell's Hs.
+    Table(Spanned<String>),
 }
 
 /// The three operating regimes of Lavis & Bartholomew (1975).
@@ -104,7 +119,7 @@ impl Regime {
 }
 
 /// How a water regime's spectrum follows the cell's significant height.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum SeaRule {
     /// Pierson-Moskowitz of Hs alone.
     PiersonMoskowitz,
@@ -120,12 +135,60 @@ pub enum SeaRule {
         /// Peak enhancement γ.
         gamma: f64,
     },
+    /// One Ochi–Hubble member at the cell's Hs.
+    OchiHubble {
+        /// Which member.
+        member: OchiHubbleMember,
+    },
+    /// The bound over the eleven Ochi–Hubble members, per station and load
+    /// (`stats::family::bound_over_family`).
+    OchiHubbleFamily {
+        /// Upper or lower.
+        bound: FamilyBound,
+    },
+    /// A measured spectrum, its shape kept and its densities scaled to m0 = Hs²/16 of the
+    /// cell (so that the envelope's heights mean what they say).
+    Measured {
+        /// The file as written in the mission.
+        file: String,
+        /// The table as read (SI, unscaled).
+        table: MeasuredSpectrum,
+    },
 }
 
 impl SeaRule {
-    /// The sea spectrum of significant height `hs_m`.
+    /// The sea spectrum of significant height `hs_m` (the most probable member for a family
+    /// bound: the one spectrum a single-spectrum check, like the grid check, runs on).
     pub fn spectrum(&self, hs_m: f64) -> Result<SeaSpectrum> {
-        let r = match *self {
+        Ok(self.spectra(hs_m)?.swap_remove(0))
+    }
+
+    /// The spectra a condition of significant height `hs_m` runs on: one, or the eleven
+    /// Ochi–Hubble members (most probable first) for a family bound.
+    pub fn spectra(&self, hs_m: f64) -> Result<Vec<SeaSpectrum>> {
+        let r = match self {
+            SeaRule::OchiHubble { member } => SeaSpectrum::ochi_hubble(hs_m, *member),
+            SeaRule::OchiHubbleFamily { .. } => {
+                return OchiHubbleMember::all()
+                    .map(|m| SeaSpectrum::ochi_hubble(hs_m, m).map_err(Error::from))
+                    .collect()
+            }
+            SeaRule::Measured { table, .. } => SeaSpectrum::measured(table.scaled_to_hs(hs_m)),
+            _ => self.parametric(hs_m),
+        };
+        r.map(|s| vec![s]).map_err(Error::from)
+    }
+
+    /// The family bound a condition takes, if any.
+    pub fn family_bound(&self) -> Option<FamilyBound> {
+        match self {
+            SeaRule::OchiHubbleFamily { bound } => Some(*bound),
+            _ => None,
+        }
+    }
+
+    fn parametric(&self, hs_m: f64) -> std::result::Result<SeaSpectrum, SpectrumError> {
+        match *self {
             SeaRule::PiersonMoskowitz => SeaSpectrum::pierson_moskowitz(hs_m),
             SeaRule::Bretschneider { tp_per_sqrt_hs } => {
                 SeaSpectrum::bretschneider(hs_m, tp_per_sqrt_hs * hs_m.sqrt())
@@ -134,8 +197,12 @@ impl SeaRule {
                 tp_per_sqrt_hs,
                 gamma,
             } => SeaSpectrum::jonswap(hs_m, tp_per_sqrt_hs * hs_m.sqrt(), gamma),
-        };
-        r.map_err(Error::from)
+            SeaRule::OchiHubble { .. }
+            | SeaRule::OchiHubbleFamily { .. }
+            | SeaRule::Measured { .. } => {
+                unreachable!("spectra() handles the non-parametric rules")
+            }
+        }
     }
     /// One phrase for reports.
     pub fn describe(&self) -> String {
@@ -148,6 +215,16 @@ impl SeaRule {
                 tp_per_sqrt_hs,
                 gamma,
             } => format!("JONSWAP gamma {gamma}, Tp = {tp_per_sqrt_hs} sqrt(Hs[m]) s"),
+            SeaRule::OchiHubble { member } => format!("Ochi-Hubble six-parameter, member {}", member.name()),
+            SeaRule::OchiHubbleFamily { bound } => format!(
+                "Ochi-Hubble family, {} (per station and load the {} of the eleven members' rms and mean frequency)",
+                bound.name(),
+                match bound {
+                    FamilyBound::Upper95 => "largest",
+                    FamilyBound::Lower95 => "smallest",
+                }
+            ),
+            SeaRule::Measured { file, .. } => format!("measured table `{file}`, scaled to each Hs"),
         }
     }
 }
@@ -294,7 +371,12 @@ fn terrain_regime(v: &Fields, t: &TerrainRegimeIn, p_t: f64, craft: &Craft) -> R
 }
 
 /// A water regime's spectrum rule.
-fn sea_rule(v: &Fields, spectrum: &Option<SpectrumIn>, name: &str) -> Result<SeaRule> {
+fn sea_rule(
+    v: &Fields,
+    spectrum: &Option<SpectrumIn>,
+    name: &str,
+    resolve: &mut Resolver<'_>,
+) -> Result<SeaRule> {
     let tp = |q: &Q| {
         v.positive(
             q,
@@ -325,6 +407,51 @@ fn sea_rule(v: &Fields, spectrum: &Option<SpectrumIn>, name: &str) -> Result<Sea
                 g
             },
         },
+        Some(SpectrumIn::OchiHubble { member }) => SeaRule::OchiHubble {
+            member: ochi_member(v, member, name)?,
+        },
+        Some(SpectrumIn::OchiHubbleFamily { bound }) => SeaRule::OchiHubbleFamily {
+            bound: FamilyBound::from_name(bound.value.trim()).ok_or_else(|| {
+                v.src.invalid(
+                    bound,
+                    &format!("regimes.{name}.spectrum.ochi_hubble_family.bound"),
+                    format!(
+                        "`{}` is no family bound; expected `upper_95` or `lower_95`",
+                        bound.value
+                    ),
+                )
+            })?,
+        },
+        Some(SpectrumIn::Table(p)) => {
+            let field = format!("regimes.{name}.spectrum.table");
+            let (tname, text) = resolve(&p.value).map_err(|e| {
+                v.src
+                    .invalid(p, &field, format!("cannot read `{}`: {e}", p.value))
+            })?;
+            SeaRule::Measured {
+                file: p.value.clone(),
+                table: MeasuredSpectrum::parse(&tname, &text)?,
+            }
+        }
+    })
+}
+
+/// `ochi_hubble.member`: `most_probable`, a number 1–10 or `bounding_N`.
+fn ochi_member(v: &Fields, q: &Q, name: &str) -> Result<OchiHubbleMember> {
+    use crate::units::RawQuantity;
+    let text = match &q.value {
+        RawQuantity::Plain(n) => format!("bounding_{n}"),
+        RawQuantity::WithUnit(s) if s.trim().parse::<u8>().is_ok() => {
+            format!("bounding_{}", s.trim())
+        }
+        RawQuantity::WithUnit(s) => s.trim().to_string(),
+    };
+    OchiHubbleMember::try_from(text).map_err(|_| {
+        v.src.invalid(
+            q,
+            &format!("regimes.{name}.spectrum.ochi_hubble.member"),
+            "expected `most_probable` or a member number 1 to 10 (the ten spectra bounding the measured ones with confidence 0.95, Ochi & Hubble 1976)",
+        )
     })
 }
 
@@ -340,7 +467,7 @@ fn water_regime(
 ) -> Result<RegimeSpec> {
     let src = v.src;
     let name = regime.name();
-    let rule = sea_rule(v, &w.spectrum, name)?;
+    let rule = sea_rule(v, &w.spectrum, name, resolve)?;
     let cells = envelope(v, &w.envelope, name, resolve)?;
     let on_cushion_skirt_m = (regime == Regime::OnCushionWater).then_some(craft.skirt_depth_m);
     super::envelope::check_sea_states(v, &w.envelope, &cells, name, on_cushion_skirt_m)?;

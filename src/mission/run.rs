@@ -512,14 +512,22 @@ impl Mission {
     fn prepare(&self, c: &Condition, spec: &StationSpec) -> Result<Prepared> {
         let cfg = self.configuration(c);
         let st = Stations::new(&cfg, spec)?;
-        let (env, grid) = self.environment(c)?;
-        let comps = env
-            .components(c.speed_mps, c.heading_deg.to_radians(), &grid)
-            .map_err(|e| Error::Condition {
-                condition: format!("{c:?}"),
-                source: Box::new(e),
-            })?;
-        Ok(Prepared { cfg, st, comps })
+        let (envs, grid) = self.environments(c)?;
+        let mut inputs = envs.iter().map(|env| {
+            env.components(c.speed_mps, c.heading_deg.to_radians(), &grid)
+                .map_err(|e| Error::Condition {
+                    condition: format!("{c:?}"),
+                    source: Box::new(e),
+                })
+        });
+        let comps = inputs.next().expect("one spectrum at least")?;
+        let family = inputs.collect::<Result<_>>()?;
+        Ok(Prepared {
+            cfg,
+            st,
+            comps,
+            family,
+        })
     }
 
     /// The conditions of one group (see [`Mission::condition_results`]).
@@ -531,39 +539,37 @@ impl Mission {
         sections: &[Option<crate::strip_theory::HullSections>],
         tick: &(dyn Fn() + Sync),
     ) -> Vec<(usize, Result<ConditionResult>)> {
-        let mut geometries: Vec<Geometry> = Vec::new();
+        // Per family member (0: the condition's own spectrum), the geometries met so far.
+        let mut geometries: Vec<Vec<Geometry>> = Vec::new();
         let mut out = Vec::with_capacity(members.len());
         for &i in members {
             let c = &conditions[i];
             let r = match &prepared[i] {
                 None => continue,
                 Some(p) => {
-                    let model = Model::new(&p.cfg);
-                    let channels = hard_point_channels(self, &p.cfg);
-                    let strip = sections[c.weight]
-                        .as_ref()
-                        .filter(|_| self.is_strip_theory(c));
-                    let moments = match (&self.regimes[c.regime_index].table, strip) {
-                        (Some(t), _) => self.table_condition(t, c, p, channels.len()),
-                        (None, Some(h)) => strip_condition(self, c, p, &channels, h),
-                        (None, None) => {
-                            let g = match geometries.iter().position(|g| g.fits(p, &channels)) {
-                                Some(g) => g,
-                                None => {
-                                    geometries.push(Geometry::new(&model, p, channels));
-                                    geometries.len() - 1
-                                }
-                            };
-                            let g = &mut geometries[g];
-                            Ok(model_moments(
-                                &model,
-                                &p.comps,
-                                &g.channels,
-                                &g.tables,
-                                Some((&mut g.integrator, &g.waves)),
-                            ))
-                        }
+                    let bound = match &self.regimes[c.regime_index].surface {
+                        Surface::Sea { rule, .. } => rule.family_bound(),
+                        Surface::Terrain { .. } => None,
                     };
+                    geometries.resize_with(geometries.len().max(1 + p.family.len()), Vec::new);
+                    let mut moments = self.spectrum_moments(c, p, sections, &mut geometries[0]);
+                    if let (Some(bound), Ok(first)) = (bound, &moments) {
+                        // The bound over the family (stats::family), response by response.
+                        let mut all = vec![first.clone()];
+                        for (k, comps) in p.family.iter().enumerate() {
+                            let q = p.with_comps(comps.clone());
+                            match self.spectrum_moments(c, &q, sections, &mut geometries[k + 1]) {
+                                Ok(m) => all.push(m),
+                                Err(e) => {
+                                    moments = Err(e);
+                                    break;
+                                }
+                            }
+                        }
+                        if moments.is_ok() {
+                            moments = Ok(crate::stats::family::bound_over_family(&all, bound));
+                        }
+                    }
                     moments.and_then(|m| self.checked(c, m))
                 }
             };
@@ -573,14 +579,69 @@ impl Mission {
         out
     }
 
+    /// One condition's moments on the input `p.comps`, by the regime's route (transfer
+    /// table, strip theory, or the linear model with its geometry tables shared through
+    /// `geometries`).
+    fn spectrum_moments(
+        &self,
+        c: &Condition,
+        p: &Prepared,
+        sections: &[Option<crate::strip_theory::HullSections>],
+        geometries: &mut Vec<Geometry>,
+    ) -> Result<ConditionMoments> {
+        let model = Model::new(&p.cfg);
+        let channels = hard_point_channels(self, &p.cfg);
+        let strip = sections[c.weight]
+            .as_ref()
+            .filter(|_| self.is_strip_theory(c));
+        match (&self.regimes[c.regime_index].table, strip) {
+            (Some(t), _) => self.table_condition(t, c, p, channels.len()),
+            (None, Some(h)) => strip_condition(self, c, p, &channels, h),
+            (None, None) => {
+                let g = match geometries.iter().position(|g| g.fits(p, &channels)) {
+                    Some(g) => g,
+                    None => {
+                        geometries.push(Geometry::new(&model, p, channels));
+                        geometries.len() - 1
+                    }
+                };
+                let g = &mut geometries[g];
+                Ok(model_moments(
+                    &model,
+                    &p.comps,
+                    &g.channels,
+                    &g.tables,
+                    Some((&mut g.integrator, &g.waves)),
+                ))
+            }
+        }
+    }
+
     /// Whether a condition runs on strip theory (`hull_borne_model: strip_theory`).
     pub fn is_strip_theory(&self, c: &Condition) -> bool {
         c.regime == Regime::OffCushionWater
             && self.regimes[c.regime_index].hull_borne == super::HullBorneModel::StripTheory
     }
 
-    /// The environment of a condition and the grid the mission integrates it on.
+    /// The environment of a condition and the grid the mission integrates it on (for a
+    /// family bound, the most probable member).
     fn environment(&self, c: &Condition) -> Result<(Environment, GridSpec)> {
+        let (mut envs, grid) = self.environments(c)?;
+        Ok((envs.swap_remove(0), grid))
+    }
+
+    /// Every environment a condition runs on (the eleven members for a family bound, most
+    /// probable first) and the grid the mission integrates them on.
+    fn environments(&self, c: &Condition) -> Result<(Vec<Environment>, GridSpec)> {
+        if let Surface::Sea { rule, .. } = &self.regimes[c.regime_index].surface {
+            let envs = rule.spectra(c.hs_m)?.into_iter().map(Environment::Sea);
+            return Ok((envs.collect(), GridSpec::default()));
+        }
+        let (env, grid) = self.single_environment(c)?;
+        Ok((vec![env], grid))
+    }
+
+    fn single_environment(&self, c: &Condition) -> Result<(Environment, GridSpec)> {
         Ok(match &self.regimes[c.regime_index].surface {
             Surface::Sea { rule, .. } => (
                 Environment::Sea(rule.spectrum(c.hs_m)?),
@@ -677,6 +738,20 @@ pub(crate) struct Prepared {
     pub(crate) cfg: Configuration,
     pub(crate) st: Stations,
     pub(crate) comps: Vec<crate::environment::Component>,
+    /// The other ten Ochi–Hubble members' inputs, for a family bound (else empty).
+    pub(crate) family: Vec<Vec<crate::environment::Component>>,
+}
+
+impl Prepared {
+    /// The same condition on another input.
+    fn with_comps(&self, comps: Vec<crate::environment::Component>) -> Prepared {
+        Prepared {
+            cfg: self.cfg.clone(),
+            st: self.st.clone(),
+            comps,
+            family: Vec::new(),
+        }
+    }
 }
 
 /// What the conditions of one group and one geometry (planform in c.g. axes, surface depth,

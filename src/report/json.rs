@@ -95,6 +95,10 @@ pub struct Summary {
     pub failed_frequencies: usize,
     /// The frequency-grid check of the condition dominating mid-section bending.
     pub grid_check_on_dominant_condition: Option<GridCheck>,
+    /// Each water regime's sea spectrum.
+    pub sea_spectra: Vec<RegimeSpectrum>,
+    /// The on-cushion water conditions per range of Hs / skirt depth (every range).
+    pub linearity: Vec<LinearityEntry>,
     /// The seaway statistics per load.
     pub seaway_limit_loads: PerKind<SeawayLoad>,
     /// The combination rule's name.
@@ -234,6 +238,50 @@ pub struct SeawayLoad {
     pub most_severe_condition: Option<ConditionSummary>,
     /// The condition contributing most to the exceedance rate at the design level.
     pub dominant_condition_at_design_level: Option<ConditionSummary>,
+    /// Short-term extremes (Ochi 1973) of that condition at mid-section (centreline).
+    pub dominant_condition_short_term: Option<ShortTermSummary>,
+}
+
+/// The short-term extremes of one condition at one station.
+#[derive(Debug, Clone, Serialize)]
+#[non_exhaustive]
+pub struct ShortTermSummary {
+    /// Exposure, h.
+    pub exposure: Quantity,
+    /// Zero up-crossings in the exposure.
+    pub cycles: f64,
+    /// rms of the load in the condition.
+    pub rms: Quantity,
+    /// The probable extreme value (the mode of the largest peak).
+    pub probable_extreme: Quantity,
+    /// The risk α of `extreme_with_risk`.
+    pub risk: f64,
+    /// The value the largest peak exceeds with probability α.
+    pub extreme_with_risk: Quantity,
+}
+
+/// A water regime's sea spectrum.
+#[derive(Debug, Clone, Serialize)]
+#[non_exhaustive]
+pub struct RegimeSpectrum {
+    /// Regime name.
+    pub regime: &'static str,
+    /// The spectrum rule, described.
+    pub spectrum: String,
+}
+
+/// On-cushion water conditions in one range of Hs / skirt depth (Ochi & Moran 1979).
+#[derive(Debug, Clone, Serialize)]
+#[non_exhaustive]
+pub struct LinearityEntry {
+    /// The range of Hs / skirt depth.
+    pub hs_over_skirt_depth: &'static str,
+    /// What seed 002 found there.
+    pub meaning: &'static str,
+    /// Conditions in it.
+    pub conditions: usize,
+    /// Their summed probability.
+    pub probability: f64,
 }
 
 /// The Kσ a shortcut applied to one load.
@@ -402,6 +450,15 @@ fn seaway_load(
         most_severe_condition: ms.map(with_sigma),
         dominant_condition_at_design_level: r.dominant_condition[kind]
             .map(|c| condition(m, r, c, u)),
+        dominant_condition_short_term: crate::mission::short_term::dominant_short_term(r, kind)
+            .map(|x| ShortTermSummary {
+                exposure: Quantity::fixed(crate::mission::short_term::SHORT_TERM_EXPOSURE_H, "h"),
+                cycles: x.cycles,
+                rms: Quantity::of(x.rms, d, u),
+                probable_extreme: Quantity::of(x.probable, d, u),
+                risk: crate::mission::short_term::SHORT_TERM_RISK,
+                extreme_with_risk: Quantity::of(x.with_risk, d, u),
+            }),
     }
 }
 
@@ -534,6 +591,23 @@ impl MissionReport<'_> {
                 relative_rms_change_on_halving: c.as_ref().ok().copied(),
                 not_converged: c.as_ref().err().map(|e| e.to_string()),
             }),
+            sea_spectra: crate::mission::short_term::regime_spectra(m)
+                .into_iter()
+                .map(|(g, spectrum)| RegimeSpectrum {
+                    regime: g.name(),
+                    spectrum,
+                })
+                .collect(),
+            linearity: crate::mission::short_term::linearity_counts(m, r)
+                .0
+                .into_iter()
+                .map(|c| LinearityEntry {
+                    hs_over_skirt_depth: c.range.bounds(),
+                    meaning: c.range.meaning(),
+                    conditions: c.conditions,
+                    probability: c.probability,
+                })
+                .collect(),
             seaway_limit_loads: PerKind::from_fn(|k| seaway_load(m, r, lim, k, u)),
             combination_rule: m.combination.name(),
             seaway_levels: r.seaway_levels.name(),

@@ -36,6 +36,13 @@ pub(crate) fn header(m: &Mission, c: &mut Csv) {
             other => format!("{} (the paper's shortcut: K sigma at mid-section times one condition's sigma along the hull)", other.name()),
         }
     ));
+    let spectra: Vec<String> = crate::mission::short_term::regime_spectra(m)
+        .into_iter()
+        .map(|(g, d)| format!("{}: {d}", g.name()))
+        .collect();
+    if !spectra.is_empty() {
+        c.comment(format!("sea spectra: {}", spectra.join("; ")));
+    }
 }
 
 /// The long-term seaway files (the mission issue's outputs).
@@ -153,9 +160,10 @@ fn conditions_csv(m: &Mission, r: &MissionResult, u: UnitSystem) -> Vec<u8> {
         col("rms_mid_bending_moment", Dim::Moment, u),
         "mean_frequency_mid_bending_hz".into(),
         "failed_frequencies".into(),
+        "hs_over_skirt_depth".into(),
     ]);
     header(m, &mut cond);
-    cond.comment("every condition of the mission: regime x envelope cell (upper-right corner) x heading x weight; hs is 4 x rms height for terrain");
+    cond.comment("every condition of the mission: regime x envelope cell (upper-right corner) x heading x weight; hs is 4 x rms height for terrain; hs_over_skirt_depth (on-cushion water only) against Ochi & Moran (1979): linear up to 0.5 (all craft tested), 0.83 (rigid sidewall model B), nonlinear pitch and roll above 1 (skirted model A)");
     for (i, c) in r.conditions.iter().enumerate() {
         let mb = c.moments.load(LoadKind::Bending)[r.mid_index];
         let k = &c.condition;
@@ -172,6 +180,8 @@ fn conditions_csv(m: &Mission, r: &MissionResult, u: UnitSystem) -> Vec<u8> {
             num(out(mb.rms(), Dim::Moment, u)),
             num(mb.mean_frequency_hz()),
             c.moments.failed_abs_freq.len().to_string(),
+            crate::mission::short_term::hs_over_depth(m, k)
+                .map_or(String::new(), |(ratio, _)| num(ratio)),
         ]);
     }
     cond.to_bytes()

@@ -75,6 +75,10 @@ impl MissionReport<'_> {
             .iter()
             .filter(|c| c.condition.speed_limited)
             .count();
+        for (g, spectrum) in crate::mission::short_term::regime_spectra(self.mission) {
+            let _ = writeln!(s, "  sea spectrum: {}: {spectrum}", g.name());
+        }
+        self.linearity_note(s);
         // Which hull-borne model ran (the box, the default, is named in docs/hull-borne.md).
         for g in &self.mission.regimes {
             if g.regime == Regime::OffCushionWater
@@ -129,6 +133,32 @@ impl MissionReport<'_> {
         if lim.sd_status == SdStatus::NoHullBeam {
             let _ = writeln!(s, "  note: the craft has a slam force law but no `hull_beam`: the structural-dynamic slam part is omitted (its modes need EI and GJ), so the envelopes hold static, quasi-static slam and seaway only and the dynamic_slam columns are 0");
         }
+    }
+
+    /// The on-cushion water conditions per range of Hs / skirt depth (Ochi & Moran 1979).
+    fn linearity_note(&self, s: &mut String) {
+        let (counts, largest) =
+            crate::mission::short_term::linearity_counts(self.mission, self.result);
+        let Some((i, ratio)) = largest else { return };
+        let parts: Vec<String> = counts
+            .iter()
+            .filter(|c| c.conditions > 0)
+            .map(|c| {
+                format!(
+                    "{} {} conditions ({:.1} % of the time)",
+                    c.range.bounds(),
+                    c.conditions,
+                    100.0 * c.probability
+                )
+            })
+            .collect();
+        let range = crate::stats::linearity::LinearityRange::of(ratio);
+        let _ = writeln!(
+            s,
+            "  linearity (Hs / skirt depth, on-cushion water): {}; the largest, {ratio:.2} (condition {i}), is {}",
+            parts.join(", "),
+            range.meaning()
+        );
     }
 
     /// Per hard point: the design slam force (or that it is not reached) and the
@@ -245,6 +275,19 @@ impl MissionReport<'_> {
                 Dim::Length.label(u),
                 c.heading_deg,
                 m.craft.conditions[c.weight],
+            );
+        }
+        if let Some(x) = crate::mission::short_term::dominant_short_term(r, kind) {
+            use crate::mission::short_term::{SHORT_TERM_EXPOSURE_H, SHORT_TERM_RISK};
+            let _ = writeln!(
+                s,
+                "      short-term in that condition (Ochi 1973, {} h, {} up-crossings): rms {}, probable extreme {}, exceeded with risk {}: {}",
+                num(SHORT_TERM_EXPOSURE_H),
+                fmt_sig(x.cycles),
+                q(x.rms),
+                q(x.probable),
+                num(SHORT_TERM_RISK),
+                q(x.with_risk),
             );
         }
         // Landing is a separate load case; say where it exceeds the envelope.

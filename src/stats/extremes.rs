@@ -113,6 +113,60 @@ impl ShortTermExtreme {
     }
 }
 
+/// The fourth spectral moments m4 = ∫ ω_e⁴ |H|² S of every response of a condition, where
+/// they exist.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FourthMoments {
+    /// One per motion channel (None: m4 grows with the grid's upper frequency, see
+    /// [`fourth_moments`]).
+    pub motions: Vec<Option<f64>>,
+    /// Indexed like `LoadKind::ALL`, then by station.
+    pub loads: [Vec<Option<f64>>; 5],
+}
+
+/// m4 of every response: the one moment integrator run on the input with each component's
+/// weight multiplied by ω_e², whose m2 is then ∫ ω_e⁴ |H|² S (no second kernel). m4 exists
+/// only if the response spectrum falls faster than ω_e⁻⁵, so it is computed on `grid` and on
+/// the grid leaving 1/100 of the tail energy out (its upper bound √10 times higher for an ω⁻⁵
+/// tail); a response whose m4 moves by more than 1 % between the two is reported without
+/// one (None), since its bandwidth ε is then 1 in the limit and the grid's.
+pub fn fourth_moments(
+    model: &crate::dynamics::Model,
+    env: &crate::environment::Environment,
+    speed_mps: f64,
+    heading_rad: f64,
+    grid: &crate::environment::GridSpec,
+    motions: &[super::MotionChannel],
+    loads_at: Option<&crate::loads::Stations>,
+) -> crate::Result<FourthMoments> {
+    let m4 = |g: &crate::environment::GridSpec| -> crate::Result<super::ConditionMoments> {
+        let mut comps = env.components(speed_mps, heading_rad, g)?;
+        for c in &mut comps {
+            c.weight_m2 *= c.omega_e_rad_s * c.omega_e_rad_s;
+        }
+        Ok(super::condition_moments(model, &comps, motions, loads_at))
+    };
+    let a = m4(grid)?;
+    let wider = crate::environment::GridSpec {
+        tail_fraction: (grid.tail_fraction / 100.0).max(1e-15),
+        ..*grid
+    };
+    let b = m4(&wider)?;
+    let pick = |x: &[super::Moments], y: &[super::Moments]| -> Vec<Option<f64>> {
+        x.iter()
+            .zip(y)
+            .map(|(p, q)| {
+                let ok = (p.m2 - q.m2).abs() <= 1e-2 * q.m2.abs();
+                ok.then_some(q.m2)
+            })
+            .collect()
+    };
+    Ok(FourthMoments {
+        motions: pick(&a.motions, &b.motions),
+        loads: std::array::from_fn(|k| pick(&a.loads[k], &b.loads[k])),
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -11,6 +11,8 @@
 //! to three wave frequencies per encounter frequency) without any singularity.
 
 pub mod extremes;
+pub mod family;
+pub mod linearity;
 pub mod longterm;
 
 use crate::dynamics::integrals::WaveIntegrals;
