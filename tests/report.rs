@@ -139,6 +139,8 @@ fn summary_json_numbers_carry_units_and_peak_stations() {
         "conditions_evaluated_at_speed_limit",
         "failed_frequencies",
         "probability",
+        "cycles",
+        "risk",
         "relative_rms_change_on_halving",
         "k_sigma_most_frequent_condition",
         "k_sigma_most_severe_condition",
