@@ -84,7 +84,8 @@ impl IrregularArgs {
     /// The spectrum at significant height `hs_m`.
     fn spectrum(&self, hs_m: f64) -> Result<acv_loads::environment::SeaSpectrum> {
         super::SeaArgs {
-            hs: hs_m,
+            hs: Some(hs_m),
+            spectrum_file: None,
             spectrum: self.spectrum,
             tp: self.tp,
             t1: None,

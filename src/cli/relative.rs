@@ -130,7 +130,7 @@ pub fn relative(a: RelativeArgs) -> Result<()> {
     let (alone_a, _) = run(&body_a, &still)?;
     let (alone_b, _) = run(&body_b, &still)?;
     let u = sa.units;
-    let lines = header_lines(&sa, sb.as_ref(), &a, separation);
+    let lines = header_lines(&sa, sb.as_ref(), &a, separation, spectrum.hs_m());
     for l in &lines {
         sayln!("{l}");
     }
@@ -169,7 +169,13 @@ pub fn relative(a: RelativeArgs) -> Result<()> {
 }
 
 /// The condition lines above the printout and in the CSV.
-fn header_lines(sa: &Setup, sb: Option<&Setup>, a: &RelativeArgs, sep: (f64, f64)) -> Vec<String> {
+fn header_lines(
+    sa: &Setup,
+    sb: Option<&Setup>,
+    a: &RelativeArgs,
+    sep: (f64, f64),
+    hs_m: f64,
+) -> Vec<String> {
     let u = sa.units;
     let b = match sb {
         Some(s) => format!(
@@ -192,7 +198,7 @@ fn header_lines(sa: &Setup, sb: Option<&Setup>, a: &RelativeArgs, sep: (f64, f64
             shown(Dim::Speed, a.speed, u),
             a.speed / units::KNOT_MPS,
             a.heading,
-            shown(Dim::Length, a.sea.hs, u),
+            shown(Dim::Length, hs_m, u),
             super::spreading_line(a.spreading.as_ref())
         ),
         "relative displacement = downward displacement of A's point minus B's (positive: A's point below B's)".into(),

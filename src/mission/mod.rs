@@ -24,6 +24,7 @@ pub mod limit;
 pub(crate) mod options;
 pub mod regimes;
 pub mod run;
+pub mod short_term;
 pub mod speed_limit;
 pub mod stations;
 pub mod terrain;

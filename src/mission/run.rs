@@ -528,15 +528,23 @@ impl Mission {
     fn prepare(&self, c: &Condition, spec: &StationSpec) -> Result<Prepared> {
         let cfg = self.configuration(c);
         let st = Stations::new(&cfg, spec)?;
-        let (env, grid) = self.environment(c)?;
-        let comps = self
-            .seaway(c, &env)
-            .components_at(c.speed_mps, c.heading_deg.to_radians(), &grid)
-            .map_err(|e| Error::Condition {
-                condition: format!("{c:?}"),
-                source: Box::new(e),
-            })?;
-        Ok(Prepared { cfg, st, comps })
+        let (envs, grid) = self.environments(c)?;
+        let mut inputs = envs.iter().map(|env| {
+            self.seaway(c, env)
+                .components_at(c.speed_mps, c.heading_deg.to_radians(), &grid)
+                .map_err(|e| Error::Condition {
+                    condition: format!("{c:?}"),
+                    source: Box::new(e),
+                })
+        });
+        let comps = inputs.next().expect("one spectrum at least")?;
+        let family = inputs.collect::<Result<_>>()?;
+        Ok(Prepared {
+            cfg,
+            st,
+            comps,
+            family,
+        })
     }
 
     /// The conditions of one group (see [`Mission::condition_results`]).
@@ -548,10 +556,9 @@ impl Mission {
         sections: &[Option<crate::strip_theory::HullSections>],
         tick: &(dyn Fn() + Sync),
     ) -> Vec<(usize, Result<ConditionResult>)> {
-        let mut geometries: Vec<Geometry> = Vec::new();
-        // The station wave factors of the group, by the stations' edge distances (one
-        // table for every weight and regime: the distances are measured in user axes).
-        let mut waves: Vec<(EdgeBits, WaveTables)> = Vec::new();
+        // Per family member (0: the condition's own spectrum), the geometries and station
+        // wave tables met so far in the group.
+        let mut caches: Vec<MemberCache> = Vec::new();
         let distances = self.edge_distances();
         let mut out = Vec::with_capacity(members.len());
         for &i in members {
@@ -559,41 +566,31 @@ impl Mission {
             let r = match &prepared[i] {
                 None => continue,
                 Some(p) => {
-                    let model = Model::new(&p.cfg);
-                    let channels = hard_point_channels(self, &p.cfg);
-                    let strip = sections[c.weight]
-                        .as_ref()
-                        .filter(|_| self.is_strip_theory(c));
-                    let moments = match (&self.regimes[c.regime_index].table, strip) {
-                        (Some(t), _) => self.table_condition(t, c, p, channels.len()),
-                        (None, Some(h)) => strip_condition(self, c, p, &channels, h),
-                        (None, None) => {
-                            let g = match geometries.iter().position(|g| g.fits(p, &channels)) {
-                                Some(g) => g,
-                                None => {
-                                    let g = Geometry::new(&model, p, channels, &distances);
-                                    geometries.push(g);
-                                    geometries.len() - 1
-                                }
-                            };
-                            let g = &mut geometries[g];
-                            let key = edge_bits(&g.integrator);
-                            let w = match waves.iter().position(|(k, _)| *k == key) {
-                                Some(w) => w,
-                                None => {
-                                    waves.push((key, WaveTables::new(&p.comps, &g.integrator)));
-                                    waves.len() - 1
-                                }
-                            };
-                            Ok(model_moments(
-                                &model,
-                                &p.comps,
-                                &g.channels,
-                                &g.tables,
-                                Some((&mut g.integrator, &waves[w].1)),
-                            ))
-                        }
+                    let bound = match &self.regimes[c.regime_index].surface {
+                        Surface::Sea { rule, .. } => rule.family_bound(),
+                        Surface::Terrain { .. } => None,
                     };
+                    caches.resize_with(caches.len().max(1 + p.family.len()), Default::default);
+                    let mut moments =
+                        self.spectrum_moments(c, p, sections, &mut caches[0], &distances);
+                    if let (Some(bound), Ok(first)) = (bound, &moments) {
+                        // The bound over the family (stats::family), response by response.
+                        let mut all = vec![first.clone()];
+                        for (k, comps) in p.family.iter().enumerate() {
+                            let q = p.with_comps(comps.clone());
+                            let cache = &mut caches[k + 1];
+                            match self.spectrum_moments(c, &q, sections, cache, &distances) {
+                                Ok(m) => all.push(m),
+                                Err(e) => {
+                                    moments = Err(e);
+                                    break;
+                                }
+                            }
+                        }
+                        if moments.is_ok() {
+                            moments = Ok(crate::stats::family::bound_over_family(&all, bound));
+                        }
+                    }
                     moments.and_then(|m| self.checked(c, m))
                 }
             };
@@ -601,6 +598,55 @@ impl Mission {
             out.push((i, r));
         }
         out
+    }
+
+    /// One condition's moments on the input `p.comps`, by the regime's route (transfer
+    /// table, strip theory, or the linear model with its geometry and station wave tables
+    /// shared through `cache`, one per family member).
+    fn spectrum_moments(
+        &self,
+        c: &Condition,
+        p: &Prepared,
+        sections: &[Option<crate::strip_theory::HullSections>],
+        cache: &mut MemberCache,
+        distances: &(Vec<f64>, Vec<f64>),
+    ) -> Result<ConditionMoments> {
+        let model = Model::new(&p.cfg);
+        let channels = hard_point_channels(self, &p.cfg);
+        let strip = sections[c.weight]
+            .as_ref()
+            .filter(|_| self.is_strip_theory(c));
+        match (&self.regimes[c.regime_index].table, strip) {
+            (Some(t), _) => self.table_condition(t, c, p, channels.len()),
+            (None, Some(h)) => strip_condition(self, c, p, &channels, h),
+            (None, None) => {
+                let geometries = &mut cache.geometries;
+                let g = match geometries.iter().position(|g| g.fits(p, &channels)) {
+                    Some(g) => g,
+                    None => {
+                        geometries.push(Geometry::new(&model, p, channels, distances));
+                        geometries.len() - 1
+                    }
+                };
+                let g = &mut geometries[g];
+                let key = edge_bits(&g.integrator);
+                let waves = &mut cache.waves;
+                let w = match waves.iter().position(|(k, _)| *k == key) {
+                    Some(w) => w,
+                    None => {
+                        waves.push((key, WaveTables::new(&p.comps, &g.integrator)));
+                        waves.len() - 1
+                    }
+                };
+                Ok(model_moments(
+                    &model,
+                    &p.comps,
+                    &g.channels,
+                    &g.tables,
+                    Some((&mut g.integrator, &waves[w].1)),
+                ))
+            }
+        }
     }
 
     /// Whether a condition runs on strip theory (`hull_borne_model: strip_theory`).
@@ -617,8 +663,25 @@ impl Mission {
         }
     }
 
-    /// The environment of a condition and the grid the mission integrates it on.
+    /// The environment of a condition and the grid the mission integrates it on (for a
+    /// family bound, the most probable member).
     fn environment(&self, c: &Condition) -> Result<(Environment, GridSpec)> {
+        let (mut envs, grid) = self.environments(c)?;
+        Ok((envs.swap_remove(0), grid))
+    }
+
+    /// Every environment a condition runs on (the eleven members for a family bound, most
+    /// probable first) and the grid the mission integrates them on.
+    fn environments(&self, c: &Condition) -> Result<(Vec<Environment>, GridSpec)> {
+        if let Surface::Sea { rule, .. } = &self.regimes[c.regime_index].surface {
+            let envs = rule.spectra(c.hs_m)?.into_iter().map(Environment::Sea);
+            return Ok((envs.collect(), self.frequency_grid));
+        }
+        let (env, grid) = self.single_environment(c)?;
+        Ok((vec![env], grid))
+    }
+
+    fn single_environment(&self, c: &Condition) -> Result<(Environment, GridSpec)> {
         Ok(match &self.regimes[c.regime_index].surface {
             Surface::Sea { rule, .. } => (
                 Environment::Sea(rule.spectrum(c.hs_m)?),
@@ -723,6 +786,29 @@ pub(crate) struct Prepared {
     pub(crate) cfg: Configuration,
     pub(crate) st: Stations,
     pub(crate) comps: Vec<crate::environment::Component>,
+    /// The other ten Ochi–Hubble members' inputs, for a family bound (else empty).
+    pub(crate) family: Vec<Vec<crate::environment::Component>>,
+}
+
+impl Prepared {
+    /// The same condition on another input.
+    fn with_comps(&self, comps: Vec<crate::environment::Component>) -> Prepared {
+        Prepared {
+            cfg: self.cfg.clone(),
+            st: self.st.clone(),
+            comps,
+            family: Vec::new(),
+        }
+    }
+}
+
+/// What one family member's conditions in a group share: the geometries (planform,
+/// stations, channels) met so far and the station wave tables by the stations' edge
+/// distances (one table for every weight and regime: the distances are in user axes).
+#[derive(Default)]
+struct MemberCache {
+    geometries: Vec<Geometry>,
+    waves: Vec<(EdgeBits, WaveTables)>,
 }
 
 /// What the conditions of one group and one geometry (planform in c.g. axes, surface depth,
