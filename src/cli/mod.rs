@@ -1195,7 +1195,7 @@ fn print_response_extremes(
         }
     }
     let (mid, cl) = (st.mid_index(&s.cfg), st.centreline_index(&s.cfg));
-    for (k, kind) in LoadKind::ALL.into_iter().enumerate() {
+    for kind in LoadKind::ALL {
         let (i, at) = if kind.is_transverse() {
             (cl, "centreline")
         } else {
@@ -1210,7 +1210,7 @@ fn print_response_extremes(
                 kind.dim().label(u),
                 scale,
                 &res.load(kind)[i],
-                m4.map(|f| f.loads[k][i])
+                m4.map(|f| f.loads[kind][i])
             )
         );
     }

@@ -121,8 +121,8 @@ pub struct FourthMoments {
     /// One per motion channel (None: m4 grows with the grid's upper frequency, see
     /// [`fourth_moments`]).
     pub motions: Vec<Option<f64>>,
-    /// Indexed like `LoadKind::ALL`, then by station.
-    pub loads: [Vec<Option<f64>>; 5],
+    /// By load kind, then by station.
+    pub loads: crate::loads::PerKind<Vec<Option<f64>>>,
 }
 
 /// m4 of every response: the one moment integrator run on the input with each component's
@@ -164,10 +164,7 @@ pub fn fourth_moments(
     };
     Ok(FourthMoments {
         motions: pick(&a.motions, &b.motions),
-        loads: std::array::from_fn(|k| {
-            let kind = crate::loads::LoadKind::ALL[k];
-            pick(&a.loads[kind], &b.loads[kind])
-        }),
+        loads: crate::loads::PerKind::from_fn(|k| pick(&a.loads[k], &b.loads[k])),
     })
 }
 
