@@ -282,3 +282,33 @@ fn the_checker_sees_imports() {
         .collect();
     assert_eq!(found, want);
 }
+
+/// Regression (merge of `ochi`): with `autotests = false`, a file in `tests/` runs only if
+/// `tests/integration.rs` names it; `mission_spectra.rs` arrived after the list was written
+/// and none of its tests ran. Every test file must be a module of the one binary.
+#[test]
+fn every_test_file_is_a_module_of_the_integration_binary() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests");
+    let root = std::fs::read_to_string(dir.join("integration.rs")).unwrap();
+    let declared: BTreeSet<&str> = root
+        .lines()
+        .filter_map(|l| l.strip_prefix("mod ")?.strip_suffix(';'))
+        .collect();
+    let mut missing = Vec::new();
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let Some(name) = path.file_stem().and_then(|s| s.to_str()) else {
+            continue;
+        };
+        if path.extension().is_some_and(|e| e == "rs")
+            && name != "integration"
+            && !declared.contains(name)
+        {
+            missing.push(name.to_string());
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "add `mod NAME;` to tests/integration.rs for {missing:?}"
+    );
+}

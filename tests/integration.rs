@@ -21,6 +21,7 @@ mod golden;
 mod hydro_wamit;
 mod loads;
 mod mission;
+mod mission_spectra;
 mod nonlinear;
 mod offcushion_table;
 mod plough_in;
