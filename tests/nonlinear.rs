@@ -5,7 +5,9 @@
 
 use acv_loads::craft::Craft;
 use acv_loads::nonlinear::harmonic::{steady_state, time_series, RunOptions};
+use acv_loads::nonlinear::linearise::Linearisation;
 use acv_loads::nonlinear::{NonlinearModel, Wave};
+use num_complex::Complex64;
 use std::f64::consts::PI;
 
 const FT: f64 = 0.3048;
@@ -317,32 +319,96 @@ fn near_pitch_resonance_the_error_vanishes_with_the_amplitude() {
     assert!(e2 < 0.6 * e1, "{e1} {e2}");
 }
 
-/// Irregular seas at small Hs: the simulated rms of every channel agrees with the linear rms
-/// of the same craft in the same components within 3 standard errors of an rms over the
-/// record (the Gaussian sampling error, `nonlinear::irregular` docs), and the up-crossings of
-/// the mean, mean + σ and mean + 2σ agree with Rice's formula within 3 Poisson standard
-/// errors √N (+1 for the count's integer step).
-///
-/// Ignored, because it FAILS (run with `--ignored`, ~16 min on a loaded machine): heave rms
-/// is 1.51 × linear (s.e. 3 %) and zero up-crossings 246 against Rice's 368 — the simulated
-/// heave carries slow content the linear model lacks (a slow drift from the contact's
-/// quadratic term, or an unsettled start: not yet found). The other channels were not
-/// reached (the heave assertion stops the test).
+/// The linear model of the same craft (`NonlinearModel::linear_model`: the project's
+/// `dynamics::Model` with the cells' linearised springs, dampers and hem conductance in place
+/// of its bedspring and leakage) is the exact linearisation of the simulation about its
+/// calm-water equilibrium (`nonlinear::linearise`, central differences of the right-hand
+/// side, no time integration) when that equilibrium is the nominal state the linear model
+/// assumes: c.g. over the planform centroid. Head, oblique and beam seas, λ = 40–800 ft.
 #[test]
-#[ignore]
-fn small_irregular_sea_rms_and_upcrossings_agree_with_the_linear_model() {
+fn the_linear_model_of_a_centred_craft_is_the_exact_linearisation_of_the_simulation() {
+    let m = NonlinearModel::new(&centred(), 0).unwrap();
+    let lin = Linearisation::at_equilibrium(&m).unwrap();
+    for heading_deg in [180.0f64, 135.0, 90.0] {
+        for lambda_ft in [800.0, 300.0, 150.0, 100.0, 40.0] {
+            let w = Wave::from_length(lambda_ft * FT, 0.01, 35.0 * KN, heading_deg.to_radians());
+            let exact = lin.rao(&m, &w.encounter).unwrap();
+            let hand = m.linear_rao(&w.encounter).unwrap();
+            // Per channel against its own size; channels the heading does not excite
+            // (roll in head seas, pitch in beam seas of this fore-aft symmetric box)
+            // against the largest motion's.
+            let size = |i: usize| exact[i].norm().max(hand[i].norm());
+            let motions = size(0).max(size(1) * 10.0).max(size(2) * 10.0);
+            for (i, name) in ["heave", "pitch", "roll", "pressure"].iter().enumerate() {
+                let floor = if i == 3 { 0.0 } else { 1e-3 * motions };
+                let err = (exact[i] - hand[i]).norm() / size(i).max(floor);
+                assert!(
+                    err < 1e-5,
+                    "χ {heading_deg}°, λ {lambda_ft} ft: {name} {} vs {} ({err:.2e})",
+                    exact[i],
+                    hand[i]
+                );
+            }
+        }
+    }
+}
+
+/// The small-amplitude limit over the whole frequency range, pitch resonance included: at
+/// steepness 1/20000 the simulation's first harmonics of heave, pitch and cushion pressure
+/// agree with the exact linearisation of the shipped AALC (c.g. 0.15 ft aft of the
+/// centroid, so it trims) within 2 % and 3°, from λ = 800 ft to 40 ft. At 1/1000 they do so
+/// only away from the pitch resonance (λ 150–200 ft), where the bow's relative motion reaches
+/// the contact width; docs/nonlinear.md gives the convergence with amplitude.
+#[test]
+fn small_amplitude_limit_is_the_exact_linearisation_over_the_whole_range() {
+    let m = NonlinearModel::new(&aalc(), 0).unwrap();
+    let lin = Linearisation::at_equilibrium(&m).unwrap();
+    let opts = RunOptions {
+        rtol: 1e-4,
+        steady_tol: 1e-3,
+        ..RunOptions::default()
+    };
+    for lambda_ft in [800.0, 300.0, 200.0, 170.0, 150.0, 100.0, 40.0] {
+        let wave = head_wave(lambda_ft, 1.0 / 20000.0);
+        let h = steady_state(&m, wave, &opts).unwrap();
+        assert!(h.steady, "λ {lambda_ft} ft");
+        let x = lin.rao(&m, &wave.encounter).unwrap();
+        for (name, sim, exact) in [
+            ("heave", h.heave_m, x[0]),
+            ("pitch", h.pitch_rad, x[1]),
+            ("pressure", h.pressure_pa, x[3]),
+        ] {
+            let (da, dp) = agreement(sim, wave.amplitude_m, exact);
+            println!("λ {lambda_ft} ft {name}: {da:+.4} {dp:+.2}°");
+            assert!(
+                da.abs() < 0.02 && dp.abs() < 3.0,
+                "λ {lambda_ft} ft {name}: {da:+.4} {dp:+.2}°"
+            );
+        }
+    }
+}
+
+/// An irregular sea small enough for the model to be linear (Bretschneider Hs 0.0125 ft,
+/// Tp 5 s, 35 kn head seas: its energy sits at the pitch resonance): sample by sample, the
+/// simulated heave, pitch and cushion pressure are the exact linearisation's response to
+/// the same components (residual rms under 2 % of the linear record's, each record about its
+/// own mean), so their rms agree to 1 % and their up-crossings of the mean and mean + σ to
+/// within two. (The statistics against the ensemble, Rice's counts and the sampling error,
+/// are checked on a long linear record in `nonlinear::irregular`'s unit tests.)
+#[test]
+fn a_small_irregular_sea_gives_the_linearised_record_sample_by_sample() {
     use acv_loads::environment::SeaSpectrum;
     use acv_loads::nonlinear::irregular::{run, IrregularOptions, IrregularSea};
     let m = NonlinearModel::new(&aalc(), 0).unwrap();
-    // Bretschneider Hs 0.5 ft, Tp 5 s: the energy sits where the craft responds (ω_e ≈ 4 rad/s
-    // at 35 kn), with relative motions at the hems well inside the contact width.
-    let spec = SeaSpectrum::bretschneider(0.5 * FT, 5.0).unwrap();
+    let lin = Linearisation::at_equilibrium(&m).unwrap();
+    let spec = SeaSpectrum::bretschneider(0.0125 * FT, 5.0).unwrap();
     let speed = 35.0 * KN;
     let opts = IrregularOptions {
-        duration_s: DURATION_S,
-        components: 100,
+        duration_s: 80.0,
+        components: 40,
         seed: 7,
-        skip_s: 30.0,
+        // The slowest root (pitch, −0.17 ± 3.56i 1/s) has decayed by e^−7 after the ramp.
+        skip_s: 50.0,
         ramp_s: 10.0,
         dt_s: 0.05,
         rtol: 1e-4,
@@ -357,43 +423,82 @@ fn small_irregular_sea_rms_and_upcrossings_agree_with_the_linear_model() {
         opts.ramp_s,
     )
     .unwrap();
-    assert!(
-        (sea.hs_m() / (0.5 * FT) - 1.0).abs() < 0.05,
-        "{}",
-        sea.hs_m()
-    );
     let r = run(&m, &sea, &spec, speed, PI, &opts).unwrap();
-    for st in &r.stats {
+    let raos: Vec<[Complex64; 4]> = sea
+        .components
+        .iter()
+        .map(|c| lin.rao(&m, &c.encounter).unwrap())
+        .collect();
+    let record: Vec<_> = r.samples.iter().filter(|s| s.t_s >= opts.skip_s).collect();
+    for (ch, name) in [(0usize, "heave"), (1, "pitch"), (3, "pressure")] {
+        let sim: Vec<f64> = record
+            .iter()
+            .map(|s| {
+                if ch == 3 {
+                    s.snapshot.pressure_pa
+                } else {
+                    s.state[ch]
+                }
+            })
+            .collect();
+        let linear: Vec<f64> = record
+            .iter()
+            .map(|s| {
+                sea.components
+                    .iter()
+                    .zip(&raos)
+                    .map(|(c, x)| {
+                        let phase = c.encounter.omega_e_rad_s * s.t_s + c.phase_rad;
+                        (x[ch] * Complex64::from_polar(c.amplitude_m, phase)).re
+                    })
+                    .sum()
+            })
+            .collect();
+        let centre = |x: &[f64]| {
+            let mean = x.iter().sum::<f64>() / x.len() as f64;
+            x.iter().map(|v| v - mean).collect::<Vec<f64>>()
+        };
+        let (sim, linear) = (centre(&sim), centre(&linear));
+        let rms = |x: &[f64]| (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt();
+        let diff: Vec<f64> = sim.iter().zip(&linear).map(|(a, b)| a - b).collect();
+        let (rs, rl, rd) = (rms(&sim), rms(&linear), rms(&diff));
+        let up = |x: &[f64], u: f64| x.windows(2).filter(|w| w[0] < u && w[1] >= u).count();
+        let counts = [
+            (up(&sim, 0.0), up(&linear, 0.0)),
+            (up(&sim, rl), up(&linear, rl)),
+        ];
         println!(
-            "{}: rms {:.4e} linear {:.4e} (spectrum {:.4e}) ratio {:.4} s.e. {:.4}; up-x {:?} Rice {:?}",
-            st.name, st.rms_nonlinear, st.rms_linear, st.rms_linear_spectrum,
-            st.rms_nonlinear / st.rms_linear, st.rms_relative_std_error, st.upcrossings, st.upcrossings_rice
+            "{name}: rms {rs:.4e} linear {rl:.4e}, residual {:.4}; up-crossings {counts:?}",
+            rd / rl
         );
-        if st.name == "roll" {
-            // Head seas: no roll at all.
-            assert!(st.rms_nonlinear < 1e-12 && st.rms_linear < 1e-12);
-            continue;
-        }
-        let err = (st.rms_nonlinear / st.rms_linear - 1.0).abs();
         assert!(
-            err < 3.0 * st.rms_relative_std_error,
-            "{}: {err} vs s.e. {}",
-            st.name,
-            st.rms_relative_std_error
+            rd < 0.02 * rl,
+            "{name}: residual {} of the linear rms",
+            rd / rl
         );
-        for (n, rice) in st.upcrossings.iter().zip(st.upcrossings_rice) {
-            let d = (*n as f64 - rice).abs();
-            assert!(
-                d <= 3.0 * rice.sqrt() + 1.0,
-                "{}: {n} up-crossings vs Rice {rice}",
-                st.name
-            );
+        assert!(
+            (rs / rl - 1.0).abs() < 0.01,
+            "{name}: rms ratio {}",
+            rs / rl
+        );
+        for (a, b) in counts {
+            assert!(a.abs_diff(b) <= 2, "{name}: {a} up-crossings against {b}");
         }
     }
+    // Head seas on a symmetric craft: no roll beyond round-off.
+    let largest = |i: usize| {
+        r.samples
+            .iter()
+            .map(|s| s.state[i].abs())
+            .fold(0.0, f64::max)
+    };
+    assert!(
+        largest(2) < 1e-9 * largest(1),
+        "roll {} pitch {}",
+        largest(2),
+        largest(1)
+    );
 }
-
-/// Simulated record of the irregular-sea test, s.
-const DURATION_S: f64 = 330.0;
 
 /// Carrier, Magnuson & Swift (1978) Figs. 3–6: the first-harmonic sweep at steepness 1/80 in
 /// head seas at Fr 1.15 (35 kn) and 1.65 (50 kn), printed for the closing note (nothing is

@@ -13,10 +13,16 @@
 //! - rms of x − x̄ against the linear rms σ_L = √Σ_c |H_c|² a_c²/2 of the same sea, with H the
 //!   linear model of the same craft (`NonlinearModel::linear_rao`), and against the same
 //!   craft's rms over the continuous spectrum (the project's frequency grid);
-//! - the sampling error of an rms over a record of length T: for a Gaussian process
-//!   Var(σ̂²) = (2/T) ∫R(τ)² dτ = (2π/T) ∫ S_x(ω_e)² dω_e (one-sided S_x, Parseval), so the
-//!   relative standard error of σ̂ is s = ½ √((2π/T) Σ_c v_c²/Δω_e,c) / σ_L², v_c = |H_c|² a_c²/2
-//!   and Δω_e,c = |dω_e/dω| Δω the component's bin in encounter frequency;
+//! - two sampling errors of an rms over a record of length T. Against σ_L of the same
+//!   components (amplitudes fixed, phases random) only the beats between components
+//!   fluctuate: σ̂² − σ_L² = Σ_{c<d} Re{A_c A_d* D_cd} with D_cd = (1/T)∫e^{i(ω_e,c − ω_e,d)t} dt,
+//!   so Var(σ̂²) = Σ_{c<d} 2 v_c v_d sinc²((ω_e,c − ω_e,d)T/2) (sum-frequency and mean-removal
+//!   terms, O(1/ω_e T), left out) and the relative standard error of σ̂ is ½ √Var / σ_L²,
+//!   v_c = |H_c|² a_c²/2. As an estimate of the rms of the sea itself (a Gaussian process,
+//!   against `rms_linear_spectrum`), Var(σ̂²) = (2/T) ∫R(τ)² dτ = (2π/T) ∫ S_x(ω_e)² dω_e
+//!   (one-sided S_x, Parseval): relative error ½ √((2π/T) Σ_c v_c²/Δω_e,c) / σ_L², with
+//!   Δω_e,c = |dω_e/dω| Δω the component's bin in encounter frequency — several times larger
+//!   (the components' amplitudes do not scatter as a real sea's do);
 //! - up-crossings of the levels 0, σ_L and 2σ_L counted in the record against Rice's
 //!   expected count T ν⁺(u) = T/(2π) √(m2/m0) exp(−u²/2m0) (m_n = Σ ω_e,c^n v_c); the count is
 //!   compared within a Poisson standard error √(T ν⁺) (conservative at the zero level, where
@@ -191,8 +197,12 @@ pub struct ChannelStats {
     pub rms_linear: f64,
     /// Linear rms of the same craft over the continuous spectrum (frequency grid), SI.
     pub rms_linear_spectrum: f64,
-    /// Relative standard error of an rms over the analysed record (module docs).
+    /// Relative standard error of the record's rms against `rms_linear` (the same
+    /// components, random phases: module docs).
     pub rms_relative_std_error: f64,
+    /// Relative standard error of the record's rms as an estimate of a Gaussian sea's
+    /// (against `rms_linear_spectrum`: module docs).
+    pub rms_relative_std_error_sea: f64,
     /// Mean of the simulated record (offset from the calm equilibrium), SI.
     pub mean_nonlinear: f64,
     /// Levels above the mean (0, σ_L, 2σ_L), SI.
@@ -326,21 +336,64 @@ pub fn run(
     })
 }
 
-/// Linear moments of the same craft per channel in the simulated components: m0, m2 and
-/// Σ v_c²/Δω_e,c (for the sampling error).
-fn linear_moments(model: &NonlinearModel, sea: &IrregularSea) -> Result<[[f64; 3]; 5]> {
-    let mut m = [[0.0; 3]; 5];
-    for c in &sea.components {
-        let h = linear_channels(model, &c.encounter)?;
-        let we2 = c.encounter.omega_e_rad_s.powi(2);
-        for (ch, hc) in h.iter().enumerate() {
-            let v = 0.5 * (hc.norm() * c.amplitude_m).powi(2);
-            m[ch][0] += v;
-            m[ch][1] += we2 * v;
-            m[ch][2] += v * v / c.bin_encounter_rad_s;
+/// What the statistics of one channel need from the linear model in the simulated
+/// components (module docs).
+#[derive(Debug, Clone, Copy, Default)]
+struct LinearMoments {
+    /// m0 = Σ v_c.
+    m0: f64,
+    /// m2 = Σ ω_e,c² v_c.
+    m2: f64,
+    /// Σ v_c²/Δω_e,c (Gaussian sampling error).
+    gaussian_s2: f64,
+    /// Var(σ̂²) of a record of `t_rec_s` with these amplitudes and random phases.
+    phase_var: f64,
+}
+
+/// The channel's linear moments from per-component variances `v` at encounter frequencies
+/// `we` with bins `bins` (rad/s), for a record of `t_rec_s`.
+fn moments(v: &[f64], we: &[f64], bins: &[f64], t_rec_s: f64) -> LinearMoments {
+    let mut m = LinearMoments::default();
+    for (c, (&vc, &wc)) in v.iter().zip(we).enumerate() {
+        m.m0 += vc;
+        m.m2 += wc * wc * vc;
+        m.gaussian_s2 += vc * vc / bins[c];
+        for (&vd, &wd) in v[c + 1..].iter().zip(&we[c + 1..]) {
+            let x = 0.5 * (wc - wd) * t_rec_s;
+            let sinc = if x.abs() < 1e-8 { 1.0 } else { x.sin() / x };
+            m.phase_var += 2.0 * vc * vd * sinc * sinc;
         }
     }
-    Ok(m)
+    m
+}
+
+/// Linear moments of the same craft per channel in the simulated components.
+fn linear_moments(
+    model: &NonlinearModel,
+    sea: &IrregularSea,
+    t_rec_s: f64,
+) -> Result<Vec<LinearMoments>> {
+    let n = sea.components.len();
+    let mut v: Vec<Vec<f64>> = (0..5).map(|_| Vec::with_capacity(n)).collect();
+    for c in &sea.components {
+        let h = linear_channels(model, &c.encounter)?;
+        for (ch, hc) in h.iter().enumerate() {
+            v[ch].push(0.5 * (hc.norm() * c.amplitude_m).powi(2));
+        }
+    }
+    let we: Vec<f64> = sea
+        .components
+        .iter()
+        .map(|c| c.encounter.omega_e_rad_s)
+        .collect();
+    let bins: Vec<f64> = sea
+        .components
+        .iter()
+        .map(|c| c.bin_encounter_rad_s)
+        .collect();
+    Ok(v.iter()
+        .map(|vc| moments(vc, &we, &bins, t_rec_s))
+        .collect())
 }
 
 /// The same craft's linear variance per channel over the continuous spectrum.
@@ -377,6 +430,34 @@ fn upcrossings(x: &[f64], level: f64) -> usize {
         .count()
 }
 
+impl LinearMoments {
+    /// Relative standard error of the record's rms against σ_L (random phases).
+    fn rms_error(&self) -> f64 {
+        if self.m0 > 0.0 {
+            0.5 * self.phase_var.sqrt() / self.m0
+        } else {
+            0.0
+        }
+    }
+    /// Relative standard error of the record's rms as an estimate of a Gaussian sea's.
+    fn rms_error_sea(&self, t_rec_s: f64) -> f64 {
+        if self.m0 > 0.0 && t_rec_s > 0.0 {
+            0.5 * (2.0 * PI / t_rec_s * self.gaussian_s2).sqrt() / self.m0
+        } else {
+            0.0
+        }
+    }
+}
+
+/// Rice's expected up-crossings of mean + k σ in `t_rec_s` for spectral moments m0, m2.
+fn rice_upcrossings(m0: f64, m2: f64, t_rec_s: f64, k: f64) -> f64 {
+    if m0 > 0.0 {
+        t_rec_s * (m2 / m0).sqrt() / (2.0 * PI) * (-0.5 * k * k).exp()
+    } else {
+        0.0
+    }
+}
+
 fn statistics(
     model: &NonlinearModel,
     sea: &IrregularSea,
@@ -392,7 +473,7 @@ fn statistics(
         .map(|s| simulated_channels(model, s))
         .collect();
     let t_rec = (record.len().saturating_sub(1)) as f64 * opts.dt_s;
-    let lin = linear_moments(model, sea)?;
+    let lin = linear_moments(model, sea, t_rec)?;
     let cont = spectrum_variance(model, spectrum, speed_mps, heading_rad)?;
     let mut out = Vec::new();
     for (ch, (name, _)) in CHANNELS.iter().enumerate() {
@@ -400,30 +481,21 @@ fn statistics(
         let n = x.len().max(1) as f64;
         let mean = x.iter().sum::<f64>() / n;
         let rms = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt();
-        let [m0, m2, s2] = lin[ch];
-        let sigma_l = m0.sqrt();
-        let rel = if m0 > 0.0 {
-            0.5 * (2.0 * PI / t_rec * s2).sqrt() / m0
-        } else {
-            0.0
-        };
+        let lm = lin[ch];
+        let sigma_l = lm.m0.sqrt();
         let levels = [0.0, sigma_l, 2.0 * sigma_l];
         let centred: Vec<f64> = x.iter().map(|v| v - mean).collect();
-        let nu0 = if m0 > 0.0 {
-            (m2 / m0).sqrt() / (2.0 * PI)
-        } else {
-            0.0
-        };
         out.push(ChannelStats {
             name,
             rms_nonlinear: rms,
             rms_linear: sigma_l,
             rms_linear_spectrum: cont[ch].sqrt(),
-            rms_relative_std_error: rel,
+            rms_relative_std_error: lm.rms_error(),
+            rms_relative_std_error_sea: lm.rms_error_sea(t_rec),
             mean_nonlinear: mean,
             levels,
             upcrossings: levels.map(|u| upcrossings(&centred, u)),
-            upcrossings_rice: [0.0, 1.0, 2.0].map(|k: f64| t_rec * nu0 * (-0.5 * k * k).exp()),
+            upcrossings_rice: [0.0, 1.0, 2.0].map(|k| rice_upcrossings(lm.m0, lm.m2, t_rec, k)),
         });
     }
     Ok(out)
@@ -452,16 +524,16 @@ pub fn stats_csv(run: &IrregularRun, units: crate::units::UnitSystem) -> Vec<u8>
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "# irregular-sea statistics of the nonlinear model (Carrier, Magnuson & Swift 1978) against the linear model of the same craft (docs/nonlinear.md); record after {} s; Hs of the simulated components {} m; rms about the record's mean; rms_linear: the same components, rms_linear_spectrum: the continuous spectrum; rms_relative_std_error: the Gaussian sampling error of an rms over the record; upcrossings of mean + level against Rice's expected count",
+        "# irregular-sea statistics of the nonlinear model (Carrier, Magnuson & Swift 1978) against the linear model of the same craft (docs/nonlinear.md); record after {} s; Hs of the simulated components {} m; rms about the record's mean; rms_linear: the same components, rms_linear_spectrum: the continuous spectrum; rms_relative_std_error: the sampling error of the record's rms against rms_linear (same amplitudes, random phases), rms_relative_std_error_sea: against rms_linear_spectrum (a Gaussian sea); upcrossings of mean + level against Rice's expected count",
         run.skip_s, run.hs_m
     );
-    s.push_str("channel,unit,rms_nonlinear,rms_linear,rms_linear_spectrum,rms_ratio,rms_relative_std_error,mean_nonlinear,level_1_sigma,level_2_sigma,upcrossings_0,rice_0,upcrossings_1_sigma,rice_1_sigma,upcrossings_2_sigma,rice_2_sigma\n");
+    s.push_str("channel,unit,rms_nonlinear,rms_linear,rms_linear_spectrum,rms_ratio,rms_relative_std_error,rms_relative_std_error_sea,mean_nonlinear,level_1_sigma,level_2_sigma,upcrossings_0,rice_0,upcrossings_1_sigma,rice_1_sigma,upcrossings_2_sigma,rice_2_sigma\n");
     for (ch, st) in run.stats.iter().enumerate() {
         let (rms, unit) = channel_value(ch, st.rms_nonlinear, units);
         let v = |x: f64| channel_value(ch, x, units).0;
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             st.name,
             unit,
             rms,
@@ -469,6 +541,7 @@ pub fn stats_csv(run: &IrregularRun, units: crate::units::UnitSystem) -> Vec<u8>
             v(st.rms_linear_spectrum),
             st.rms_nonlinear / st.rms_linear,
             st.rms_relative_std_error,
+            st.rms_relative_std_error_sea,
             v(st.mean_nonlinear),
             v(st.levels[1]),
             v(st.levels[2]),
@@ -570,4 +643,79 @@ pub fn linearity_csv(points: &[LinearityPoint], units: crate::units::UnitSystem)
         s.push('\n');
     }
     s.into_bytes()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The statistics the irregular-sea run reports, checked on records of the sea itself
+    /// (the elevation at the c.g. as met at 35 kn in head seas, 100 components of a
+    /// Bretschneider spectrum, 15 min sampled at 0.01 s, which resolves the highest encounter
+    /// frequency, 56 rad/s, by 11 samples a period), one per seed. Over 16 seeds the rms error
+    /// in units of its predicted standard error (random phases, fixed amplitudes) scatters
+    /// with a spread of about one (0.55–1.5: the range a sample standard deviation of 16
+    /// Gaussian values falls in with > 99 % probability); the Gaussian-sea error is the larger
+    /// (a real sea's amplitudes scatter too); and the pooled up-crossings of the mean,
+    /// mean + σ and mean + 2σ are Rice's count within three Poisson standard errors.
+    #[test]
+    fn the_sampling_error_and_rice_counts_describe_records_of_the_sea() {
+        let craft =
+            crate::dynamics::read_craft("aalc", include_str!("../../data/craft/aalc-150.yaml"))
+                .unwrap();
+        let model = NonlinearModel::new(&craft, 0).unwrap();
+        let spec = SeaSpectrum::bretschneider(1.0, 6.0).unwrap();
+        let (speed, dt, t_rec) = (35.0 * 1852.0 / 3600.0, 0.01, 900.0);
+        let (mut z, mut counts, mut rice) = (Vec::new(), [0usize; 3], [0.0; 3]);
+        for seed in 1..=16 {
+            let sea = IrregularSea::new(&model, &spec, speed, PI, 100, seed, 0.0).unwrap();
+            let v: Vec<f64> = sea
+                .components
+                .iter()
+                .map(|c| 0.5 * c.amplitude_m * c.amplitude_m)
+                .collect();
+            let we: Vec<f64> = sea
+                .components
+                .iter()
+                .map(|c| c.encounter.omega_e_rad_s)
+                .collect();
+            let bins: Vec<f64> = sea
+                .components
+                .iter()
+                .map(|c| c.bin_encounter_rad_s)
+                .collect();
+            let m = moments(&v, &we, &bins, t_rec);
+            assert!(m.rms_error_sea(t_rec) > 2.0 * m.rms_error(), "{m:?}");
+            let x: Vec<f64> = (0..=(t_rec / dt) as usize)
+                .map(|i| sea.at_cg(i as f64 * dt))
+                .collect();
+            let n = x.len() as f64;
+            let mean = x.iter().sum::<f64>() / n;
+            let x: Vec<f64> = x.iter().map(|v| v - mean).collect();
+            let rms = (x.iter().map(|v| v * v).sum::<f64>() / n).sqrt();
+            z.push((rms / m.m0.sqrt() - 1.0) / m.rms_error());
+            for (k, level) in [0.0, 1.0, 2.0].into_iter().enumerate() {
+                counts[k] += upcrossings(&x, level * m.m0.sqrt());
+                rice[k] += rice_upcrossings(m.m0, m.m2, t_rec, level);
+            }
+        }
+        let mean_z = z.iter().sum::<f64>() / z.len() as f64;
+        let spread =
+            (z.iter().map(|v| (v - mean_z).powi(2)).sum::<f64>() / (z.len() - 1) as f64).sqrt();
+        println!("z spread {spread:.3}, mean {mean_z:.3}; up-crossings {counts:?} Rice {rice:?}");
+        assert!((0.55..1.5).contains(&spread), "spread {spread} (z {z:?})");
+        assert!(
+            mean_z.abs() < 3.0 / (z.len() as f64).sqrt(),
+            "mean z {mean_z}"
+        );
+        for k in 0..3 {
+            let d = (counts[k] as f64 - rice[k]).abs();
+            assert!(
+                d < 3.0 * rice[k].sqrt(),
+                "level {k}: {} vs Rice {}",
+                counts[k],
+                rice[k]
+            );
+        }
+    }
 }

@@ -32,6 +32,7 @@
 
 pub mod harmonic;
 pub mod irregular;
+pub mod linearise;
 /// The time integrator, shared with the bow-impact simulation (`crate::ode`).
 pub use crate::ode as integrate;
 
