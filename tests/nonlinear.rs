@@ -536,3 +536,143 @@ fn seed_001_findings_at_fr_1_15_and_1_65() {
         }
     }
 }
+
+/// A mission given the nonlinear simulation's linearity map judges its on-cushion water
+/// conditions by it (`mission::linearity_table`): `conditions.csv` gains the interpolated
+/// departure |nonlinear rms / linear rms − 1| per on-cushion water condition (empty beyond the
+/// map, and for every other regime), the summary counts the conditions beyond the tolerance,
+/// and the hard points' warnings name the map. The map a `linearity` run writes is one the
+/// mission reads.
+#[test]
+fn a_mission_with_a_linearity_map_judges_its_water_conditions_by_it() {
+    use std::process::Command;
+    let root = env!("CARGO_MANIFEST_DIR");
+    let dir = tempfile::tempdir().unwrap();
+    // Departures 0.05 at Hs/depth 0.5 and 0.3 at 1.2 (pitch), nothing simulated beyond.
+    let table = "# hand-made map\nhs_over_skirt_depth,hs_ft,heave_rms_ratio,heave_std_error,pitch_rms_ratio,pitch_std_error,roll_rms_ratio,roll_std_error\n0.5,2.5,1.05,0,0.98,0,NaN,0\n1.2,6,1.1,0,0.7,0,NaN,0\n";
+    std::fs::write(dir.path().join("map.csv"), table).unwrap();
+    let mission = std::fs::read_to_string(format!("{root}/missions/aalc.yaml"))
+        .unwrap()
+        .replace(
+            "craft: ../data/craft/aalc-150.yaml",
+            &format!("craft: {root}/data/craft/aalc-150.yaml"),
+        )
+        + "linearity: { table: map.csv, tolerance: 0.1 }\n";
+    std::fs::write(dir.path().join("m.yaml"), mission).unwrap();
+    let out = dir.path().join("out");
+    let run = Command::new(env!("CARGO_BIN_EXE_acv-loads"))
+        .args(["mission"])
+        .arg(dir.path().join("m.yaml"))
+        .arg("-o")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let csv = std::fs::read_to_string(out.join("conditions.csv")).unwrap();
+    let mut rows = csv.lines().filter(|l| !l.starts_with('#'));
+    let head: Vec<&str> = rows.next().unwrap().split(',').collect();
+    let col = |name: &str| head.iter().position(|h| *h == name).unwrap();
+    let (ir, id, ip) = (
+        col("hs_over_skirt_depth"),
+        col("simulated_rms_departure"),
+        col("probability"),
+    );
+    let (regime, mut beyond, mut checked) = (col("regime"), 0, 0);
+    for row in rows {
+        let cells: Vec<&str> = row.split(',').collect();
+        if cells[regime] != "on_cushion_water" {
+            assert_eq!(cells[id], "", "{row}");
+            continue;
+        }
+        let r: f64 = cells[ir].parse().unwrap();
+        let want = if r <= 0.5 {
+            0.05 * r / 0.5
+        } else if r <= 1.2 {
+            0.05 + (r - 0.5) / 0.7 * 0.25
+        } else {
+            f64::NAN
+        };
+        if want.is_nan() {
+            assert_eq!(cells[id], "", "{row}");
+        } else {
+            let got: f64 = cells[id].parse().unwrap();
+            assert!(
+                (got - want).abs() < 1e-5 * want.max(1e-3),
+                "{row}: {got} vs {want}"
+            );
+            checked += 1;
+        }
+        let p: f64 = cells[ip].parse().unwrap();
+        if p > 0.0 && (want.is_nan() || want > 0.1) {
+            beyond += 1;
+        }
+    }
+    assert!(checked > 10, "{checked}");
+    let summary = format!(
+        "{}{}",
+        String::from_utf8_lossy(&run.stdout),
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let line = summary
+        .lines()
+        .find(|l| l.contains("simulated linearity (map.csv, tolerance 10 %"))
+        .unwrap_or_else(|| panic!("{summary}"));
+    assert!(
+        line.contains(&format!(": {beyond} on-cushion water conditions")),
+        "{line} (want {beyond})"
+    );
+    assert!(
+        summary.contains("nonlinear simulation's rms departs from the linear by more than 10 %"),
+        "{summary}"
+    );
+
+    // The map `acv-loads linearity` writes (a tiny sea, a short record) is one a mission reads.
+    let lin = dir.path().join("lin.csv");
+    let run = Command::new(env!("CARGO_BIN_EXE_acv-loads"))
+        .args([
+            "-q",
+            "linearity",
+            &format!("{root}/data/craft/aalc-150.yaml"),
+        ])
+        .args([
+            "--speed",
+            "35kn",
+            "--heading",
+            "180",
+            "--hs-over-depth",
+            "0.002,0.004",
+        ])
+        .args(["--spectrum", "bretschneider", "--tp", "5", "--rtol", "1e-4"])
+        .args(["--duration", "30s", "--components", "10", "-o"])
+        .arg(&lin)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let text = std::fs::read_to_string(&lin).unwrap();
+    let t = acv_loads::mission::linearity_table::LinearityTable::parse(
+        "lin.csv", "lin.csv", &text, 0.1,
+    )
+    .unwrap();
+    assert_eq!(t.largest_ratio(), 0.004);
+    // Head seas: roll is not excited, and its ratio is NaN rather than round-off over zero.
+    let rows: Vec<&str> = text.lines().filter(|l| !l.starts_with('#')).collect();
+    let roll = rows[0]
+        .split(',')
+        .position(|h| h == "roll_rms_ratio")
+        .unwrap();
+    assert!(
+        rows[1..]
+            .iter()
+            .all(|r| r.split(',').nth(roll) == Some("NaN")),
+        "{text}"
+    );
+    assert!(t.departure(0.003).is_some_and(|d| d.is_finite()));
+}

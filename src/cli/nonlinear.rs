@@ -410,7 +410,7 @@ pub fn linearity(a: LinearityArgs) -> Result<()> {
         a.cond.heading.to_radians(),
         &opts,
     )?;
-    sayln!("nonlinear rms / linear rms of the same craft (±1 s.e. of the record)");
+    sayln!("nonlinear rms / rms of the exact linearisation (±1 s.e. of the record)");
     sayln!(
         "{:>9} {:>9} {:>13} {:>13} {:>13} {:>13} {:>13}",
         "Hs/depth",

@@ -56,6 +56,10 @@ pub(crate) struct MissionFile {
     /// per panel, tail fraction 1e-7); terrain regimes keep their own (ln_step 0.1).
     #[serde(default)]
     pub frequency_grid: Option<FrequencyGridIn>,
+    /// The nonlinear simulation's linearity map (`acv-loads linearity`) and the tolerance
+    /// that judge the on-cushion water conditions (default: the relative-motion rule of thumb).
+    #[serde(default)]
+    pub linearity: Option<super::linearity_table::LinearityIn>,
 }
 
 /// The JSON Schema of the mission file (see `docs/input-format.md`), as `acv-loads schema

@@ -457,9 +457,12 @@ impl SlamContext<'_> {
     }
 
     /// Conditions (indices into the result) flagged as beyond the linear model at `hi`:
-    /// (on cushion, hull-borne).
+    /// (on cushion, hull-borne). On-cushion water conditions are judged by the mission's
+    /// linearity map when it has one (`mission::linearity_table`), every other by the rms
+    /// relative motion at the hard point.
     fn doubtful(&self, hi: usize) -> (Vec<usize>, Vec<usize>) {
         let (is, _) = hard_point_channel_index(hi, 0);
+        let map = self.m.linearity.as_ref();
         let pick = |cushion: bool, depth: &dyn Fn(usize) -> f64| -> Vec<usize> {
             self.r
                 .conditions
@@ -467,10 +470,14 @@ impl SlamContext<'_> {
                 .enumerate()
                 .filter(|(_, c)| on_cushion(c) == cushion && c.condition.probability > 0.0)
                 .filter(|(ci, c)| {
-                    crate::stats::relative_motion_is_doubtful(
-                        c.moments.motions[is].rms(),
-                        depth(*ci),
-                    )
+                    let hs = crate::mission::short_term::hs_over_depth(self.m, &c.condition);
+                    match (map, hs) {
+                        (Some(t), Some((ratio, _))) => t.exceeds(ratio),
+                        _ => crate::stats::relative_motion_is_doubtful(
+                            c.moments.motions[is].rms(),
+                            depth(*ci),
+                        ),
+                    }
                 })
                 .map(|(ci, _)| ci)
                 .collect()

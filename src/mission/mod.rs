@@ -21,6 +21,7 @@ pub mod envelope;
 pub mod fractions;
 pub mod input;
 pub mod limit;
+pub mod linearity_table;
 pub(crate) mod options;
 pub mod regimes;
 pub mod run;
@@ -71,6 +72,9 @@ pub struct Mission {
     pub headings_from_both_sides: bool,
     /// The frequency grid of the sea regimes (`frequency_grid`, default `GridSpec::default()`).
     pub frequency_grid: crate::environment::GridSpec,
+    /// The nonlinear simulation's linearity map that judges the on-cushion water conditions
+    /// (`linearity`; none: the relative-motion rule of thumb).
+    pub linearity: Option<linearity_table::LinearityTable>,
     /// The craft file's and the mission file's values outside their plausible range (each
     /// inside its hard bound), craft first, in file order.
     pub warnings: Vec<crate::warning::Warning>,
@@ -115,6 +119,7 @@ impl Mission {
             craft.gravity_mps2,
         )?;
         let frequency_grid = options::frequency_grid(&v, raw.frequency_grid.as_ref())?;
+        let linearity = linearity_table::linearity(&v, raw.linearity.as_ref(), resolve)?;
         warnings.extend(v.into_warnings());
         Ok(Mission {
             name: raw.name,
@@ -131,6 +136,7 @@ impl Mission {
             landing_deceleration_mps2: opts.landing_deceleration_mps2,
             headings_from_both_sides: raw.headings_from_both_sides.unwrap_or(true),
             frequency_grid,
+            linearity,
             warnings,
         })
     }

@@ -1,6 +1,6 @@
 //! The nonlinear model of Carrier, Magnuson & Swift (1978) in a long-crested irregular sea:
 //! random-phase superposition of regular components (seeded, so a run is reproducible),
-//! and the statistics of the simulated motions against the linear model of the same craft.
+//! and the statistics of the simulated motions against the simulation's exact linearisation.
 //!
 //! Sea: η(x, y, t) = Σ_c a_c cos(ω_e,c t − k_x,c x − k_y,c y + ε_c), with N components at
 //! frequencies jittered uniformly inside N equal bins of [0.6, 5] ω_p (ω_p the spectrum's
@@ -11,7 +11,7 @@
 //! Statistics, per channel x (heave, pitch, roll, bow vertical acceleration, cushion
 //! pressure), over the record after `skip_s`:
 //! - rms of x − x̄ against the linear rms σ_L = √Σ_c |H_c|² a_c²/2 of the same sea, with H the
-//!   linear model of the same craft (`NonlinearModel::linear_rao`), and against the same
+//!   simulation's exact linearisation (`nonlinear::linearise`), and against the same
 //!   craft's rms over the continuous spectrum (the project's frequency grid);
 //! - two sampling errors of an rms over a record of length T. Against σ_L of the same
 //!   components (amplitudes fixed, phases random) only the beats between components
@@ -29,6 +29,7 @@
 //!   crossings are more regular than Poisson; fair at high levels, Cramér's limit).
 
 use super::harmonic::{time_series_in, Sample};
+use super::linearise::Linearisation;
 use super::{NonlinearModel, Sea, STATE};
 use crate::dynamics::Encounter;
 use crate::environment::{Environment, GridSpec, SeaSpectrum};
@@ -193,9 +194,9 @@ pub struct ChannelStats {
     pub name: &'static str,
     /// rms of the simulated record about its mean, SI.
     pub rms_nonlinear: f64,
-    /// Linear rms of the same craft in the simulated components, SI.
+    /// Linear rms (the exact linearisation) in the simulated components, SI.
     pub rms_linear: f64,
-    /// Linear rms of the same craft over the continuous spectrum (frequency grid), SI.
+    /// Linear rms (the exact linearisation) over the continuous spectrum (frequency grid), SI.
     pub rms_linear_spectrum: f64,
     /// Relative standard error of the record's rms against `rms_linear` (the same
     /// components, random phases: module docs).
@@ -260,10 +261,18 @@ impl Default for IrregularOptions {
     }
 }
 
-/// The linear transfer functions of the same craft for one encounter, per unit amplitude
-/// at the c.g.: heave m, pitch rad, roll rad, bow vertical acceleration m/s², pressure Pa.
-fn linear_channels(model: &NonlinearModel, e: &Encounter) -> Result<[Complex64; 5]> {
-    let h = model.linear_rao(e)?;
+/// The linear transfer functions for one encounter, per unit amplitude at the c.g.: heave
+/// m, pitch rad, roll rad, bow vertical acceleration m/s², pressure Pa. They are those of the
+/// simulation's exact linearisation (`super::linearise`), the limit it reaches as the sea
+/// vanishes, so that a ratio to them measures the simulation's nonlinearity alone (the linear
+/// model of the same craft differs from it by the trim of a craft whose c.g. is off the
+/// centroid: docs/nonlinear.md).
+fn linear_channels(
+    model: &NonlinearModel,
+    lin: &Linearisation,
+    e: &Encounter,
+) -> Result<[Complex64; 5]> {
+    let h = lin.rao(model, e)?;
     let x_bow = model.cfg.planform.x_fwd_m;
     let w2 = e.omega_e_rad_s * e.omega_e_rad_s;
     Ok([h[0], h[1], h[2], -w2 * (h[0] - x_bow * h[1]), h[3]])
@@ -283,7 +292,7 @@ fn simulated_channels(model: &NonlinearModel, s: &Sample) -> [f64; 5] {
     ]
 }
 
-/// Runs `model` in `sea` and compares the record with the linear model of the same craft
+/// Runs `model` in `sea` and compares the record with the simulation's exact linearisation
 /// (`spectrum` gives the continuous-spectrum reference).
 pub fn run(
     model: &NonlinearModel,
@@ -367,16 +376,17 @@ fn moments(v: &[f64], we: &[f64], bins: &[f64], t_rec_s: f64) -> LinearMoments {
     m
 }
 
-/// Linear moments of the same craft per channel in the simulated components.
+/// Linear moments (the exact linearisation) per channel in the simulated components.
 fn linear_moments(
     model: &NonlinearModel,
+    lin: &Linearisation,
     sea: &IrregularSea,
     t_rec_s: f64,
 ) -> Result<Vec<LinearMoments>> {
     let n = sea.components.len();
     let mut v: Vec<Vec<f64>> = (0..5).map(|_| Vec::with_capacity(n)).collect();
     for c in &sea.components {
-        let h = linear_channels(model, &c.encounter)?;
+        let h = linear_channels(model, lin, &c.encounter)?;
         for (ch, hc) in h.iter().enumerate() {
             v[ch].push(0.5 * (hc.norm() * c.amplitude_m).powi(2));
         }
@@ -396,9 +406,10 @@ fn linear_moments(
         .collect())
 }
 
-/// The same craft's linear variance per channel over the continuous spectrum.
+/// The exact linearisation's variance per channel over the continuous spectrum.
 fn spectrum_variance(
     model: &NonlinearModel,
+    lin: &Linearisation,
     spectrum: &SeaSpectrum,
     speed_mps: f64,
     heading_rad: f64,
@@ -415,7 +426,7 @@ fn spectrum_variance(
             ky_rad_per_m: c.ky_rad_per_m,
             omega_e_rad_s: c.omega_e_rad_s,
         };
-        let h = linear_channels(model, &e)?;
+        let h = linear_channels(model, lin, &e)?;
         for (ch, hc) in h.iter().enumerate() {
             v[ch] += hc.norm_sqr() * c.weight_m2;
         }
@@ -473,8 +484,9 @@ fn statistics(
         .map(|s| simulated_channels(model, s))
         .collect();
     let t_rec = (record.len().saturating_sub(1)) as f64 * opts.dt_s;
-    let lin = linear_moments(model, sea, t_rec)?;
-    let cont = spectrum_variance(model, spectrum, speed_mps, heading_rad)?;
+    let exact = Linearisation::at_equilibrium(model)?;
+    let lin = linear_moments(model, &exact, sea, t_rec)?;
+    let cont = spectrum_variance(model, &exact, spectrum, speed_mps, heading_rad)?;
     let mut out = Vec::new();
     for (ch, (name, _)) in CHANNELS.iter().enumerate() {
         let x: Vec<f64> = record.iter().map(|r| r[ch]).collect();
@@ -524,7 +536,7 @@ pub fn stats_csv(run: &IrregularRun, units: crate::units::UnitSystem) -> Vec<u8>
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "# irregular-sea statistics of the nonlinear model (Carrier, Magnuson & Swift 1978) against the linear model of the same craft (docs/nonlinear.md); record after {} s; Hs of the simulated components {} m; rms about the record's mean; rms_linear: the same components, rms_linear_spectrum: the continuous spectrum; rms_relative_std_error: the sampling error of the record's rms against rms_linear (same amplitudes, random phases), rms_relative_std_error_sea: against rms_linear_spectrum (a Gaussian sea); upcrossings of mean + level against Rice's expected count",
+        "# irregular-sea statistics of the nonlinear model (Carrier, Magnuson & Swift 1978) against the simulation's exact linearisation (docs/nonlinear.md: the limit it reaches as the sea vanishes); record after {} s; Hs of the simulated components {} m; rms about the record's mean; rms_linear: the same components, rms_linear_spectrum: the continuous spectrum; rms_relative_std_error: the sampling error of the record's rms against rms_linear (same amplitudes, random phases), rms_relative_std_error_sea: against rms_linear_spectrum (a Gaussian sea); upcrossings of mean + level against Rice's expected count",
         run.skip_s, run.hs_m
     );
     s.push_str("channel,unit,rms_nonlinear,rms_linear,rms_linear_spectrum,rms_ratio,rms_relative_std_error,rms_relative_std_error_sea,mean_nonlinear,level_1_sigma,level_2_sigma,upcrossings_0,rice_0,upcrossings_1_sigma,rice_1_sigma,upcrossings_2_sigma,rice_2_sigma\n");
@@ -565,7 +577,8 @@ pub struct LinearityPoint {
     pub hs_over_depth: f64,
     /// Significant wave height, m.
     pub hs_m: f64,
-    /// nonlinear rms / linear rms (same craft, same components), per [`CHANNELS`].
+    /// nonlinear rms / linear rms (exact linearisation, same components), per [`CHANNELS`];
+    /// NaN for roll the sea does not excite.
     pub ratio: [f64; 5],
     /// Relative standard error of each ratio from the record length.
     pub std_error: [f64; 5],
@@ -605,7 +618,14 @@ where
                 hs_over_depth: r,
                 hs_m: hs,
                 ratio: std::array::from_fn(|c| {
-                    run.stats[c].rms_nonlinear / run.stats[c].rms_linear
+                    let st = &run.stats[c];
+                    // Roll the sea does not excite (head or following seas on a symmetric
+                    // craft) has a linear rms of round-off: its ratio says nothing.
+                    if c == 2 && st.rms_linear <= 1e-6 * run.stats[1].rms_linear {
+                        f64::NAN
+                    } else {
+                        st.rms_nonlinear / st.rms_linear
+                    }
                 }),
                 std_error: std::array::from_fn(|c| run.stats[c].rms_relative_std_error),
             })
@@ -620,7 +640,7 @@ pub fn linearity_csv(points: &[LinearityPoint], units: crate::units::UnitSystem)
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "# linearity map of the nonlinear model (Carrier, Magnuson & Swift 1978): ratio of the simulated rms to the linear rms of the same craft in the same random-phase sea, per Hs/skirt depth (docs/nonlinear.md); *_std_error: the relative sampling error of that ratio from the record length"
+        "# linearity map of the nonlinear model (Carrier, Magnuson & Swift 1978): ratio of the simulated rms to the rms of its exact linearisation in the same random-phase sea (roll NaN where the sea does not excite it), per Hs/skirt depth (docs/nonlinear.md); *_std_error: the relative sampling error of that ratio from the record length"
     );
     let mut head = vec![
         "hs_over_skirt_depth".to_string(),

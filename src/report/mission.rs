@@ -147,7 +147,8 @@ fn seaway_transverse_csv(m: &Mission, r: &MissionResult, u: UnitSystem) -> Vec<u
 
 /// conditions.csv: every condition of the mission with its mid-section bending rms.
 fn conditions_csv(m: &Mission, r: &MissionResult, u: UnitSystem) -> Vec<u8> {
-    let mut cond = Csv::new(vec![
+    let map = m.linearity.as_ref();
+    let mut columns: Vec<String> = vec![
         "index".into(),
         "regime".into(),
         col("speed", Dim::Speed, u),
@@ -161,13 +162,20 @@ fn conditions_csv(m: &Mission, r: &MissionResult, u: UnitSystem) -> Vec<u8> {
         "mean_frequency_mid_bending_hz".into(),
         "failed_frequencies".into(),
         "hs_over_skirt_depth".into(),
-    ]);
+    ];
+    if map.is_some() {
+        columns.push("simulated_rms_departure".into());
+    }
+    let mut cond = Csv::new(columns);
     header(m, &mut cond);
+    if let Some(t) = map {
+        cond.comment(format!("simulated_rms_departure (on-cushion water): the largest |nonlinear rms / linear rms - 1| of the nonlinear simulation's linearity map {} at the condition's hs_over_skirt_depth (empty beyond its last row, {}); above the tolerance {} the linear model is doubtful (docs/nonlinear.md)", t.file, num(t.largest_ratio()), num(t.tolerance)));
+    }
     cond.comment("every condition of the mission: regime x envelope cell (upper-right corner) x heading x weight; hs is 4 x rms height for terrain; hs_over_skirt_depth (on-cushion water only) against Ochi & Moran (1979): linear up to 0.5 (all craft tested), 0.83 (rigid sidewall model B), nonlinear pitch and roll above 1 (skirted model A)");
     for (i, c) in r.conditions.iter().enumerate() {
         let mb = c.moments.load(LoadKind::Bending)[r.mid_index];
         let k = &c.condition;
-        cond.push(vec![
+        let mut row = vec![
             i.to_string(),
             k.regime.name().into(),
             num(out(k.speed_mps, Dim::Speed, u)),
@@ -182,7 +190,13 @@ fn conditions_csv(m: &Mission, r: &MissionResult, u: UnitSystem) -> Vec<u8> {
             c.moments.failed_abs_freq.len().to_string(),
             crate::mission::short_term::hs_over_depth(m, k)
                 .map_or(String::new(), |(ratio, _)| num(ratio)),
-        ]);
+        ];
+        if let Some(t) = map {
+            let d = crate::mission::short_term::hs_over_depth(m, k)
+                .and_then(|(ratio, _)| t.departure(ratio));
+            row.push(d.map_or(String::new(), num));
+        }
+        cond.push(row);
     }
     cond.to_bytes()
 }

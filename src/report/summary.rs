@@ -186,6 +186,30 @@ impl MissionReport<'_> {
             parts.join(", "),
             range.meaning()
         );
+        if let Some(t) = &self.mission.linearity {
+            let (mut n, mut p, mut beyond) = (0usize, 0.0, 0usize);
+            for c in &self.result.conditions {
+                let k = &c.condition;
+                let Some((r, _)) = crate::mission::short_term::hs_over_depth(self.mission, k)
+                    .filter(|_| k.probability > 0.0)
+                else {
+                    continue;
+                };
+                if t.exceeds(r) {
+                    n += 1;
+                    p += k.probability;
+                    beyond += usize::from(t.departure(r).is_none());
+                }
+            }
+            let _ = writeln!(
+                s,
+                "  simulated linearity ({}, tolerance {} % on |nonlinear rms / linear rms - 1|): {n} on-cushion water conditions ({:.1} % of the time) beyond it, {beyond} of them above the map's largest Hs / skirt depth {}",
+                t.file,
+                num(100.0 * t.tolerance),
+                100.0 * p,
+                num(t.largest_ratio())
+            );
+        }
     }
 
     /// Per hard point: the design slam force (or that it is not reached) and the
@@ -231,7 +255,10 @@ impl MissionReport<'_> {
                 w.push(format!("hull-borne, at {} the rms relative motion exceeds a quarter of the mean draft in {} of {hull_borne} off-cushion conditions: the hull emerges there and the linear {model} model is doubtful; it matters where an off-cushion condition dominates a seaway level (listed below)", p.name, p.hull_borne_doubtful_conditions.len()));
             }
             if !p.doubtful_conditions.is_empty() {
-                w.push(format!("at {} the rms relative motion exceeds a quarter of the skirt depth in {} conditions: the linear model is doubtful there (Ochi & Moran 1979)", p.name, p.doubtful_conditions.len()));
+                match &self.mission.linearity {
+                    None => w.push(format!("at {} the rms relative motion exceeds a quarter of the skirt depth in {} conditions: the linear model is doubtful there (Ochi & Moran 1979)", p.name, p.doubtful_conditions.len())),
+                    Some(t) => w.push(format!("at {} the linear model is doubtful in {} on-cushion conditions: on water where the nonlinear simulation's rms departs from the linear by more than {} % ({}, docs/nonlinear.md) or Hs / skirt depth is beyond its {}; on terrain where the rms relative motion exceeds a quarter of the skirt depth", p.name, p.doubtful_conditions.len(), num(100.0 * t.tolerance), t.file, num(t.largest_ratio()))),
+                }
             }
         }
     }
