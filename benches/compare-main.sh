@@ -24,7 +24,7 @@ else
   cat benches/common/base_seaway.rs >> $B/benches/common/mod.rs
 fi
 # The base may predate `Mission::frequency_grid`: count its frequencies on the default grid.
-grep -q 'pub frequency_grid' $B/src/mission/mod.rs || sed -i 's/&m.frequency_grid,/\&acv_loads::environment::GridSpec::default(),/' $B/benches/common/mod.rs
+grep -q 'pub frequency_grid' $B/src/mission/mod.rs || sed -i "s/&m\.frequency_grid\b/\&acv_loads::environment::GridSpec::default()/" $B/benches/common/mod.rs
 grep -q kernel_count $B/Cargo.toml || printf '\n[[bench]]\nname = "kernel_count"\nharness = false\n' >> $B/Cargo.toml
 (cd $B && CARGO_TARGET_DIR=$B/target cargo bench --no-run --bench kernel_count -q 2>&1 | grep -v Executable || true)
 cargo bench --no-run --bench kernel_count -q 2>&1 | grep -v Executable || true

@@ -505,19 +505,24 @@ struct PointSums {
 impl PointSums {
     fn fill(&mut self, points: &[PointForce], order: &[usize]) {
         let zero = Complex64::new(0.0, 0.0);
+        // Sized once per craft, then written in place (no push per point and frequency).
+        let n = order.len() + 1;
         for v in [&mut self.f, &mut self.fx, &mut self.fy] {
-            v.clear();
-            v.push(zero);
+            v.resize(n, zero);
         }
+        let (sf, sfx, sfy) = (&mut self.f[..n], &mut self.fx[..n], &mut self.fy[..n]);
         let (mut f, mut fx, mut fy) = (zero, zero, zero);
-        for &i in order {
+        sf[0] = zero;
+        sfx[0] = zero;
+        sfy[0] = zero;
+        for (j, &i) in order.iter().enumerate() {
             let p = &points[i];
             f += p.force_n;
             fx += p.force_n * p.x_m;
             fy += p.force_n * p.y_m;
-            self.f.push(f);
-            self.fx.push(fx);
-            self.fy.push(fy);
+            sf[j + 1] = f;
+            sfx[j + 1] = fx;
+            sfy[j + 1] = fy;
         }
     }
 }
@@ -689,8 +694,12 @@ impl Integrator {
         let sy1 = (y1 * y1 - y0 * y0) / 2.0;
         let sy2 = (y1.powi(3) - y0.powi(3)) / 3.0;
         let nx = self.x.len();
+        // Every buffer sliced to the station count, so the loops below carry no bounds
+        // checks and vectorise (the arithmetic per station is unchanged).
         let [vr, mr, tr, _, _] = &mut out.re.0;
         let [vi, mi, ti, _, _] = &mut out.im.0;
+        let (vr, mr, tr) = (&mut vr[..nx], &mut mr[..nx], &mut tr[..nx]);
+        let (vi, mi, ti) = (&mut vi[..nx], &mut mi[..nx], &mut ti[..nx]);
 
         // Along: V = a0 d + c_x B d (x + x0)/2, M = a0 d²/2 + c_x B d² (x + 2x0)/6,
         // T = (c0 S_y1 + c_y S_y2) d + c_x S_y1 d (x + x0)/2, a0 = c0 B + c_y S_y1.
@@ -698,23 +707,47 @@ impl Integrator {
         let cxb = cx * bw;
         let t0 = c0 * sy1 + cy * sy2;
         let cxs = cx * sy1;
-        // In real arithmetic over the station factors, so the loop vectorises.
+        // In real arithmetic over the station factors, so the loop vectorises. The first
+        // wave term (the seaway field's only one) is added in the same pass: the same
+        // operations in the same order as a pass of its own, one store per output.
         let [p1, p2, q1, q2] = &self.xp;
-        for s in 0..nx {
-            let (p1, p2, q1, q2) = (p1[s], p2[s], q1[s], q2[s]);
-            vr[s] = a0.re * p1 + cxb.re * p2;
-            vi[s] = a0.im * p1 + cxb.im * p2;
-            mr[s] = a0.re * q1 + cxb.re * q2;
-            mi[s] = a0.im * q1 + cxb.im * q2;
-            tr[s] = t0.re * p1 + cxs.re * p2;
-            ti[s] = t0.im * p1 + cxs.im * p2;
-        }
-        for (w, f) in field.waves.iter().zip(factors) {
+        let (p1, p2, q1, q2) = (&p1[..nx], &p2[..nx], &q1[..nx], &q2[..nx]);
+        let mut waves = field.waves.iter().zip(factors);
+        if let Some((w, f)) = waves.next() {
             let ax = w.amplitude_pa * f.phases.x;
             let (a, b) = (ax * f.phases.yf0, ax * f.phases.yf1);
             let e = &f.stations.along;
+            let (e0r, e0i) = (&e.f0_re[..nx], &e.f0_im[..nx]);
+            let (e1r, e1i) = (&e.f1_re[..nx], &e.f1_im[..nx]);
             for s in 0..nx {
-                let (e0r, e0i, e1r, e1i) = (e.f0_re[s], e.f0_im[s], e.f1_re[s], e.f1_im[s]);
+                let (p1, p2, q1, q2) = (p1[s], p2[s], q1[s], q2[s]);
+                let (e0r, e0i, e1r, e1i) = (e0r[s], e0i[s], e1r[s], e1i[s]);
+                vr[s] = (a0.re * p1 + cxb.re * p2) + (a.re * e0r - a.im * e0i);
+                vi[s] = (a0.im * p1 + cxb.im * p2) + (a.re * e0i + a.im * e0r);
+                mr[s] = (a0.re * q1 + cxb.re * q2) + (a.re * e1r - a.im * e1i);
+                mi[s] = (a0.im * q1 + cxb.im * q2) + (a.re * e1i + a.im * e1r);
+                tr[s] = (t0.re * p1 + cxs.re * p2) + (b.re * e0r - b.im * e0i);
+                ti[s] = (t0.im * p1 + cxs.im * p2) + (b.re * e0i + b.im * e0r);
+            }
+        } else {
+            for s in 0..nx {
+                let (p1, p2, q1, q2) = (p1[s], p2[s], q1[s], q2[s]);
+                vr[s] = a0.re * p1 + cxb.re * p2;
+                vi[s] = a0.im * p1 + cxb.im * p2;
+                mr[s] = a0.re * q1 + cxb.re * q2;
+                mi[s] = a0.im * q1 + cxb.im * q2;
+                tr[s] = t0.re * p1 + cxs.re * p2;
+                ti[s] = t0.im * p1 + cxs.im * p2;
+            }
+        }
+        for (w, f) in waves {
+            let ax = w.amplitude_pa * f.phases.x;
+            let (a, b) = (ax * f.phases.yf0, ax * f.phases.yf1);
+            let e = &f.stations.along;
+            let (e0r, e0i) = (&e.f0_re[..nx], &e.f0_im[..nx]);
+            let (e1r, e1i) = (&e.f1_re[..nx], &e.f1_im[..nx]);
+            for s in 0..nx {
+                let (e0r, e0i, e1r, e1i) = (e0r[s], e0i[s], e1r[s], e1i[s]);
                 vr[s] += a.re * e0r - a.im * e0i;
                 vi[s] += a.re * e0i + a.im * e0r;
                 mr[s] += a.re * e1r - a.im * e1i;
@@ -731,9 +764,18 @@ impl Integrator {
     fn along_points(&self, sums: &PointSums, out: &mut SectionalSoa) {
         let [vr, mr, tr, _, _] = &mut out.re.0;
         let [vi, mi, ti, _, _] = &mut out.im.0;
+        let n = self.points.count_x.len();
+        let (vr, mr, tr) = (&mut vr[..n], &mut mr[..n], &mut tr[..n]);
+        let (vi, mi, ti) = (&mut vi[..n], &mut mi[..n], &mut ti[..n]);
+        let xs = &self.x[..n];
+        let p = sums.f.len();
+        let (sf, sfx, sfy) = (&sums.f[..p], &sums.fx[..p], &sums.fy[..p]);
+        // Station by station with the prefix sums gathered; looping over runs of equal
+        // counts instead (contiguous, vectorised) measured 6 % more instructions in all:
+        // the runs are short (~10 stations) and the loop set-up outweighs the gain.
         for (s, &k) in self.points.count_x.iter().enumerate() {
-            let (f, fx, fy) = (sums.f[k], sums.fx[k], sums.fy[k]);
-            let x = self.x[s];
+            let (f, fx, fy) = (sf[k], sfx[k], sfy[k]);
+            let x = xs[s];
             vr[s] += f.re;
             vi[s] += f.im;
             mr[s] += f.re * x - fx.re;
@@ -769,11 +811,18 @@ impl Integrator {
         let ny = self.y.len();
         let [_, _, _, svr, smr] = &mut out.re.0;
         let [_, _, _, svi, smi] = &mut out.im.0;
+        let (svr, smr, svi, smi) = (
+            &mut svr[..ny],
+            &mut smr[..ny],
+            &mut svi[..ny],
+            &mut smi[..ny],
+        );
 
         // Across: V = a0 d + c_y L d (y + y0)/2, M = a0 d²/2 + c_y L d² (y + 2y0)/6.
         let a0 = c0 * lw + cx * sx1;
         let cyl = cy * lw;
         let [p1, p2, q1, q2] = &self.yp;
+        let (p1, p2, q1, q2) = (&p1[..ny], &p2[..ny], &q1[..ny], &q2[..ny]);
         for s in 0..ny {
             let (p1, p2, q1, q2) = (p1[s], p2[s], q1[s], q2[s]);
             svr[s] = a0.re * p1 + cyl.re * p2;
@@ -784,8 +833,10 @@ impl Integrator {
         for (w, f) in field.waves.iter().zip(factors) {
             let a = w.amplitude_pa * f.phases.y * f.phases.xf0;
             let e = &f.stations.across;
+            let (e0r, e0i) = (&e.f0_re[..ny], &e.f0_im[..ny]);
+            let (e1r, e1i) = (&e.f1_re[..ny], &e.f1_im[..ny]);
             for s in 0..ny {
-                let (e0r, e0i, e1r, e1i) = (e.f0_re[s], e.f0_im[s], e.f1_re[s], e.f1_im[s]);
+                let (e0r, e0i, e1r, e1i) = (e0r[s], e0i[s], e1r[s], e1i[s]);
                 svr[s] += a.re * e0r - a.im * e0i;
                 svi[s] += a.re * e0i + a.im * e0r;
                 smr[s] += a.re * e1r - a.im * e1i;

@@ -281,40 +281,37 @@ pub fn accumulate_moments(
     let (nx, ny) = stations;
     let mut out = ConditionMoments {
         motions: vec![Moments::default(); n_motions],
-        loads: PerKind::from_fn(|kind| {
-            let n = if kind.is_transverse() { ny } else { nx };
-            vec![Moments::default(); n]
-        }),
+        loads: PerKind::default(),
         failed_abs_freq: Vec::new(),
         variance_covered_m2: 0.0,
     };
+    // The loads' sums as structure of arrays (m0 and m2 apart), so the station loops
+    // vectorise without shuffles; the same additions as Moments::add, term for term.
+    let zeros = |kind: LoadKind| vec![0.0; if kind.is_transverse() { ny } else { nx }];
+    let mut m0: PerKind<Vec<f64>> = PerKind::from_fn(zeros);
+    let mut m2: PerKind<Vec<f64>> = PerKind::from_fn(zeros);
     for c in components {
         let (w, we) = (c.weight_m2, c.omega_e_rad_s);
-        let acc = &mut out;
+        let motions = &mut out.motions;
+        let (m0, m2) = (&mut m0, &mut m2);
         let solved = respond(c, &mut |r: Response<'_>| {
-            for (m, h) in acc.motions.iter_mut().zip(r.motions) {
+            for (m, h) in motions.iter_mut().zip(r.motions) {
                 m.add(*h, w, we);
             }
-            match r.loads {
-                Some(LoadValues::Complex(s)) => {
-                    for kind in LoadKind::ALL {
-                        for (m, h) in acc.loads[kind].iter_mut().zip(s.get(kind)) {
-                            m.add(*h, w, we);
-                        }
-                    }
-                }
-                Some(LoadValues::Split(s)) => {
-                    for kind in LoadKind::ALL {
-                        let out = &mut acc.loads[kind];
-                        for ((m, re), im) in out.iter_mut().zip(&s.re[kind]).zip(&s.im[kind]) {
-                            // Moments::add on (re, im), term for term.
+            for kind in LoadKind::ALL {
+                let (s0, s2) = (&mut m0[kind][..], &mut m2[kind][..]);
+                match r.loads {
+                    Some(LoadValues::Complex(s)) => add_squares(s0, s2, s.get(kind), w, we),
+                    Some(LoadValues::Split(s)) => {
+                        let (re, im) = (&s.re[kind][..], &s.im[kind][..]);
+                        for (((s0, s2), re), im) in s0.iter_mut().zip(s2).zip(re).zip(im) {
                             let p = (re * re + im * im) * w;
-                            m.m0 += p;
-                            m.m2 += p * we * we;
+                            *s0 += p;
+                            *s2 += p * we * we;
                         }
                     }
+                    None => {}
                 }
-                None => {}
             }
         });
         if solved {
@@ -323,7 +320,23 @@ pub fn accumulate_moments(
             out.failed_abs_freq.push(c.abs_freq);
         }
     }
+    out.loads = PerKind::from_fn(|kind| {
+        m0[kind]
+            .iter()
+            .zip(&m2[kind])
+            .map(|(&m0, &m2)| Moments { m0, m2 })
+            .collect()
+    });
     out
+}
+
+/// [`Moments::add`] of the complex transfer functions `h` into the sums `m0`, `m2`.
+fn add_squares(m0: &mut [f64], m2: &mut [f64], h: &[Complex64], w: f64, we: f64) {
+    for ((s0, s2), h) in m0.iter_mut().zip(m2).zip(h) {
+        let p = h.norm_sqr() * w;
+        *s0 += p;
+        *s2 += p * we * we;
+    }
 }
 
 /// [`accumulate_moments`] with the linear model as the source: the model is solved once per
