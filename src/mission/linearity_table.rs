@@ -213,7 +213,7 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(
-            e.contains("t.csv") && e.contains("line 4") && e.contains("does not increase"),
+            e.starts_with("t.csv:4:1:") && e.contains("does not increase"),
             "{e}"
         );
         let e = LinearityTable::parse("t", "t.csv", &TABLE.replace("1.5,", "x,"), 0.1)
