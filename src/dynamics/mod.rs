@@ -15,6 +15,7 @@
 mod calibrate;
 pub mod coefficients;
 pub mod integrals;
+mod solve4;
 pub mod step;
 pub mod vary;
 
@@ -268,8 +269,18 @@ impl Model {
     /// state and heading share them).
     pub fn solve_with(&self, e: Encounter, w: WaveIntegrals) -> Result<Motion> {
         let d = self.forcing(&w, &e);
-        let z = self.impedance(e.omega_e_rad_s);
-        let x = z.lu().solve(&d).ok_or_else(|| Error::Singular {
+        let we = e.omega_e_rad_s;
+        // The entries of `impedance`, on a stack array for the unrolled solve (nalgebra's
+        // LU to the bit, without its generic bookkeeping: solve4).
+        let z = std::array::from_fn(|i| {
+            std::array::from_fn(|j| {
+                Complex64::new(
+                    -we * we * self.a[(i, j)] + self.c[(i, j)],
+                    we * self.b[(i, j)],
+                )
+            })
+        });
+        let x = solve4::solve4(z, [d[0], d[1], d[2], d[3]]).ok_or_else(|| Error::Singular {
             task: "seaway response",
             system: "equations of motion",
             at: At::Encounter {
