@@ -475,6 +475,20 @@ pub struct Integrator {
     points: PointOrder,
     /// Prefix sums of the point forces, in the order of `points` (scratch, reused).
     sums: PointSums,
+    /// Whether the station loops run in their AVX2 build (the CPU has it).
+    wide: bool,
+}
+
+/// Whether this CPU runs AVX2 code (checked once by the standard library, then cached).
+pub fn avx2_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
 }
 
 /// The point forces' positions sorted along x and across y, and per station the number of
@@ -503,6 +517,7 @@ struct PointSums {
 }
 
 impl PointSums {
+    #[inline(always)]
     fn fill(&mut self, points: &[PointForce], order: &[usize]) {
         let zero = Complex64::new(0.0, 0.0);
         // Sized once per craft, then written in place (no push per point and frequency).
@@ -586,6 +601,7 @@ impl Integrator {
             own_factors: Vec::new(),
             points: PointOrder::default(),
             sums: PointSums::default(),
+            wide: avx2_available(),
         }
         .with_poly_factors()
     }
@@ -628,7 +644,28 @@ impl Integrator {
     /// Integrates `field` into `self.out`. `factors`: the [`WaveFactors`] of each of the
     /// field's wave terms for this integrator, if the caller holds them; otherwise they are
     /// computed here.
+    ///
+    /// The station loops are compiled twice: for the baseline x86-64 (SSE2, two stations per
+    /// instruction) and with AVX2 (four), chosen at run time (`self.wide`). AVX2 without FMA:
+    /// the same multiplications and additions in the same order, so the same bits.
     pub fn integrate_into(&mut self, field: &LoadField, factors: Option<&[WaveFactors<'_>]>) {
+        #[cfg(target_arch = "x86_64")]
+        if self.wide {
+            // SAFETY: `wide` is set only where the CPU reports AVX2 (`avx2_available`).
+            return unsafe { self.integrate_into_avx2(field, factors) };
+        }
+        self.integrate_into_body(field, factors)
+    }
+
+    /// [`Integrator::integrate_into`] compiled for AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn integrate_into_avx2(&mut self, field: &LoadField, factors: Option<&[WaveFactors<'_>]>) {
+        self.integrate_into_body(field, factors)
+    }
+
+    #[inline(always)]
+    fn integrate_into_body(&mut self, field: &LoadField, factors: Option<&[WaveFactors<'_>]>) {
         if factors.is_none() {
             let own: Vec<StationWaves> = field
                 .waves
@@ -682,6 +719,7 @@ impl Integrator {
 
     /// Shear, bending and torsion along the hull (rows 0–2 of `out`) of the field's
     /// distributed pressure: its linear polynomial and its wave terms, overwriting `out`.
+    #[inline(always)]
     fn along_distributed(
         &self,
         field: &LoadField,
@@ -761,6 +799,7 @@ impl Integrator {
     /// Adds the field's point forces to the loads along the hull (rows 0–2 of `out`), from
     /// their prefix sums in x order: the forces aft of station x give V = ΣF,
     /// M = Σ F (x − x_p) = x ΣF − Σ F x_p and T = Σ F y_p.
+    #[inline(always)]
     fn along_points(&self, sums: &PointSums, out: &mut SectionalSoa) {
         let [vr, mr, tr, _, _] = &mut out.re.0;
         let [vi, mi, ti, _, _] = &mut out.im.0;
@@ -787,6 +826,7 @@ impl Integrator {
 
     /// Adds the field's point forces to the transverse loads (rows 3–4 of `out`), from
     /// their prefix sums in y order: V = ΣF, M = y ΣF − Σ F y_p.
+    #[inline(always)]
     fn across_points(&self, sums: &PointSums, out: &mut SectionalSoa) {
         let [_, _, _, svr, smr] = &mut out.re.0;
         let [_, _, _, svi, smi] = &mut out.im.0;
@@ -802,6 +842,7 @@ impl Integrator {
 
     /// Transverse shear and bending (rows 3–4 of `out`) of the field's distributed pressure
     /// and wave terms, overwriting `out`.
+    #[inline(always)]
     fn across(&self, field: &LoadField, factors: &[WaveFactors<'_>], out: &mut SectionalSoa) {
         let pf = self.pf;
         let (x0, x1) = (pf.x_aft_m, pf.x_fwd_m);
@@ -1046,4 +1087,47 @@ pub fn gross_load_n(field: &LoadField, pf: &Planform) -> f64 {
             .sum::<f64>()
         + field.points.iter().map(|p| p.force_n.norm()).sum::<f64>();
     terms.max(field.gross_n)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The AVX2 build of the along-hull loops gives the baseline build's bits (no FMA), for
+    /// the seaway field of the AALC (one wave term, the point masses) and a field with two
+    /// wave terms (the second, general loop).
+    #[test]
+    fn wide_and_baseline_station_loops_agree_to_the_bit() {
+        if !avx2_available() {
+            return;
+        }
+        let text = include_str!("../../data/craft/aalc-150.yaml");
+        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let model = Model::new(&craft.configuration(0));
+        let spec = StationSpec::Count {
+            along: 59,
+            across: 5,
+        };
+        let st = Stations::new(&model.cfg, &spec).unwrap();
+        for (omega, heading_deg) in [(0.5, 180.0), (1.2, 135.0), (2.0, 90.0)] {
+            let e =
+                crate::dynamics::Encounter::deep_water(omega, 12.0, f64::to_radians(heading_deg));
+            let mut field = seaway_field(&model, &model.solve(e).unwrap());
+            for waves in [1, 2] {
+                if waves == 2 {
+                    let mut w = field.waves[0];
+                    w.kx_rad_per_m *= 0.6;
+                    w.amplitude_pa *= Complex64::new(0.3, -0.8);
+                    field.waves.push(w);
+                }
+                let run = |wide: bool| {
+                    let mut i = Integrator::new(&model.cfg.planform, &st);
+                    i.wide = wide;
+                    i.integrate_into(&field, None);
+                    i.out
+                };
+                assert_eq!(run(false), run(true), "ω {omega}, heading {heading_deg}°");
+            }
+        }
+    }
 }

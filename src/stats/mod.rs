@@ -290,6 +290,7 @@ pub fn accumulate_moments(
     let zeros = |kind: LoadKind| vec![0.0; if kind.is_transverse() { ny } else { nx }];
     let mut m0: PerKind<Vec<f64>> = PerKind::from_fn(zeros);
     let mut m2: PerKind<Vec<f64>> = PerKind::from_fn(zeros);
+    let wide = loads::avx2_available();
     for c in components {
         let (w, we) = (c.weight_m2, c.omega_e_rad_s);
         let motions = &mut out.motions;
@@ -303,12 +304,7 @@ pub fn accumulate_moments(
                 match r.loads {
                     Some(LoadValues::Complex(s)) => add_squares(s0, s2, s.get(kind), w, we),
                     Some(LoadValues::Split(s)) => {
-                        let (re, im) = (&s.re[kind][..], &s.im[kind][..]);
-                        for (((s0, s2), re), im) in s0.iter_mut().zip(s2).zip(re).zip(im) {
-                            let p = (re * re + im * im) * w;
-                            *s0 += p;
-                            *s2 += p * we * we;
-                        }
+                        add_split_squares(s0, s2, &s.re[kind], &s.im[kind], w, we, wide)
                     }
                     None => {}
                 }
@@ -328,6 +324,43 @@ pub fn accumulate_moments(
             .collect()
     });
     out
+}
+
+/// [`Moments::add`] of transfer functions given as real and imaginary parts into the sums
+/// `m0`, `m2`; `wide`: in the loop's AVX2 build (the CPU has it: the same operations in the
+/// same order four stations at a time, so the same bits).
+fn add_split_squares(
+    m0: &mut [f64],
+    m2: &mut [f64],
+    re: &[f64],
+    im: &[f64],
+    w: f64,
+    we: f64,
+    wide: bool,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if wide {
+        // SAFETY: `wide` is true only where the CPU reports AVX2 (`loads::avx2_available`).
+        return unsafe { add_split_squares_avx2(m0, m2, re, im, w, we) };
+    }
+    let _ = wide;
+    add_split_squares_body(m0, m2, re, im, w, we)
+}
+
+/// [`add_split_squares`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn add_split_squares_avx2(m0: &mut [f64], m2: &mut [f64], re: &[f64], im: &[f64], w: f64, we: f64) {
+    add_split_squares_body(m0, m2, re, im, w, we)
+}
+
+#[inline(always)]
+fn add_split_squares_body(m0: &mut [f64], m2: &mut [f64], re: &[f64], im: &[f64], w: f64, we: f64) {
+    for (((s0, s2), re), im) in m0.iter_mut().zip(m2).zip(re).zip(im) {
+        let p = (re * re + im * im) * w;
+        *s0 += p;
+        *s2 += p * we * we;
+    }
 }
 
 /// [`Moments::add`] of the complex transfer functions `h` into the sums `m0`, `m2`.
@@ -451,6 +484,7 @@ pub fn model_moments(
     let (nx, ny) = loads.as_ref().map(|(i, _)| i.len()).unwrap_or((0, 0));
     let nm = motions.len();
     let mut values = vec![Complex64::new(0.0, 0.0); nm];
+    let steps = plan_channels(motions);
     let mut field = loads::LoadField::default();
     let mut index = 0;
     accumulate_moments(components, nm, (nx, ny), |c, sink| {
@@ -465,9 +499,7 @@ pub fn model_moments(
             return false;
         };
         let surfaces = &shared.surfaces[j * nm..(j + 1) * nm];
-        for ((v, ch), s) in values.iter_mut().zip(motions).zip(surfaces) {
-            *v = ch.eval_on(&motion, *s);
-        }
+        eval_channels(&steps, motions, &motion, surfaces, &mut values);
         let s = match loads.as_mut() {
             Some((integrator, tables)) => {
                 loads::seaway_field_into(model, &motion, false, &mut field);
@@ -486,6 +518,81 @@ pub fn model_moments(
         });
         true
     })
+}
+
+/// How [`eval_channels`] evaluates one channel, decided once per channel list.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum ChannelStep {
+    /// [`MotionChannel::eval`].
+    Eval,
+    /// A relative submergence or velocity: `point`: the hull displacement there, when it is
+    /// not the last one computed; `fresh`: whether the submergence s = η + w is new (else the
+    /// last one, of the same point and footprint); `rate`: whether the channel is iω_e s.
+    Relative {
+        point: Option<(f64, f64)>,
+        fresh: bool,
+        rate: bool,
+    },
+}
+
+/// The steps of `motions` for [`eval_channels`]: what consecutive channels share is
+/// computed once (the displacement at a hard point for all its footprints, a relative
+/// velocity's submergence after the submergence of the same point and footprint).
+fn plan_channels(motions: &[MotionChannel]) -> Vec<ChannelStep> {
+    let mut last: Option<(f64, f64, (f64, f64))> = None;
+    motions
+        .iter()
+        .map(|ch| {
+            let Some((x, y, fp)) = ch.surface_point() else {
+                return ChannelStep::Eval;
+            };
+            let point = match last {
+                Some((lx, ly, _)) if (lx, ly) == (x, y) => None,
+                _ => Some((x, y)),
+            };
+            let fresh = last != Some((x, y, fp));
+            last = Some((x, y, fp));
+            ChannelStep::Relative {
+                point,
+                fresh,
+                rate: matches!(ch, MotionChannel::RelativeVelocity { .. }),
+            }
+        })
+        .collect()
+}
+
+/// [`MotionChannel::eval_on`] of every channel into `values`, following the
+/// [`plan_channels`] steps. The same operations per channel as `eval_on` (the rate
+/// iω_e s written out: 0·s.re − ω_e s.im is −ω_e s.im exactly), so the same values
+/// wherever they are non-zero.
+fn eval_channels(
+    steps: &[ChannelStep],
+    motions: &[MotionChannel],
+    m: &Motion,
+    surfaces: &[Complex64],
+    values: &mut [Complex64],
+) {
+    let we = m.encounter.omega_e_rad_s;
+    let zero = Complex64::new(0.0, 0.0);
+    let (mut w, mut s) = (zero, zero);
+    for (((v, step), ch), surface) in values.iter_mut().zip(steps).zip(motions).zip(surfaces) {
+        *v = match *step {
+            ChannelStep::Eval => ch.eval(m),
+            ChannelStep::Relative { point, fresh, rate } => {
+                if let Some((x, y)) = point {
+                    w = m.displacement(x, y);
+                }
+                if fresh {
+                    s = surface + w;
+                }
+                if rate {
+                    Complex64::new(-(we * s.im), we * s.re)
+                } else {
+                    s
+                }
+            }
+        };
+    }
 }
 
 /// The outcome of a frequency-grid convergence check.
@@ -598,4 +705,87 @@ pub fn converged_condition_moments(
         tolerance,
     }
     .into())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The AVX2 build of the moment sums gives the baseline build's bits (no FMA).
+    #[test]
+    fn wide_and_baseline_moment_sums_agree_to_the_bit() {
+        if !loads::avx2_available() {
+            return;
+        }
+        let n = 61;
+        let re: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).sin() * 1e6).collect();
+        let im: Vec<f64> = (0..n).map(|i| (i as f64 * 1.3).cos() * 3e5).collect();
+        let mut sums = [vec![0.5; n], vec![0.25; n], vec![0.5; n], vec![0.25; n]];
+        let [a0, a2, b0, b2] = &mut sums;
+        for k in 0..5 {
+            let (w, we) = (0.01 * (k + 1) as f64, 0.3 + k as f64);
+            add_split_squares(a0, a2, &re, &im, w, we, false);
+            add_split_squares(b0, b2, &re, &im, w, we, true);
+        }
+        assert_eq!(a0, b0);
+        assert_eq!(a2, b2);
+    }
+
+    /// The shared evaluation gives `eval_on`'s values (to the bit where non-zero) for
+    /// hard-point channels (three footprints per point) mixed with the other kinds.
+    #[test]
+    fn shared_channel_evaluation_is_eval_on() {
+        let text = include_str!("../../data/craft/aalc-150.yaml");
+        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let model = Model::new(&craft.configuration(0));
+        let mut channels = vec![MotionChannel::Heave, MotionChannel::Roll];
+        for (x, y) in [(20.0, 0.0), (20.0, 5.0), (-10.0, -5.0)] {
+            for scale in [1.0, 0.5, 2.0] {
+                let footprint_m = (2.4 * scale, 4.8 * scale);
+                channels.push(MotionChannel::RelativeSubmergence {
+                    x_m: x,
+                    y_m: y,
+                    footprint_m,
+                });
+                channels.push(MotionChannel::RelativeVelocity {
+                    x_m: x,
+                    y_m: y,
+                    footprint_m,
+                });
+            }
+            channels.push(MotionChannel::Acceleration { x_m: x, y_m: y });
+            channels.push(MotionChannel::RelativeVelocity {
+                x_m: x,
+                y_m: y,
+                footprint_m: (0.0, 0.0),
+            });
+        }
+        for (omega, heading_deg) in [(0.4, 180.0), (1.1, 135.0), (2.5, 90.0), (0.9, 0.0)] {
+            let e = Encounter::deep_water(omega, 15.0, f64::to_radians(heading_deg));
+            let motion = model.solve(e).unwrap();
+            let surfaces: Vec<Complex64> = channels
+                .iter()
+                .map(|ch| match ch.surface_point() {
+                    Some((x, y, fp)) => motion.surface(x, y, fp),
+                    None => Complex64::new(0.0, 0.0),
+                })
+                .collect();
+            let mut values = vec![Complex64::new(0.0, 0.0); channels.len()];
+            eval_channels(
+                &plan_channels(&channels),
+                &channels,
+                &motion,
+                &surfaces,
+                &mut values,
+            );
+            for ((ch, s), v) in channels.iter().zip(&surfaces).zip(&values) {
+                let want = ch.eval_on(&motion, *s);
+                let same = |a: f64, b: f64| a == b || (a == 0.0 && b == 0.0);
+                assert!(
+                    same(v.re, want.re) && same(v.im, want.im),
+                    "{ch:?}: {v} against {want}"
+                );
+            }
+        }
+    }
 }
