@@ -81,6 +81,17 @@ impl Edge {
             Edge::Stern => PI,
         }
     }
+    /// The outward unit normal (cos β, sin β), exact: an edge's normal has no round-off
+    /// component along the other axis (cos π/2 and sin π are not 0 in floating point), so a
+    /// symmetric craft's wall forces stay symmetric.
+    pub fn normal(self) -> (f64, f64) {
+        match self {
+            Edge::Bow => (1.0, 0.0),
+            Edge::Starboard => (0.0, 1.0),
+            Edge::Port => (0.0, -1.0),
+            Edge::Stern => (-1.0, 0.0),
+        }
+    }
     /// The edge as the craft file spells it.
     pub fn name(self) -> &'static str {
         match self {

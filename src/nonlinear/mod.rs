@@ -208,6 +208,11 @@ pub struct NonlinearModel {
     pub loop_ratio: f64,
     /// Effective jupe width l (Carrier, Magnuson & Swift 1978 Eq. 14), m.
     pub jupe_width_m: f64,
+    /// Depth of the cushion roof below the c.g. (Table 1 z_c), m.
+    pub roof_depth_m: f64,
+    /// Depth of the hems below the c.g. at equilibrium (Table 1 h_i), m: the cushion's walls
+    /// reach from the roof to the water, h − z_c at equilibrium.
+    pub hem_depth_m: f64,
     /// The fan characteristic.
     pub fan: crate::craft::FanCurve,
     /// Half-width ε of the hem's contact with the water, m: the wetted fraction of every hem
@@ -291,6 +296,8 @@ impl NonlinearModel {
             contact_width_m: 4.0 * escape_total_m2 / cells_in.periphery_m(),
             loop_ratio: cells_in.loop_pressure_ratio,
             jupe_width_m: cells_in.jupe_width_m,
+            roof_depth_m: cells_in.roof_depth_m,
+            hem_depth_m: cells_in.hem_depth_m,
             fan: craft.fan,
             mass0_kg: rho_c0 * craft.cushion_volume_m3,
             cells,
@@ -331,6 +338,22 @@ impl NonlinearModel {
             let s = delta_m + e;
             (s / (2.0 * e), s * s / (4.0 * e) - r0)
         }
+    }
+
+    /// Pitch and roll moments (N·m, bow up and starboard down positive) of the cushion
+    /// pressure `p_pa` on the wall of `cell` at immersion `delta_m` (Carrier, Magnuson & Swift
+    /// 1978 Eqs. 12–13, the in-plane part): the wall reaches from the roof to the water,
+    /// height H = h − z_c − δ (at least 0), and carries P H ΔS outward along (cos β, sin β)
+    /// at depth z_c + H/2 below the c.g.; a forward force below the c.g. lifts the bow, one
+    /// to starboard below it rolls to port. Around a closed periphery the equilibrium forces
+    /// cancel; a perturbation δ moves each wall's force by −P ΔS δ at the arm h (the paper's
+    /// −z_0 − η lever).
+    pub fn wall_moments(&self, p_pa: f64, cell: &CellModel, delta_m: f64) -> [f64; 2] {
+        let height = (self.hem_depth_m - self.roof_depth_m - delta_m).max(0.0);
+        let arm = self.roof_depth_m + 0.5 * height;
+        let f = p_pa * height * cell.cell.seal_length_m * arm;
+        let (cos_b, sin_b) = cell.cell.edge.normal();
+        [f * cos_b, -f * sin_b]
     }
 
     /// The calm-water state at the nominal equilibrium (z = θ = φ = 0, P = W/A_c): exact for
@@ -472,6 +495,11 @@ impl NonlinearModel {
             force[0] += zi;
             force[1] += -c.x_m * zi;
             force[2] += c.y_m * zi;
+            // Eqs. 12–13: the cushion pressure on the wall between roof and water pushes
+            // outward along the normal (cos β, sin β) at the wall's centre of pressure.
+            let [pitch, roll] = self.wall_moments(p, c, delta);
+            force[1] += pitch;
+            force[2] += roll;
             snap.cell_pressure_pa.push(pj);
             snap.cell_gap_m.push(-delta);
             snap.cell_inflow_m3_s.push(inflow);
@@ -612,7 +640,41 @@ impl NonlinearModel {
                 model.c[(3, i)] -= rho * g * psi[i];
             }
         }
+        // The walls (Eqs. 12–13): their moments move by −∂/∂δ per unit immersion δ = ψ·q + η
+        // of each cell and by their equilibrium lever per unit cushion pressure.
+        let cb = cfg.cb_pa_per_m3;
+        let shape = cfg.planform.shape_vector();
+        for (c, [dp, dr]) in self.cells.iter().zip(self.wall_slopes()) {
+            let psi = [1.0, -c.x_m, c.y_m];
+            for j in 0..3 {
+                model.c[(1, j)] -= dp[0] * psi[j];
+                model.c[(2, j)] -= dr[0] * psi[j];
+            }
+            for (row, per_p) in [(1, dp[1]), (2, dr[1])] {
+                for j in 0..3 {
+                    model.c[(row, j)] -= per_p * cb * shape[j];
+                }
+                model.c[(row, 3)] -= per_p * cb / rho;
+            }
+        }
         (model, springs)
+    }
+
+    /// Per cell, ∂/∂δ and ∂/∂P of its wall's pitch and roll moments at the nominal state
+    /// (δ = 0, P = P_0): [[∂M/∂δ, ∂M/∂P] pitch, [∂K/∂δ, ∂K/∂P] roll].
+    pub fn wall_slopes(&self) -> Vec<[[f64; 2]; 2]> {
+        let (h, zc, p0) = (self.hem_depth_m, self.roof_depth_m, self.p0_pa);
+        let height = (h - zc).max(0.0);
+        self.cells
+            .iter()
+            .map(|c| {
+                let ds = c.cell.seal_length_m;
+                let per_delta = -p0 * ds * (zc + height);
+                let per_p = height * ds * (zc + 0.5 * height);
+                let (cb, sb) = c.cell.edge.normal();
+                [[per_delta * cb, per_p * cb], [-per_delta * sb, -per_p * sb]]
+            })
+            .collect()
     }
 
     /// The linear response of the same craft per unit wave amplitude (complex amplitudes
@@ -631,6 +693,13 @@ impl NonlinearModel {
                 d[i] -= spring * eta * psi[i];
             }
             d[3] += rho * g * eta;
+        }
+        let cb = self.cfg.cb_pa_per_m3;
+        for (c, [dp, dr]) in self.cells.iter().zip(self.wall_slopes()) {
+            let eta =
+                Complex64::from_polar(1.0, -(e.kx_rad_per_m * c.x_m + e.ky_rad_per_m * c.y_m));
+            d[1] += dp[0] * eta + dp[1] * cb * w.i1;
+            d[2] += dr[0] * eta + dr[1] * cb * w.i1;
         }
         let z = model.impedance(e.omega_e_rad_s);
         let x = z.lu().solve(&d).ok_or_else(|| Error::Singular {
