@@ -679,3 +679,101 @@ fn a_mission_with_a_linearity_map_judges_its_water_conditions_by_it() {
     );
     assert!(t.departure(0.003).is_some_and(|d| d.is_finite()));
 }
+
+/// Prints the tables of docs/nonlinear.md's small-amplitude section: the linear model of the
+/// same craft against the exact linearisation (shipped AALC, 35 kn head seas), and the
+/// simulation's first harmonic against the exact linearisation at several steepnesses
+/// (nothing asserted here: the asserting tests are above). Minutes:
+/// `cargo test --test integration -- --ignored --nocapture nonlinear::small_amplitude_tables`.
+#[test]
+#[ignore]
+fn small_amplitude_tables() {
+    let m = NonlinearModel::new(&aalc(), 0).unwrap();
+    let lin = Linearisation::at_equilibrium(&m).unwrap();
+    let ratio = |a: Complex64, b: Complex64| {
+        let q = a / b;
+        format!("{:+.4}/{:+.2}°", q.norm() - 1.0, q.arg().to_degrees())
+    };
+    for lambda_ft in [800.0, 400.0, 300.0, 200.0, 150.0, 100.0, 60.0] {
+        let w = head_wave(lambda_ft, 1e-3);
+        let (x, h) = (
+            lin.rao(&m, &w.encounter).unwrap(),
+            m.linear_rao(&w.encounter).unwrap(),
+        );
+        println!(
+            "exact/linear λ {lambda_ft} ft: heave {} pitch {} pressure {}",
+            ratio(x[0], h[0]),
+            ratio(x[1], h[1]),
+            ratio(x[3], h[3])
+        );
+    }
+    let opts = RunOptions {
+        rtol: 1e-4,
+        steady_tol: 1e-3,
+        ..RunOptions::default()
+    };
+    for (lambda_ft, steeps) in [
+        (300.0, &[1000.0, 4000.0][..]),
+        (200.0, &[1000.0, 4000.0][..]),
+        (150.0, &[1000.0, 4000.0, 16000.0, 64000.0][..]),
+        (100.0, &[1000.0, 4000.0][..]),
+    ] {
+        for s in steeps {
+            let w = head_wave(lambda_ft, 1.0 / s);
+            let h = steady_state(&m, w, &opts).unwrap();
+            let x = lin.rao(&m, &w.encounter).unwrap();
+            let a = w.amplitude_m;
+            println!(
+                "simulation/exact λ {lambda_ft} ft 1/{s}: heave {} pitch {} pressure {} (steady {})",
+                ratio(h.heave_m / a, x[0]),
+                ratio(h.pitch_rad / a, x[1]),
+                ratio(h.pressure_pa / a, x[3]),
+                h.steady
+            );
+        }
+    }
+}
+
+/// Prints docs/nonlinear.md's irregular-sea figure at Hs 0.5 ft (Bretschneider, Tp 5 s,
+/// 35 kn head seas, 50 components, 60 s with the first 30 s left out): the simulated rms of
+/// heave and pitch against the exact linearisation's record of the same components (nothing
+/// asserted: at this Hs the model is not linear). Seconds to minutes:
+/// `cargo test --test integration -- --ignored --nocapture nonlinear::irregular_tables`.
+#[test]
+#[ignore]
+fn irregular_tables() {
+    use acv_loads::environment::SeaSpectrum;
+    use acv_loads::nonlinear::irregular::{run, IrregularOptions, IrregularSea};
+    let m = NonlinearModel::new(&aalc(), 0).unwrap();
+    let spec = SeaSpectrum::bretschneider(0.5 * FT, 5.0).unwrap();
+    let opts = IrregularOptions {
+        duration_s: 60.0,
+        components: 50,
+        seed: 7,
+        skip_s: 30.0,
+        ramp_s: 10.0,
+        dt_s: 0.05,
+        rtol: 1e-4,
+    };
+    let sea = IrregularSea::new(
+        &m,
+        &spec,
+        35.0 * KN,
+        PI,
+        opts.components,
+        opts.seed,
+        opts.ramp_s,
+    )
+    .unwrap();
+    let r = run(&m, &sea, &spec, 35.0 * KN, PI, &opts).unwrap();
+    for st in &r.stats {
+        println!(
+            "Hs 0.5 ft {}: rms ratio {:.3} (s.e. {:.3}), up-crossings {:?} Rice {:?}",
+            st.name,
+            st.rms_nonlinear / st.rms_linear,
+            st.rms_relative_std_error,
+            st.upcrossings,
+            st.upcrossings_rice
+        );
+    }
+}
