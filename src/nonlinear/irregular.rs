@@ -359,15 +359,17 @@ struct LinearMoments {
     phase_var: f64,
 }
 
-/// The channel's linear moments from per-component variances `v` at encounter frequencies
-/// `we` with bins `bins` (rad/s), for a record of `t_rec_s`.
-fn moments(v: &[f64], we: &[f64], bins: &[f64], t_rec_s: f64) -> LinearMoments {
+/// The channel's linear moments from its variance `v` in each of `components` (their
+/// encounter frequencies and bins), for a record of `t_rec_s`.
+fn moments(components: &[SeaComponent], v: &[f64], t_rec_s: f64) -> LinearMoments {
     let mut m = LinearMoments::default();
-    for (c, (&vc, &wc)) in v.iter().zip(we).enumerate() {
+    let we = |c: &SeaComponent| c.encounter.omega_e_rad_s;
+    for (c, (&vc, cc)) in v.iter().zip(components).enumerate() {
+        let wc = we(cc);
         m.m0 += vc;
         m.m2 += wc * wc * vc;
-        m.gaussian_s2 += vc * vc / bins[c];
-        for (&vd, &wd) in v[c + 1..].iter().zip(&we[c + 1..]) {
+        m.gaussian_s2 += vc * vc / cc.bin_encounter_rad_s;
+        for (&vd, wd) in v[c + 1..].iter().zip(components[c + 1..].iter().map(we)) {
             let x = 0.5 * (wc - wd) * t_rec_s;
             let sinc = if x.abs() < 1e-8 { 1.0 } else { x.sin() / x };
             m.phase_var += 2.0 * vc * vd * sinc * sinc;
@@ -391,18 +393,8 @@ fn linear_moments(
             v[ch].push(0.5 * (hc.norm() * c.amplitude_m).powi(2));
         }
     }
-    let we: Vec<f64> = sea
-        .components
-        .iter()
-        .map(|c| c.encounter.omega_e_rad_s)
-        .collect();
-    let bins: Vec<f64> = sea
-        .components
-        .iter()
-        .map(|c| c.bin_encounter_rad_s)
-        .collect();
     Ok(v.iter()
-        .map(|vc| moments(vc, &we, &bins, t_rec_s))
+        .map(|vc| moments(&sea.components, vc, t_rec_s))
         .collect())
 }
 
@@ -694,17 +686,7 @@ mod tests {
                 .iter()
                 .map(|c| 0.5 * c.amplitude_m * c.amplitude_m)
                 .collect();
-            let we: Vec<f64> = sea
-                .components
-                .iter()
-                .map(|c| c.encounter.omega_e_rad_s)
-                .collect();
-            let bins: Vec<f64> = sea
-                .components
-                .iter()
-                .map(|c| c.bin_encounter_rad_s)
-                .collect();
-            let m = moments(&v, &we, &bins, t_rec);
+            let m = moments(&sea.components, &v, t_rec);
             assert!(m.rms_error_sea(t_rec) > 2.0 * m.rms_error(), "{m:?}");
             let x: Vec<f64> = (0..=(t_rec / dt) as usize)
                 .map(|i| sea.at_cg(i as f64 * dt))
