@@ -777,3 +777,34 @@ fn irregular_tables() {
         );
     }
 }
+
+/// Prints the first harmonic at λ = 200 ft against the exact linearisation over steepness
+/// (the amplitude jump the wall terms bring near 1/1000: walls branch, not yet explained).
+/// `cargo test --test integration -- --ignored --nocapture nonlinear::jump_at_200_ft`.
+#[test]
+#[ignore]
+fn jump_at_200_ft() {
+    let m = NonlinearModel::new(&aalc(), 0).unwrap();
+    let lin = Linearisation::at_equilibrium(&m).unwrap();
+    let opts = RunOptions {
+        rtol: 1e-4,
+        steady_tol: 1e-3,
+        ..RunOptions::default()
+    };
+    for s in [2000.0, 1600.0, 1300.0, 1150.0, 1000.0, 800.0] {
+        let w = head_wave(200.0, 1.0 / s);
+        let h = steady_state(&m, w, &opts).unwrap();
+        let x = lin.rao(&m, &w.encounter).unwrap();
+        let a = w.amplitude_m;
+        let q = h.pitch_rad / a / x[1];
+        println!(
+            "λ 200 ft 1/{s}: pitch/exact {:.3} {:+.1}°, heave/exact {:.3}, mean heave {:.4} m, periods {}, steady {}",
+            q.norm(),
+            q.arg().to_degrees(),
+            (h.heave_m / a / x[0]).norm(),
+            h.mean_heave_m,
+            h.periods_run,
+            h.steady
+        );
+    }
+}
