@@ -356,6 +356,31 @@ fn the_linear_model_of_a_centred_craft_is_the_exact_linearisation_of_the_simulat
             }
         }
     }
+    // The free dynamics too: the roots of the exact linearisation are the linear model's.
+    let exact = lin.roots();
+    let hand = m.linear_model().0.eigenvalues();
+    assert_eq!(exact.len(), 7, "{exact:?}");
+    assert_eq!(hand.len(), 7, "{hand:?}");
+    for (e, h) in exact.iter().zip(&hand) {
+        assert!((e - h).norm() < 1e-5 * e.norm(), "{exact:?} vs {hand:?}");
+    }
+}
+
+/// The shipped AALC's calm-water equilibrium is stable (every root of its exact
+/// linearisation decays), and its slowest oscillatory root is the lightly damped pitch mode
+/// that sets the λ = 150–200 ft resonance of the small-amplitude tests.
+#[test]
+fn the_calm_water_equilibrium_is_stable() {
+    let m = NonlinearModel::new(&aalc(), 0).unwrap();
+    let roots = Linearisation::at_equilibrium(&m).unwrap().roots();
+    assert_eq!(roots.len(), 7, "{roots:?}");
+    assert!(roots.iter().all(|r| r.re < 0.0), "{roots:?}");
+    let pitch = roots.iter().find(|r| r.im > 0.0).unwrap();
+    let zeta = -pitch.re / pitch.norm();
+    assert!(
+        pitch.norm() > 2.0 && pitch.norm() < 5.0 && zeta < 0.1,
+        "{roots:?}"
+    );
 }
 
 /// The small-amplitude limit over the whole frequency range, pitch resonance included: at
@@ -412,7 +437,7 @@ fn a_small_irregular_sea_gives_the_linearised_record_sample_by_sample() {
         duration_s: 80.0,
         components: 40,
         seed: 7,
-        // The slowest root (pitch, −0.17 ± 3.56i 1/s) has decayed by e^−7 after the ramp.
+        // The slowest root (pitch, −0.17 ± 3.46i 1/s) has decayed by e^−7 after the ramp.
         skip_s: 50.0,
         ramp_s: 10.0,
         dt_s: 0.05,
@@ -768,8 +793,10 @@ fn irregular_tables() {
     let r = run(&m, &sea, &spec, 35.0 * KN, PI, &opts).unwrap();
     for st in &r.stats {
         println!(
-            "Hs 0.5 ft {}: rms ratio {:.3} (s.e. {:.3}), up-crossings {:?} Rice {:?}",
+            "Hs 0.5 ft {}: rms {:.4e} linear {:.4e}, ratio {:.3} (s.e. {:.3}), up-crossings {:?} Rice {:?}",
             st.name,
+            st.rms_nonlinear,
+            st.rms_linear,
             st.rms_nonlinear / st.rms_linear,
             st.rms_relative_std_error,
             st.upcrossings,
@@ -808,3 +835,115 @@ fn jump_at_200_ft() {
         );
     }
 }
+
+/// A wave whose amplitude is scaled by s(t) (value, rate): a slow sweep in steepness from
+/// one state of the craft, for the hysteresis check of the λ = 200 ft jump.
+struct SweptWave {
+    wave: Wave,
+    scale: fn(f64) -> (f64, f64),
+}
+
+impl acv_loads::nonlinear::Sea for SweptWave {
+    fn surface(&self, model: &NonlinearModel, t: f64, cells: &mut Vec<(f64, f64)>) -> f64 {
+        let volume = self.wave.surface(model, t, cells);
+        let (s, ds) = (self.scale)(t);
+        for c in cells.iter_mut() {
+            *c = (s * c.0, s * c.1 + ds * c.0);
+        }
+        s * volume
+    }
+    fn at_cg(&self, t: f64) -> f64 {
+        (self.scale)(t).0 * self.wave.at_cg(t)
+    }
+}
+
+/// The steepness schedule of the hysteresis check, (encounter periods, steepness × 1000):
+/// 1/1000 from rest, then slowly down to 1/1300 and held, then down to 1/1600 and held.
+const SWEEP_DOWN: [(f64, f64); 6] = [
+    (0.0, 1.0),
+    (60.0, 1.0),
+    (80.0, 1000.0 / 1300.0),
+    (110.0, 1000.0 / 1300.0),
+    (130.0, 1000.0 / 1600.0),
+    (150.0, 1000.0 / 1600.0),
+];
+/// The encounter period of the 200 ft head wave at 35 kn, s (printed by the test, which
+/// checks it: the schedule needs it as a constant because `SweptWave` takes a `fn`).
+const PERIOD_200FT_S: f64 = 2.195_982_575_467_111_6;
+
+fn sweep_down(t_s: f64) -> (f64, f64) {
+    let p = t_s / PERIOD_200FT_S;
+    for k in SWEEP_DOWN.windows(2) {
+        if p <= k[1].0 {
+            let rate = (k[1].1 - k[0].1) / ((k[1].0 - k[0].0) * PERIOD_200FT_S);
+            return (k[0].1 + rate * (t_s - k[0].0 * PERIOD_200FT_S), rate);
+        }
+    }
+    (SWEEP_DOWN[SWEEP_DOWN.len() - 1].1, 0.0)
+}
+
+/// The jump at λ = 200 ft (docs/nonlinear.md) is a hysteresis between two branches of the
+/// steady response. Started from rest at steepness 1/1300 the pitch first harmonic is near
+/// the exact linearisation's (measured 1.11 ×); reached from 1/1000 (2.8 ×, on the resonant
+/// branch) by slowly lowering the wave it stays there (3.2 ×); lowered on to 1/1600 it falls
+/// back to the lower branch (1.06 ×, what a run from rest gives at 1/1600).
+#[test]
+fn the_jump_at_200_ft_is_a_hysteresis_between_two_branches() {
+    use acv_loads::nonlinear::harmonic::{scales, time_series_in};
+    let m = NonlinearModel::new(&aalc(), 0).unwrap();
+    let lin = Linearisation::at_equilibrium(&m).unwrap();
+    let w = head_wave(200.0, 1.0 / 1000.0);
+    let period = 2.0 * PI / w.encounter.omega_e_rad_s.abs();
+    assert!((period - PERIOD_200FT_S).abs() < 1e-9 * period, "{period}");
+    let exact = lin.rao(&m, &w.encounter).unwrap()[1];
+    let opts = RunOptions {
+        rtol: 1e-4,
+        steady_tol: 1e-3,
+        ..RunOptions::default()
+    };
+    let from_rest = |steepness: f64| {
+        let h = steady_state(&m, head_wave(200.0, steepness), &opts).unwrap();
+        assert!(h.steady);
+        (h.pitch_rad / h.wave.amplitude_m / exact).norm()
+    };
+    let rest_1300 = from_rest(1.0 / 1300.0);
+    let sea = SweptWave {
+        wave: Wave {
+            ramp_s: 2.0 * period,
+            ..w
+        },
+        scale: sweep_down,
+    };
+    let n = 64;
+    let dt = period / n as f64;
+    let end = SWEEP_DOWN[SWEEP_DOWN.len() - 1].0;
+    let ts = time_series_in(
+        &m,
+        &sea,
+        &scales(&m, &w),
+        period / 200.0,
+        end * period,
+        dt,
+        1e-4,
+    )
+    .unwrap();
+    // The first harmonic of pitch over the four periods before `p`, over the linearisation's.
+    let swept = |p: f64| {
+        let i1 = (p * n as f64).round() as usize;
+        let we = w.encounter.omega_e_rad_s;
+        let acc: Complex64 = ts[i1 - 4 * n..i1]
+            .iter()
+            .map(|s| Complex64::from_polar(2.0 / (4 * n) as f64, -we * s.t_s) * s.state[1])
+            .sum();
+        (acc / (w.amplitude_m * sweep_down(p * period - 1e-9).0) / exact).norm()
+    };
+    let (at_1000, at_1300, at_1600) = (swept(60.0), swept(110.0), swept(150.0));
+    let msg = format!(
+        "from rest: 1/1300 {rest_1300:.3}; swept down: 1/1000 {at_1000:.3}, 1/1300 \
+         {at_1300:.3}, 1/1600 {at_1600:.3}"
+    );
+    println!("{msg}");
+    assert!(rest_1300 < 1.25 && at_1600 < 1.25, "{msg}");
+    assert!(at_1000 > 2.0 && at_1300 > 2.0, "{msg}");
+}
+

@@ -87,7 +87,9 @@ pub struct Harmonics {
     pub last_change: f64,
 }
 
-fn scales(model: &NonlinearModel, wave: &Wave) -> Vec<f64> {
+/// The natural scale of each state component in `wave` (a, ka, their rates, ρ_a A_c a): the
+/// absolute tolerances are `rtol` times these.
+pub fn scales(model: &NonlinearModel, wave: &Wave) -> Vec<f64> {
     let e = &wave.encounter;
     let a = wave.amplitude_m.max(1e-6);
     let k = e.kx_rad_per_m.hypot(e.ky_rad_per_m).max(1e-6);

@@ -66,6 +66,20 @@ impl Linearisation {
         })
     }
 
+    /// The roots (1/s) of the linearised calm-water dynamics, the eigenvalues of ∂f/∂y over
+    /// the active states, ordered by modulus as `dynamics::Model::eigenvalues` orders its
+    /// own: a pair σ ± iω_d per oscillatory mode (damping ratio −σ/|root|), real roots for
+    /// the cushion air. Empty if the bounded Schur iteration does not converge.
+    pub fn roots(&self) -> Vec<Complex64> {
+        let j = SMatrix::<f64, ACTIVE, ACTIVE>::from_fn(|r, c| self.jacobian[r][c]);
+        let Some(schur) = nalgebra::linalg::Schur::try_new(j, 1e-15, 10_000) else {
+            return Vec::new();
+        };
+        let mut ev: Vec<Complex64> = schur.complex_eigenvalues().iter().copied().collect();
+        ev.sort_by(|a, b| a.norm().total_cmp(&b.norm()).then(a.im.total_cmp(&b.im)));
+        ev
+    }
+
     /// Response per unit wave amplitude at the c.g. to the regular wave met as `e`:
     /// [heave m/m, pitch rad/m, roll rad/m, cushion pressure Pa/m] (the order of
     /// `NonlinearModel::linear_rao`).
