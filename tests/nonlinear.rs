@@ -261,15 +261,19 @@ fn small_amplitude_heave_agrees_with_the_linear_model_of_the_same_craft() {
     }
 }
 
-/// The small-amplitude criterion of issue 13: at steepness 1/1000 the first harmonics of
-/// heave, pitch and cushion pressure agree with the linear model of the same craft within 2 %
-/// and 3° from long waves down to λ = 300 ft (ω_e√(L/g) up to 3.6 at 35 kn). Nearer the pitch
-/// resonance (λ = 200 ft, ω_e = 2.9 rad/s against the 3.6 rad/s pitch root) the hem's relative
-/// motion at 1/1000 is no longer small against the contact width (pitch +17 %); there the
-/// next test shows the disagreement is an amplitude effect that vanishes as a².
+/// The small-amplitude criterion of issue 13 at its steepness, 1/1000: the first harmonics of
+/// heave, pitch and cushion pressure agree with the simulation's exact linearisation within
+/// 2 % and 3° from long waves down to λ = 300 ft (ω_e√(L/g) up to 3.6 at 35 kn). Nearer the
+/// pitch resonance (λ 150–200 ft) the hems' relative motion at 1/1000 is no longer small
+/// against the contact width; there the criterion holds at 1/20000
+/// (`small_amplitude_limit_is_the_exact_linearisation_over_the_whole_range`) and the next test
+/// shows the error vanishing with the amplitude. The linear model of the same craft is the
+/// exact linearisation for a centred craft (`the_linear_model_of_a_centred_craft_is_…`); for
+/// this one, trimmed by its c.g. offset, it departs by the amounts docs/nonlinear.md tabulates.
 #[test]
-fn small_amplitude_limit_agrees_with_the_linear_model_of_the_same_craft() {
+fn small_amplitude_limit_agrees_with_the_exact_linearisation_at_1_1000() {
     let m = NonlinearModel::new(&aalc(), 0).unwrap();
+    let exact = Linearisation::at_equilibrium(&m).unwrap();
     let opts = RunOptions {
         rtol: 1e-4,
         steady_tol: 1e-3,
@@ -279,11 +283,12 @@ fn small_amplitude_limit_agrees_with_the_linear_model_of_the_same_craft() {
         let wave = head_wave(lambda_ft, 1.0 / 1000.0);
         let h = steady_state(&m, wave, &opts).unwrap();
         assert!(h.steady);
+        let x_exact = exact.rao(&m, &wave.encounter).unwrap();
         for (c, x) in [h.heave_m, h.pitch_rad, h.pressure_pa]
             .into_iter()
             .enumerate()
         {
-            let lin = h.linear[[0, 1, 3][c]];
+            let lin = x_exact[[0, 1, 3][c]];
             let (da, dp) = agreement(x, wave.amplitude_m, lin);
             println!("λ {lambda_ft} ft ch {c}: {da:+.4} {dp:+.2}°");
             assert!(
@@ -351,6 +356,31 @@ fn the_linear_model_of_a_centred_craft_is_the_exact_linearisation_of_the_simulat
             }
         }
     }
+    // The free dynamics too: the roots of the exact linearisation are the linear model's.
+    let exact = lin.roots();
+    let hand = m.linear_model().0.eigenvalues();
+    assert_eq!(exact.len(), 7, "{exact:?}");
+    assert_eq!(hand.len(), 7, "{hand:?}");
+    for (e, h) in exact.iter().zip(&hand) {
+        assert!((e - h).norm() < 1e-5 * e.norm(), "{exact:?} vs {hand:?}");
+    }
+}
+
+/// The shipped AALC's calm-water equilibrium is stable (every root of its exact
+/// linearisation decays), and its slowest oscillatory root is the lightly damped pitch mode
+/// that sets the λ = 150–200 ft resonance of the small-amplitude tests.
+#[test]
+fn the_calm_water_equilibrium_is_stable() {
+    let m = NonlinearModel::new(&aalc(), 0).unwrap();
+    let roots = Linearisation::at_equilibrium(&m).unwrap().roots();
+    assert_eq!(roots.len(), 7, "{roots:?}");
+    assert!(roots.iter().all(|r| r.re < 0.0), "{roots:?}");
+    let pitch = roots.iter().find(|r| r.im > 0.0).unwrap();
+    let zeta = -pitch.re / pitch.norm();
+    assert!(
+        pitch.norm() > 2.0 && pitch.norm() < 5.0 && zeta < 0.1,
+        "{roots:?}"
+    );
 }
 
 /// The small-amplitude limit over the whole frequency range, pitch resonance included: at
@@ -407,7 +437,7 @@ fn a_small_irregular_sea_gives_the_linearised_record_sample_by_sample() {
         duration_s: 80.0,
         components: 40,
         seed: 7,
-        // The slowest root (pitch, −0.17 ± 3.56i 1/s) has decayed by e^−7 after the ramp.
+        // The slowest root (pitch, −0.17 ± 3.46i 1/s) has decayed by e^−7 after the ramp.
         skip_s: 50.0,
         ramp_s: 10.0,
         dt_s: 0.05,
@@ -485,19 +515,17 @@ fn a_small_irregular_sea_gives_the_linearised_record_sample_by_sample() {
             assert!(a.abs_diff(b) <= 2, "{name}: {a} up-crossings against {b}");
         }
     }
-    // Head seas on a symmetric craft: no roll beyond round-off.
-    let largest = |i: usize| {
-        r.samples
-            .iter()
-            .map(|s| s.state[i].abs())
-            .fold(0.0, f64::max)
-    };
-    assert!(
-        largest(2) < 1e-9 * largest(1),
-        "roll {} pitch {}",
-        largest(2),
-        largest(1)
-    );
+    // Head seas on a symmetric craft: no roll beyond the integrator's absolute tolerance on
+    // roll, rtol × k_p σ (round-off in the finite-difference Jacobian, e.g. of the port and
+    // starboard walls' cancelling moments, reaches roll through the W-method's solves).
+    let roll = r
+        .samples
+        .iter()
+        .map(|s| s.state[2].abs())
+        .fold(0.0, f64::max);
+    let (wp, sigma) = (2.0 * PI / 5.0, 0.0125 * FT / 4.0);
+    let atol_roll = opts.rtol * wp * wp / 9.80665 * sigma;
+    assert!(roll < atol_roll, "roll {roll} against {atol_roll}");
 }
 
 /// Carrier, Magnuson & Swift (1978) Figs. 3–6: the first-harmonic sweep at steepness 1/80 in
@@ -676,3 +704,246 @@ fn a_mission_with_a_linearity_map_judges_its_water_conditions_by_it() {
     );
     assert!(t.departure(0.003).is_some_and(|d| d.is_finite()));
 }
+
+/// Prints the tables of docs/nonlinear.md's small-amplitude section: the linear model of the
+/// same craft against the exact linearisation (shipped AALC, 35 kn head seas), and the
+/// simulation's first harmonic against the exact linearisation at several steepnesses
+/// (nothing asserted here: the asserting tests are above). Minutes:
+/// `cargo test --test integration -- --ignored --nocapture nonlinear::small_amplitude_tables`.
+#[test]
+#[ignore]
+fn small_amplitude_tables() {
+    let m = NonlinearModel::new(&aalc(), 0).unwrap();
+    let lin = Linearisation::at_equilibrium(&m).unwrap();
+    let ratio = |a: Complex64, b: Complex64| {
+        let q = a / b;
+        format!("{:+.4}/{:+.2}°", q.norm() - 1.0, q.arg().to_degrees())
+    };
+    for lambda_ft in [800.0, 400.0, 300.0, 200.0, 150.0, 100.0, 60.0] {
+        let w = head_wave(lambda_ft, 1e-3);
+        let (x, h) = (
+            lin.rao(&m, &w.encounter).unwrap(),
+            m.linear_rao(&w.encounter).unwrap(),
+        );
+        println!(
+            "exact/linear λ {lambda_ft} ft: heave {} pitch {} pressure {}",
+            ratio(x[0], h[0]),
+            ratio(x[1], h[1]),
+            ratio(x[3], h[3])
+        );
+    }
+    let opts = RunOptions {
+        rtol: 1e-4,
+        steady_tol: 1e-3,
+        ..RunOptions::default()
+    };
+    for (lambda_ft, steeps) in [
+        (300.0, &[1000.0, 4000.0][..]),
+        (200.0, &[1000.0, 4000.0][..]),
+        (150.0, &[1000.0, 4000.0, 16000.0, 64000.0][..]),
+        (100.0, &[1000.0, 4000.0][..]),
+    ] {
+        for s in steeps {
+            let w = head_wave(lambda_ft, 1.0 / s);
+            let h = steady_state(&m, w, &opts).unwrap();
+            let x = lin.rao(&m, &w.encounter).unwrap();
+            let a = w.amplitude_m;
+            println!(
+                "simulation/exact λ {lambda_ft} ft 1/{s}: heave {} pitch {} pressure {} (steady {})",
+                ratio(h.heave_m / a, x[0]),
+                ratio(h.pitch_rad / a, x[1]),
+                ratio(h.pressure_pa / a, x[3]),
+                h.steady
+            );
+        }
+    }
+}
+
+/// Prints docs/nonlinear.md's irregular-sea figure at Hs 0.5 ft (Bretschneider, Tp 5 s,
+/// 35 kn head seas, 50 components, 60 s with the first 30 s left out): the simulated rms of
+/// heave and pitch against the exact linearisation's record of the same components (nothing
+/// asserted: at this Hs the model is not linear). Seconds to minutes:
+/// `cargo test --test integration -- --ignored --nocapture nonlinear::irregular_tables`.
+#[test]
+#[ignore]
+fn irregular_tables() {
+    use acv_loads::environment::SeaSpectrum;
+    use acv_loads::nonlinear::irregular::{run, IrregularOptions, IrregularSea};
+    let m = NonlinearModel::new(&aalc(), 0).unwrap();
+    let spec = SeaSpectrum::bretschneider(0.5 * FT, 5.0).unwrap();
+    let opts = IrregularOptions {
+        duration_s: 60.0,
+        components: 50,
+        seed: 7,
+        skip_s: 30.0,
+        ramp_s: 10.0,
+        dt_s: 0.05,
+        rtol: 1e-4,
+    };
+    let sea = IrregularSea::new(
+        &m,
+        &spec,
+        35.0 * KN,
+        PI,
+        opts.components,
+        opts.seed,
+        opts.ramp_s,
+    )
+    .unwrap();
+    let r = run(&m, &sea, &spec, 35.0 * KN, PI, &opts).unwrap();
+    for st in &r.stats {
+        println!(
+            "Hs 0.5 ft {}: rms {:.4e} linear {:.4e}, ratio {:.3} (s.e. {:.3}), up-crossings {:?} Rice {:?}",
+            st.name,
+            st.rms_nonlinear,
+            st.rms_linear,
+            st.rms_nonlinear / st.rms_linear,
+            st.rms_relative_std_error,
+            st.upcrossings,
+            st.upcrossings_rice
+        );
+    }
+}
+
+/// Prints the first harmonic at λ = 200 ft against the exact linearisation over steepness
+/// (the amplitude jump the wall terms bring near 1/1000: walls branch, not yet explained).
+/// `cargo test --test integration -- --ignored --nocapture nonlinear::jump_at_200_ft`.
+#[test]
+#[ignore]
+fn jump_at_200_ft() {
+    let m = NonlinearModel::new(&aalc(), 0).unwrap();
+    let lin = Linearisation::at_equilibrium(&m).unwrap();
+    let opts = RunOptions {
+        rtol: 1e-4,
+        steady_tol: 1e-3,
+        ..RunOptions::default()
+    };
+    for s in [2000.0, 1600.0, 1300.0, 1150.0, 1000.0, 800.0] {
+        let w = head_wave(200.0, 1.0 / s);
+        let h = steady_state(&m, w, &opts).unwrap();
+        let x = lin.rao(&m, &w.encounter).unwrap();
+        let a = w.amplitude_m;
+        let q = h.pitch_rad / a / x[1];
+        println!(
+            "λ 200 ft 1/{s}: pitch/exact {:.3} {:+.1}°, heave/exact {:.3}, mean heave {:.4} m, periods {}, steady {}",
+            q.norm(),
+            q.arg().to_degrees(),
+            (h.heave_m / a / x[0]).norm(),
+            h.mean_heave_m,
+            h.periods_run,
+            h.steady
+        );
+    }
+}
+
+/// A wave whose amplitude is scaled by s(t) (value, rate): a slow sweep in steepness from
+/// one state of the craft, for the hysteresis check of the λ = 200 ft jump.
+struct SweptWave {
+    wave: Wave,
+    scale: fn(f64) -> (f64, f64),
+}
+
+impl acv_loads::nonlinear::Sea for SweptWave {
+    fn surface(&self, model: &NonlinearModel, t: f64, cells: &mut Vec<(f64, f64)>) -> f64 {
+        let volume = self.wave.surface(model, t, cells);
+        let (s, ds) = (self.scale)(t);
+        for c in cells.iter_mut() {
+            *c = (s * c.0, s * c.1 + ds * c.0);
+        }
+        s * volume
+    }
+    fn at_cg(&self, t: f64) -> f64 {
+        (self.scale)(t).0 * self.wave.at_cg(t)
+    }
+}
+
+/// The steepness schedule of the hysteresis check, (encounter periods, steepness × 1000):
+/// 1/1000 from rest, then slowly down to 1/1300 and held, then down to 1/1600 and held.
+const SWEEP_DOWN: [(f64, f64); 6] = [
+    (0.0, 1.0),
+    (60.0, 1.0),
+    (80.0, 1000.0 / 1300.0),
+    (110.0, 1000.0 / 1300.0),
+    (130.0, 1000.0 / 1600.0),
+    (150.0, 1000.0 / 1600.0),
+];
+/// The encounter period of the 200 ft head wave at 35 kn, s (printed by the test, which
+/// checks it: the schedule needs it as a constant because `SweptWave` takes a `fn`).
+const PERIOD_200FT_S: f64 = 2.195_982_575_467_111_6;
+
+fn sweep_down(t_s: f64) -> (f64, f64) {
+    let p = t_s / PERIOD_200FT_S;
+    for k in SWEEP_DOWN.windows(2) {
+        if p <= k[1].0 {
+            let rate = (k[1].1 - k[0].1) / ((k[1].0 - k[0].0) * PERIOD_200FT_S);
+            return (k[0].1 + rate * (t_s - k[0].0 * PERIOD_200FT_S), rate);
+        }
+    }
+    (SWEEP_DOWN[SWEEP_DOWN.len() - 1].1, 0.0)
+}
+
+/// The jump at λ = 200 ft (docs/nonlinear.md) is a hysteresis between two branches of the
+/// steady response. Started from rest at steepness 1/1300 the pitch first harmonic is near
+/// the exact linearisation's (measured 1.11 ×); reached from 1/1000 (2.8 ×, on the resonant
+/// branch) by slowly lowering the wave it stays there (3.2 ×); lowered on to 1/1600 it falls
+/// back to the lower branch (1.06 ×, what a run from rest gives at 1/1600).
+#[test]
+fn the_jump_at_200_ft_is_a_hysteresis_between_two_branches() {
+    use acv_loads::nonlinear::harmonic::{scales, time_series_in};
+    let m = NonlinearModel::new(&aalc(), 0).unwrap();
+    let lin = Linearisation::at_equilibrium(&m).unwrap();
+    let w = head_wave(200.0, 1.0 / 1000.0);
+    let period = 2.0 * PI / w.encounter.omega_e_rad_s.abs();
+    assert!((period - PERIOD_200FT_S).abs() < 1e-9 * period, "{period}");
+    let exact = lin.rao(&m, &w.encounter).unwrap()[1];
+    let opts = RunOptions {
+        rtol: 1e-4,
+        steady_tol: 1e-3,
+        ..RunOptions::default()
+    };
+    let from_rest = |steepness: f64| {
+        let h = steady_state(&m, head_wave(200.0, steepness), &opts).unwrap();
+        assert!(h.steady);
+        (h.pitch_rad / h.wave.amplitude_m / exact).norm()
+    };
+    let rest_1300 = from_rest(1.0 / 1300.0);
+    let sea = SweptWave {
+        wave: Wave {
+            ramp_s: 2.0 * period,
+            ..w
+        },
+        scale: sweep_down,
+    };
+    let n = 64;
+    let dt = period / n as f64;
+    let end = SWEEP_DOWN[SWEEP_DOWN.len() - 1].0;
+    let ts = time_series_in(
+        &m,
+        &sea,
+        &scales(&m, &w),
+        period / 200.0,
+        end * period,
+        dt,
+        1e-4,
+    )
+    .unwrap();
+    // The first harmonic of pitch over the four periods before `p`, over the linearisation's.
+    let swept = |p: f64| {
+        let i1 = (p * n as f64).round() as usize;
+        let we = w.encounter.omega_e_rad_s;
+        let acc: Complex64 = ts[i1 - 4 * n..i1]
+            .iter()
+            .map(|s| Complex64::from_polar(2.0 / (4 * n) as f64, -we * s.t_s) * s.state[1])
+            .sum();
+        (acc / (w.amplitude_m * sweep_down(p * period - 1e-9).0) / exact).norm()
+    };
+    let (at_1000, at_1300, at_1600) = (swept(60.0), swept(110.0), swept(150.0));
+    let msg = format!(
+        "from rest: 1/1300 {rest_1300:.3}; swept down: 1/1000 {at_1000:.3}, 1/1300 \
+         {at_1300:.3}, 1/1600 {at_1600:.3}"
+    );
+    println!("{msg}");
+    assert!(rest_1300 < 1.25 && at_1600 < 1.25, "{msg}");
+    assert!(at_1000 > 2.0 && at_1300 > 2.0, "{msg}");
+}
+
