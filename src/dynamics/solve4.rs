@@ -162,9 +162,10 @@ mod tests {
             let mut z: [[Complex64; 4]; 4] =
                 std::array::from_fn(|_| std::array::from_fn(|_| rng.complex()));
             let eps = 1e-12 * rng.complex();
-            for j in 0..4 {
-                z[3][j] = z[0][j] + z[1][j] + if j == case % 4 { eps } else { 0.0.into() };
-            }
+            let [r0, r1, _, _] = z;
+            z[3] = std::array::from_fn(|j| {
+                r0[j] + r1[j] + if j == case % 4 { eps } else { 0.0.into() }
+            });
             let d: [Complex64; 4] = std::array::from_fn(|_| rng.complex());
             let ours = solve4(z, d).expect("regular");
             let theirs = nalgebra_solve(&z, &d).expect("regular");
