@@ -7,6 +7,7 @@ use acv_loads::craft::Craft;
 use acv_loads::nonlinear::harmonic::{steady_state, time_series, RunOptions};
 use acv_loads::nonlinear::linearise::Linearisation;
 use acv_loads::nonlinear::{NonlinearModel, Wave};
+use acv_loads::units::UnitSystem;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -272,18 +273,56 @@ fn small_amplitude_heave_agrees_with_the_linear_model_of_the_same_craft() {
 /// this one, trimmed by its c.g. offset, it departs by the amounts docs/nonlinear.md tabulates.
 #[test]
 fn small_amplitude_limit_agrees_with_the_exact_linearisation_at_1_1000() {
-    let m = NonlinearModel::new(&aalc(), 0).unwrap();
+    use acv_loads::nonlinear::harmonic::{sweep, sweep_csv};
+    let craft = aalc();
+    let m = NonlinearModel::new(&craft, 0).unwrap();
     let exact = Linearisation::at_equilibrium(&m).unwrap();
     let opts = RunOptions {
         rtol: 1e-4,
         steady_tol: 1e-3,
         ..RunOptions::default()
     };
-    for lambda_ft in [800.0, 400.0, 300.0] {
-        let wave = head_wave(lambda_ft, 1.0 / 1000.0);
-        let h = steady_state(&m, wave, &opts).unwrap();
+    let g = acv_loads::units::G_STANDARD_MPS2;
+    let lambdas_ft = [800.0, 400.0, 300.0];
+    let omegas: Vec<f64> = lambdas_ft
+        .iter()
+        .map(|l| (g * 2.0 * PI / (l * FT)).sqrt())
+        .collect();
+    let runs = sweep(&m, 35.0 * KN, PI, 1.0 / 1000.0, &omegas, &opts).unwrap();
+    // The CSV `nonlinear-rao` writes carries both references beside the simulation.
+    let cells = &craft.cells.as_ref().unwrap().cells;
+    let csv = String::from_utf8(sweep_csv(&m, cells, &runs, UnitSystem::Us)).unwrap();
+    let mut lines = csv.lines().filter(|l| !l.starts_with('#'));
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    let column = |row: &[f64], name: &str| row[head.iter().position(|h| *h == name).unwrap()];
+    for ((h, row), lambda_ft) in runs.iter().zip(&rows).zip(lambdas_ft) {
         assert!(h.steady);
+        let wave = h.wave;
         let x_exact = exact.rao(&m, &wave.encounter).unwrap();
+        assert_eq!(h.linearised, x_exact);
+        let ka = 2.0 * PI / (lambda_ft * FT) * wave.amplitude_m;
+        for (c, (x, name, nd)) in [
+            (h.heave_m, "heave", wave.amplitude_m),
+            (h.pitch_rad, "pitch", ka),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let written = column(row, &format!("linearised_{name}_nondim"));
+            let expected = x_exact[c].norm() * wave.amplitude_m / nd;
+            assert!(
+                (written / expected - 1.0).abs() < 1e-6,
+                "{name}: {written} vs {expected}"
+            );
+            let written = column(row, &format!("{name}_nondim"));
+            assert!(
+                (written / (x.norm() / nd) - 1.0).abs() < 1e-12,
+                "{name}: {written}"
+            );
+        }
         for (c, x) in [h.heave_m, h.pitch_rad, h.pressure_pa]
             .into_iter()
             .enumerate()
@@ -946,4 +985,3 @@ fn the_jump_at_200_ft_is_a_hysteresis_between_two_branches() {
     assert!(rest_1300 < 1.25 && at_1600 < 1.25, "{msg}");
     assert!(at_1000 > 2.0 && at_1300 > 2.0, "{msg}");
 }
-

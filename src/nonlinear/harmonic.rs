@@ -78,6 +78,10 @@ pub struct Harmonics {
     pub cell_balance_residual: f64,
     /// The linear response of the same craft (`NonlinearModel::linear_rao`) per unit amplitude.
     pub linear: [Complex64; 4],
+    /// The simulation's exact linearisation about its own equilibrium
+    /// (`nonlinear::linearise`) per unit amplitude: the limit the first harmonics reach as the
+    /// wave vanishes. It differs from `linear` when the c.g. is off the planform centroid.
+    pub linearised: [Complex64; 4],
     /// Whether the steady-state test passed; when false (`max_periods` reached, e.g. a
     /// response that is not periodic at the encounter period) the harmonics are those of the
     /// last periods and `last_change` says how far from steady they were.
@@ -204,6 +208,8 @@ pub fn steady_state(model: &NonlinearModel, wave: Wave, opts: &RunOptions) -> Re
             let last = &history[history.len() - na..];
             let avg = |c: usize| last.iter().map(|h| h.0[c]).sum::<Complex64>() / na as f64;
             let linear = model.linear_rao(&wave.encounter)?;
+            let linearised = super::linearise::Linearisation::at_equilibrium(model)?
+                .rao(model, &wave.encounter)?;
             return Ok(Harmonics {
                 wave,
                 wave_frequency_rad_s: wave_frequency(&wave),
@@ -218,6 +224,7 @@ pub fn steady_state(model: &NonlinearModel, wave: Wave, opts: &RunOptions) -> Re
                 mass_balance_error: mass_err,
                 cell_balance_residual: cell_res,
                 linear,
+                linearised,
                 steady,
                 last_change: last_change.iter().copied().fold(0.0, f64::max),
             });
@@ -442,7 +449,8 @@ fn deg(z: Complex64) -> f64 {
 
 /// The sweep as CSV: per wave frequency the nondimensional first harmonics (Carrier, Magnuson & Swift 1978
 /// Figs. 3–9: ω_e√(L/g), |z|/a, |θ|/(ka), |φ|/(ka), |P|/(ρ_w g a)), their phases, the
-/// dimensional amplitudes, the linear model of the same craft beside them, and every cell's
+/// dimensional amplitudes, the linear model of the same craft and the exact linearisation
+/// beside them, and every cell's
 /// pressure amplitude and phase.
 pub fn sweep_csv(
     model: &NonlinearModel,
@@ -468,6 +476,10 @@ pub fn sweep_csv(
         head.push(format!("linear_{name}_nondim"));
         head.push(format!("linear_{name}_phase_deg"));
     }
+    for (name, _) in CHANNELS {
+        head.push(format!("linearised_{name}_nondim"));
+        head.push(format!("linearised_{name}_phase_deg"));
+    }
     head.push(col("heave_amplitude", Dim::Length, units));
     head.push("pitch_amplitude_deg".into());
     head.push("roll_amplitude_deg".into());
@@ -488,7 +500,7 @@ pub fn sweep_csv(
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "# first-harmonic response of the nonlinear model (Carrier, Magnuson & Swift 1978) beside the linear model of the same craft (docs/nonlinear.md); phases relative to the wave elevation at the c.g.; nondim: heave |z|/a, pitch and roll |angle|/(k a), pressure |P|/(rho_w g a); steady = 0 marks a run that did not settle within the period limit (its harmonics are those of the last periods, last_period_change their change per period)"
+        "# first-harmonic response of the nonlinear model (Carrier, Magnuson & Swift 1978) beside the linear model of the same craft (linear_*) and the simulation's exact linearisation about its own equilibrium (linearised_*: the small-amplitude limit; the two differ when the c.g. is off the planform centroid) (docs/nonlinear.md); phases relative to the wave elevation at the c.g.; nondim: heave |z|/a, pitch and roll |angle|/(k a), pressure |P|/(rho_w g a); steady = 0 marks a run that did not settle within the period limit (its harmonics are those of the last periods, last_period_change their change per period)"
     );
     s.push_str(&head.join(","));
     s.push('\n');
@@ -510,9 +522,11 @@ pub fn sweep_csv(
             row.push(nl[c].norm() / nd[c]);
             row.push(deg(nl[c]));
         }
-        for c in 0..4 {
-            row.push(r.linear[c].norm() * a / nd[c]);
-            row.push(deg(r.linear[c]));
+        for reference in [&r.linear, &r.linearised] {
+            for c in 0..4 {
+                row.push(reference[c].norm() * a / nd[c]);
+                row.push(deg(reference[c]));
+            }
         }
         row.push(Dim::Length.from_si(r.heave_m.norm(), units));
         row.push(r.pitch_rad.norm().to_degrees());
