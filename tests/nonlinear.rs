@@ -696,6 +696,21 @@ fn a_mission_with_a_linearity_map_judges_its_water_conditions_by_it() {
         summary.contains("nonlinear simulation's rms departs from the linear by more than 10 %"),
         "{summary}"
     );
+    // summary.json names the criterion its count is by (its key once said "relative motion
+    // above a quarter of the skirt depth" whatever judged the conditions).
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    for point in json["slam"].as_array().unwrap() {
+        let by = point["linear_model_doubtful_by"].as_str().unwrap();
+        assert!(
+            by.contains("the linearity map map.csv") && by.contains("10 %"),
+            "{by}"
+        );
+        let n = point["conditions_where_the_linear_model_is_doubtful"]
+            .as_u64()
+            .unwrap();
+        assert!(n >= beyond as u64, "{n} < {beyond}");
+    }
 
     // The map `acv-loads linearity` writes (a tiny sea, a short record) is one a mission reads.
     let lin = dir.path().join("lin.csv");

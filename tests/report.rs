@@ -144,7 +144,7 @@ fn summary_json_numbers_carry_units_and_peak_stations() {
         "relative_rms_change_on_halving",
         "k_sigma_most_frequent_condition",
         "k_sigma_most_severe_condition",
-        "conditions_with_rms_relative_motion_above_quarter_skirt_depth",
+        "conditions_where_the_linear_model_is_doubtful",
         "hull_borne_conditions_with_rms_relative_motion_above_quarter_draft",
         "landing_load_factor",
         "mode",

@@ -9,6 +9,7 @@
 //! in alphabetical order (the file is written through [`serde_json::Value`]).
 
 use super::mission::MissionReport;
+use super::num;
 use crate::loads::LoadKind;
 use crate::loads::PerKind;
 use crate::mission::design::{extreme, DesignLoads, KSigma};
@@ -317,8 +318,12 @@ pub struct SlamPointSummary {
     pub design_simulated_pulse_duration: Quantity,
     /// The design force with the footprint halved and doubled.
     pub footprint_sensitivity: FootprintSensitivity,
-    /// Conditions with 4σ relative motion above the skirt depth (linear model doubtful).
-    pub conditions_with_rms_relative_motion_above_quarter_skirt_depth: usize,
+    /// On-cushion conditions where the linear model is doubtful, by the criterion
+    /// `linear_model_doubtful_by` names.
+    pub conditions_where_the_linear_model_is_doubtful: usize,
+    /// The criterion of that count: the rms relative motion above a quarter of the skirt
+    /// depth, or, with the mission's `linearity:` map, the simulated rms departure on water.
+    pub linear_model_doubtful_by: String,
     /// Off-cushion conditions with 4σ relative motion above the mean draft.
     pub hull_borne_conditions_with_rms_relative_motion_above_quarter_draft: usize,
 }
@@ -464,7 +469,21 @@ fn seaway_load(
 }
 
 /// One hard point's design slam.
-fn slam_point(p: &PointSlam, u: UnitSystem) -> SlamPointSummary {
+/// The criterion by which the mission judges its on-cushion conditions' linearity.
+fn doubtful_by(m: &Mission) -> String {
+    const RULE: &str = "rms relative motion above a quarter of the skirt depth (Ochi & Moran 1979)";
+    match &m.linearity {
+        None => RULE.to_string(),
+        Some(t) => format!(
+            "on water: the linearity map {} (simulated rms departing from the linear by more than {} %, or Hs / skirt depth beyond its {}); on terrain: {RULE}",
+            t.file,
+            num(100.0 * t.tolerance),
+            num(t.largest_ratio())
+        ),
+    }
+}
+
+fn slam_point(p: &PointSlam, doubtful_by: &str, u: UnitSystem) -> SlamPointSummary {
     let f = |v: f64| Quantity::of(v, Dim::Force, u);
     SlamPointSummary {
         point: p.name.clone(),
@@ -485,7 +504,8 @@ fn slam_point(p: &PointSlam, u: UnitSystem) -> SlamPointSummary {
             design_slam_force_half_footprint: f(p.design_force_half_footprint_n),
             design_slam_force_double_footprint: f(p.design_force_double_footprint_n),
         },
-        conditions_with_rms_relative_motion_above_quarter_skirt_depth: p.doubtful_conditions.len(),
+        conditions_where_the_linear_model_is_doubtful: p.doubtful_conditions.len(),
+        linear_model_doubtful_by: doubtful_by.to_string(),
         hull_borne_conditions_with_rms_relative_motion_above_quarter_draft: p
             .hull_borne_doubtful_conditions
             .len(),
@@ -623,7 +643,10 @@ impl MissionReport<'_> {
                 .slam
                 .as_ref()
                 .map(|s| super::mission::describe_slam(s, m.craft.water_density_kg_m3, u)),
-            slam: lim.points.iter().map(|p| slam_point(p, u)).collect(),
+            slam: {
+                let by = doubtful_by(m);
+                lim.points.iter().map(|p| slam_point(p, &by, u)).collect()
+            },
             structural_dynamic: structural_dynamic(lim),
             envelopes: PerKind::from_fn(|k| envelope(r, lim, k, u)),
             landing_load_factor: 1.0 + m.landing_deceleration_mps2 / m.craft.gravity_mps2,
