@@ -860,7 +860,8 @@ fn irregular_tables() {
 }
 
 /// Prints the first harmonic at λ = 200 ft against the exact linearisation over steepness
-/// (the amplitude jump the wall terms bring near 1/1000: walls branch, not yet explained).
+/// from rest (the amplitude jump near 1/1000; its hysteresis is
+/// `the_jump_at_200_ft_is_a_hysteresis_between_two_branches`, docs/nonlinear.md).
 /// `cargo test --test integration -- --ignored --nocapture nonlinear::jump_at_200_ft`.
 #[test]
 #[ignore]
