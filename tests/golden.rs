@@ -11,7 +11,7 @@
 //! other text by line), so that reordered floating-point arithmetic passes and a changed
 //! model does not. Round-off values (the
 //! torsion of a symmetric craft in head seas, a free-end residual) are judged against their
-//! column, not against themselves.
+//! column, not against themselves; a relative change (`relative_*` keys) against 1.
 //!
 //! Provenance lines that record the command line and input hashes (`# command:`, `# input`,
 //! the JSON `provenance` object, report.html's `<tr data-provenance>` rows) and the
@@ -266,7 +266,15 @@ fn compare_text(name: &str, want: &str, got: &str) -> Vec<String> {
         for (k, t) in tw.iter().enumerate() {
             if let Token::Number { value, .. } = t {
                 let g = group_of(kind, &want, li, columns(line, tw, k));
-                let e = scale.entry(g).or_insert(0.0);
+                // A relative change (`relative_*`: the rms change on halving the grid) is a
+                // difference of two nearly equal quantities over one of them: its round-off
+                // is relative to 1, not to itself.
+                let unit = if g.starts_with("json_key_relative_") {
+                    1.0
+                } else {
+                    0.0
+                };
+                let e = scale.entry(g).or_insert(unit);
                 *e = e.max(value.abs());
             }
         }

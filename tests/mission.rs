@@ -1535,3 +1535,45 @@ fn frequency_grid_is_read_from_the_mission_and_checked() {
     let t = format!("{ONE}frequency_grid: {{ points: 4 }}\n");
     assert!(error_of("one.yaml", &t).contains("points"));
 }
+
+/// Regression (bug: the level-0 rate of torsion and of transverse shear at the centreline
+/// counted the "mean frequency" of conditions where the load vanishes by symmetry, the
+/// ratio of two round-off moments, so it moved when the kernel's arithmetic was reordered):
+/// such conditions have no peaks, and the rate at level 0 sums the others alone.
+#[test]
+fn loads_that_vanish_by_symmetry_add_no_crossings_at_level_zero() {
+    let (_, r) = aalc();
+    let at = r.mid_index;
+    let rms: Vec<f64> = r
+        .conditions
+        .iter()
+        .map(|c| c.moments.load(LoadKind::Torsion)[at].rms())
+        .collect();
+    let largest = rms.iter().copied().fold(0.0, f64::max);
+    let vanishing: Vec<usize> = (0..rms.len())
+        .filter(|&c| rms[c] <= 1e-9 * largest)
+        .collect();
+    // Head and following seas: torsion of the symmetric craft is round-off there, not zero.
+    assert!(!vanishing.is_empty(), "no condition with round-off torsion");
+    let terms = r.terms(LoadKind::Torsion, at);
+    let mut by_hand = 0.0;
+    let mut round_off_rate = 0.0;
+    for (c, t) in terms.iter().enumerate() {
+        let m = r.conditions[c].moments.load(LoadKind::Torsion)[at];
+        let rate = 3600.0 * r.conditions[c].condition.probability * m.mean_frequency_hz();
+        if vanishing.contains(&c) {
+            assert_eq!(t.sigma, 0.0, "condition {c}");
+            round_off_rate += rate;
+        } else {
+            assert_eq!(t.sigma, m.rms(), "condition {c}");
+            by_hand += rate;
+        }
+    }
+    assert!(
+        round_off_rate > 0.01 * by_hand,
+        "the round-off conditions matter at level 0"
+    );
+    let f0 = exceedance_rate_per_hour(&terms, 0.0);
+    assert!(rel(f0, by_hand) < 1e-12, "{f0} against {by_hand} per hour");
+    assert_eq!(r.exceedance_curve(LoadKind::Torsion, at, 5)[0].1, f0);
+}

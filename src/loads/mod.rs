@@ -54,6 +54,45 @@ pub struct PointForce {
     pub y_m: f64,
 }
 
+/// A point mass that moves with the rigid body ([`MassInertia`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InertiaMass {
+    /// Its mass, kg.
+    pub mass_kg: f64,
+    /// Forward of the c.g., m.
+    pub x_m: f64,
+    /// Starboard of the c.g., m.
+    pub y_m: f64,
+}
+
+/// Point masses under one rigid-body acceleration a(x, y) = a_z − x α_θ + y α_φ (downward):
+/// each adds the D'Alembert point force −m_k a(x_k, y_k).
+///
+/// Kept apart from [`LoadField::points`] because these forces are linear in the three
+/// accelerations: the integrator sums them from per-station moments of the masses (Σ m,
+/// Σ m x, Σ m y over the masses aft of or to port of each station, and their levers), made
+/// once per set of masses, so a frequency costs three complex factors per station whatever
+/// the number of masses, instead of a prefix sum of the forces and a gather per station.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct MassInertia {
+    /// The masses, in c.g. axes.
+    pub masses: Vec<InertiaMass>,
+    /// (a_z m/s², α_θ rad/s², α_φ rad/s²): a = a_z − x α_θ + y α_φ, downward positive.
+    pub acc: [Complex64; 3],
+}
+
+impl MassInertia {
+    /// The point forces −m_k a(x_k, y_k) they stand for.
+    pub fn forces(&self) -> impl Iterator<Item = PointForce> + '_ {
+        let [a0, a1, a2] = self.acc;
+        self.masses.iter().map(move |m| PointForce {
+            force_n: -(a0 - a1 * m.x_m + a2 * m.y_m) * m.mass_kg,
+            x_m: m.x_m,
+            y_m: m.y_m,
+        })
+    }
+}
+
 /// Downward force per unit planform area plus point forces, in c.g. axes.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct LoadField {
@@ -63,9 +102,26 @@ pub struct LoadField {
     pub waves: Vec<WaveTerm>,
     /// Point forces, integrated in this order.
     pub points: Vec<PointForce>,
+    /// The D'Alembert inertia of the discrete masses under a rigid-body acceleration
+    /// ([`add_rigid_inertia`]): more point forces, integrated after the polynomial.
+    pub inertia: MassInertia,
     /// Magnitude of the physical terms merged into the field so far (weight and pressure that
     /// cancel in `poly`, say), N: the scale round-off in the free-end values follows.
     pub gross_n: f64,
+}
+
+impl LoadField {
+    /// Empties the field for reuse, keeping its allocations and its masses (a field filled
+    /// again for the same craft compares them in [`add_rigid_inertia`] and only sets their
+    /// acceleration).
+    pub fn clear(&mut self) {
+        let zero = Complex64::new(0.0, 0.0);
+        self.poly = [zero; 3];
+        self.waves.clear();
+        self.points.clear();
+        self.inertia.acc = [zero; 3];
+        self.gross_n = 0.0;
+    }
 }
 
 /// The five distributions at the requested stations.
@@ -475,6 +531,8 @@ pub struct Integrator {
     points: PointOrder,
     /// Prefix sums of the point forces, in the order of `points` (scratch, reused).
     sums: PointSums,
+    /// The station moments of the last field's rigidly accelerated masses.
+    masses: MassMoments,
     /// Whether the station loops run in their AVX2 build (the CPU has it).
     wide: bool,
 }
@@ -542,6 +600,73 @@ impl PointSums {
     }
 }
 
+/// Per station, the moments of the rigidly accelerated masses ([`MassInertia`]) that act
+/// on the part of the hull aft of it (to port of it), by the same rule as [`PointOrder`].
+/// With w_k = (−m_k, m_k x_k, −m_k y_k), the force of mass k is Σ_i a_i w_ki, so along the
+/// hull V = Σ_i a_i v_i, M = Σ_i a_i m_i, T = Σ_i a_i t_i with v_i = Σ_k w_ki,
+/// m_i = Σ_k w_ki (x − x_k), t_i = Σ_k w_ki y_k, and across V = Σ_i a_i sv_i,
+/// M = Σ_i a_i sm_i with sv_i = Σ_k w_ki, sm_i = Σ_k w_ki (y − y_k).
+#[derive(Debug, Clone, Default)]
+struct MassMoments {
+    /// (m, x, y) of each mass as last seen, bit for bit, and the station counts.
+    at: Vec<[u64; 3]>,
+    stations: (usize, usize),
+    v: [Vec<f64>; 3],
+    m: [Vec<f64>; 3],
+    t: [Vec<f64>; 3],
+    sv: [Vec<f64>; 3],
+    sm: [Vec<f64>; 3],
+}
+
+impl MassMoments {
+    /// Brings the moments up to date with `masses` at the integrator's stations.
+    fn update(&mut self, masses: &[InertiaMass], x: &[f64], x0: f64, y: &[f64], y0: f64) {
+        let at = |m: &InertiaMass| [m.mass_kg.to_bits(), m.x_m.to_bits(), m.y_m.to_bits()];
+        if self.stations == (x.len(), y.len())
+            && self.at.len() == masses.len()
+            && self.at.iter().zip(masses).all(|(a, m)| *a == at(m))
+        {
+            return;
+        }
+        self.at = masses.iter().map(at).collect();
+        self.stations = (x.len(), y.len());
+        let w = |m: &InertiaMass| [-m.mass_kg, m.mass_kg * m.x_m, -(m.mass_kg * m.y_m)];
+        // At the free end itself nothing lies aft, even a mass standing on the edge; a mass
+        // exactly at a station counts as aft of it.
+        let acting = |s: f64, s0: f64, sk: f64| s > s0 && sk <= s;
+        let sum = |s: f64,
+                   s0: f64,
+                   key: fn(&InertiaMass) -> f64,
+                   i: usize,
+                   g: &dyn Fn(&InertiaMass) -> f64| {
+            masses
+                .iter()
+                .filter(|m| acting(s, s0, key(m)))
+                .map(|m| w(m)[i] * g(m))
+                .sum::<f64>()
+        };
+        let along = |g: &dyn Fn(f64, &InertiaMass) -> f64| {
+            std::array::from_fn(|i| {
+                x.iter()
+                    .map(|&s| sum(s, x0, |m| m.x_m, i, &|m| g(s, m)))
+                    .collect()
+            })
+        };
+        self.v = along(&|_, _| 1.0);
+        self.m = along(&|s, m| s - m.x_m);
+        self.t = along(&|_, m| m.y_m);
+        let across = |g: &dyn Fn(f64, &InertiaMass) -> f64| {
+            std::array::from_fn(|i| {
+                y.iter()
+                    .map(|&s| sum(s, y0, |m| m.y_m, i, &|m| g(s, m)))
+                    .collect()
+            })
+        };
+        self.sv = across(&|_, _| 1.0);
+        self.sm = across(&|s, m| s - m.y_m);
+    }
+}
+
 impl PointOrder {
     /// Brings the order up to date with `points` at the integrator's stations.
     fn update(&mut self, points: &[PointForce], x: &[f64], x0: f64, y: &[f64], y0: f64) {
@@ -601,6 +726,7 @@ impl Integrator {
             own_factors: Vec::new(),
             points: PointOrder::default(),
             sums: PointSums::default(),
+            masses: MassMoments::default(),
             wide: avx2_available(),
         }
         .with_poly_factors()
@@ -705,14 +831,32 @@ impl Integrator {
             out.im[k].resize(n, 0.0);
         }
         let (x0, y0) = (self.pf.x_aft_m, self.pf.y_port_m);
-        self.points.update(&field.points, &self.x, x0, &self.y, y0);
+        let points = !field.points.is_empty();
+        if points {
+            self.points.update(&field.points, &self.x, x0, &self.y, y0);
+        }
+        let masses = !field.inertia.masses.is_empty();
+        if masses {
+            let m = &field.inertia.masses;
+            self.masses.update(m, &self.x, x0, &self.y, y0);
+        }
         let mut sums = std::mem::take(&mut self.sums);
         self.along_distributed(field, factors, &mut out);
-        sums.fill(&field.points, &self.points.by_x);
-        self.along_points(&sums, &mut out);
+        if points {
+            sums.fill(&field.points, &self.points.by_x);
+            self.along_points(&sums, &mut out);
+        }
+        if masses {
+            self.along_masses(field.inertia.acc, &mut out);
+        }
         self.across(field, factors, &mut out);
-        sums.fill(&field.points, &self.points.by_y);
-        self.across_points(&sums, &mut out);
+        if points {
+            sums.fill(&field.points, &self.points.by_y);
+            self.across_points(&sums, &mut out);
+        }
+        if masses {
+            self.across_masses(field.inertia.acc, &mut out);
+        }
         self.sums = sums;
         self.out = out;
     }
@@ -824,6 +968,32 @@ impl Integrator {
         }
     }
 
+    /// Adds the inertia of the rigidly accelerated masses (acceleration `acc`) to the loads along the hull (rows 0–2 of `out`), from their
+    /// station moments ([`MassMoments`]). A pass of its own: fused into the polynomial and
+    /// wave pass, the loop's 17 input and 6 output streams no longer vectorised (16 % more
+    /// instructions in the integrator).
+    #[inline(always)]
+    fn along_masses(&self, acc: [Complex64; 3], out: &mut SectionalSoa) {
+        let n = self.x.len();
+        let [vr, mr, tr, _, _] = &mut out.re.0;
+        let [vi, mi, ti, _, _] = &mut out.im.0;
+        let mm = &self.masses;
+        add_moments(acc, &mm.v, &mut vr[..n], &mut vi[..n]);
+        add_moments(acc, &mm.m, &mut mr[..n], &mut mi[..n]);
+        add_moments(acc, &mm.t, &mut tr[..n], &mut ti[..n]);
+    }
+
+    /// [`Integrator::along_masses`] for the transverse loads (rows 3–4 of `out`).
+    #[inline(always)]
+    fn across_masses(&self, acc: [Complex64; 3], out: &mut SectionalSoa) {
+        let n = self.y.len();
+        let [_, _, _, svr, smr] = &mut out.re.0;
+        let [_, _, _, svi, smi] = &mut out.im.0;
+        let mm = &self.masses;
+        add_moments(acc, &mm.sv, &mut svr[..n], &mut svi[..n]);
+        add_moments(acc, &mm.sm, &mut smr[..n], &mut smi[..n]);
+    }
+
     /// Adds the field's point forces to the transverse loads (rows 3–4 of `out`), from
     /// their prefix sums in y order: V = ΣF, M = y ΣF − Σ F y_p.
     #[inline(always)]
@@ -887,6 +1057,20 @@ impl Integrator {
     }
 }
 
+/// Adds Σ_i a_i g_i(s) to (re, im) at every station s: one distribution of the rigidly
+/// accelerated masses' loads from its three station moments g_i.
+#[inline(always)]
+fn add_moments(acc: [Complex64; 3], g: &[Vec<f64>; 3], re: &mut [f64], im: &mut [f64]) {
+    let n = re.len();
+    let (g0, g1, g2) = (&g[0][..n], &g[1][..n], &g[2][..n]);
+    let im = &mut im[..n];
+    let [a0, a1, a2] = acc;
+    for s in 0..n {
+        re[s] += (a0.re * g0[s] + a1.re * g1[s]) + a2.re * g2[s];
+        im[s] += (a0.im * g0[s] + a1.im * g1[s]) + a2.im * g2[s];
+    }
+}
+
 /// Adds the D'Alembert inertia −(mass)·a of the craft's mass distribution for a rigid-body
 /// acceleration a(x, y) = a_z − x α_θ + y α_φ (downward), complex amplitudes allowed.
 pub fn add_rigid_inertia(field: &mut LoadField, cfg: &Configuration, acc: [Complex64; 3]) {
@@ -901,13 +1085,39 @@ fn rigid_inertia_terms(field: &mut LoadField, cfg: &Configuration, acc: [Complex
     field.poly[0] -= acc[0] * mu;
     field.poly[1] += acc[1] * mu;
     field.poly[2] -= acc[2] * mu;
-    for p in &cfg.points {
-        let a = acc[0] - acc[1] * p.x_m + acc[2] * p.y_m;
-        field.points.push(PointForce {
-            force_n: -a * p.mass_kg,
-            x_m: p.x_m,
-            y_m: p.y_m,
-        });
+    let inertia = &mut field.inertia;
+    let same = inertia.masses.len() == cfg.points.len()
+        && inertia
+            .masses
+            .iter()
+            .zip(&cfg.points)
+            .all(|(m, p)| (m.mass_kg, m.x_m, m.y_m) == (p.mass_kg, p.x_m, p.y_m));
+    if same {
+        for (a, b) in inertia.acc.iter_mut().zip(acc) {
+            *a += b;
+        }
+    } else if inertia.acc == [Complex64::new(0.0, 0.0); 3] {
+        // No masses accelerate yet (a fresh field, or one reused for another craft).
+        inertia.masses.clear();
+        inertia
+            .masses
+            .extend(cfg.points.iter().map(|p| InertiaMass {
+                mass_kg: p.mass_kg,
+                x_m: p.x_m,
+                y_m: p.y_m,
+            }));
+        inertia.acc = acc;
+    } else {
+        // Another set of masses already accelerates in this field: these become plain
+        // point forces.
+        for p in &cfg.points {
+            let a = acc[0] - acc[1] * p.x_m + acc[2] * p.y_m;
+            field.points.push(PointForce {
+                force_n: -a * p.mass_kg,
+                x_m: p.x_m,
+                y_m: p.y_m,
+            });
+        }
     }
 }
 
@@ -953,13 +1163,8 @@ pub fn seaway_field(model: &Model, motion: &Motion) -> LoadField {
 pub fn seaway_field_into(model: &Model, motion: &Motion, gross: bool, field: &mut LoadField) {
     let cfg = &model.cfg;
     let we = motion.encounter.omega_e_rad_s;
-    field.poly = [
-        -motion.pressure,
-        Complex64::new(0.0, 0.0),
-        Complex64::new(0.0, 0.0),
-    ];
-    field.waves.clear();
-    field.points.clear();
+    field.clear();
+    field.poly[0] = -motion.pressure;
     let x = [motion.heave, motion.pitch, motion.roll];
     field.gross_n = if gross {
         motion.pressure.norm() * cfg.planform.area_m2()
@@ -1085,7 +1290,12 @@ pub fn gross_load_n(field: &LoadField, pf: &Planform) -> f64 {
             .iter()
             .map(|w| w.amplitude_pa.norm() * pf.area_m2())
             .sum::<f64>()
-        + field.points.iter().map(|p| p.force_n.norm()).sum::<f64>();
+        + field
+            .points
+            .iter()
+            .chain(&field.inertia.forces().collect::<Vec<_>>())
+            .map(|p| p.force_n.norm())
+            .sum::<f64>();
     terms.max(field.gross_n)
 }
 
@@ -1129,5 +1339,104 @@ mod tests {
                 assert_eq!(run(false), run(true), "ω {omega}, heading {heading_deg}°");
             }
         }
+    }
+
+    /// The AALC's seaway field and the same field with its rigidly accelerated masses
+    /// written out as plain point forces give the same loads at every station to round-off
+    /// of the gross load: the station moments ([`MassMoments`]) are the prefix sums of the
+    /// point forces regrouped by acceleration. The stations include every mass's own x and
+    /// y (a mass at a station counts as aft of / to port of it) and both free ends.
+    #[test]
+    fn rigid_masses_integrate_as_their_point_forces() {
+        let text = include_str!("../../data/craft/aalc-150.yaml");
+        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        for weight in [0, 1] {
+            let model = Model::new(&craft.configuration(weight));
+            let cfg = &model.cfg;
+            let pf = &cfg.planform;
+            let mut x: Vec<f64> = cfg.points.iter().map(|p| p.x_m).collect();
+            x.extend([pf.x_aft_m, pf.x_fwd_m, 0.0, 0.37 * pf.x_fwd_m]);
+            let mut y: Vec<f64> = cfg.points.iter().map(|p| p.y_m).collect();
+            y.extend([pf.y_port_m, pf.y_stbd_m, 0.0]);
+            let st = Stations { x_m: x, y_m: y };
+            for (omega, heading_deg) in [(0.5, 180.0), (1.2, 135.0), (2.0, 90.0)] {
+                let e = crate::dynamics::Encounter::deep_water(
+                    omega,
+                    12.0,
+                    f64::to_radians(heading_deg),
+                );
+                let field = seaway_field(&model, &model.solve(e).unwrap());
+                assert_eq!(field.inertia.masses.len(), cfg.points.len());
+                assert!(
+                    field.points.is_empty(),
+                    "the seaway field's masses are inertia"
+                );
+                let mut plain = field.clone();
+                plain.points = field.inertia.forces().collect();
+                plain.inertia = MassInertia::default();
+                let (a, b) = (integrate(&field, pf, &st), integrate(&plain, pf, &st));
+                let gross = gross_load_n(&plain, pf);
+                assert_eq!(gross_load_n(&field, pf), gross);
+                let lever = pf.length_m().max(pf.beam_m());
+                for kind in LoadKind::ALL {
+                    for (u, v) in a.get(kind).iter().zip(b.get(kind)) {
+                        assert!(
+                            (u - v).norm() <= 1e-14 * gross * lever,
+                            "{kind:?}: {u} against {v} (gross {gross} N), ω {omega}"
+                        );
+                    }
+                }
+                // And the moments are not trivially zero: the masses carry load.
+                let plain_no_masses = LoadField {
+                    inertia: MassInertia::default(),
+                    ..field.clone()
+                };
+                let c = integrate(&plain_no_masses, pf, &st);
+                assert!(a
+                    .shear_n
+                    .iter()
+                    .zip(&c.shear_n)
+                    .any(|(u, v)| (u - v).norm() > 1e-6 * gross));
+            }
+        }
+    }
+
+    /// Regression (found while writing the mass moments): a field filled again for the same
+    /// craft sets its masses' acceleration, it does not add to the last frequency's.
+    #[test]
+    fn a_reused_seaway_field_does_not_accumulate_mass_inertia() {
+        let text = include_str!("../../data/craft/aalc-150.yaml");
+        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let model = Model::new(&craft.configuration(0));
+        let mut reused = LoadField::default();
+        for omega in [0.5, 1.2, 2.0] {
+            let e = crate::dynamics::Encounter::deep_water(omega, 12.0, 0.7);
+            let motion = model.solve(e).unwrap();
+            seaway_field_into(&model, &motion, true, &mut reused);
+            assert_eq!(reused, seaway_field(&model, &motion), "ω {omega}");
+        }
+    }
+
+    /// Masses of a second craft added to a field whose masses already accelerate become
+    /// plain point forces: the loads are those of the two sets' forces.
+    #[test]
+    fn a_second_set_of_masses_becomes_point_forces() {
+        let text = include_str!("../../data/craft/aalc-150.yaml");
+        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let (heavy, light) = (craft.configuration(0), craft.configuration(1));
+        let acc = [
+            Complex64::new(0.3, -0.1),
+            Complex64::new(0.02, 0.01),
+            Complex64::new(-0.01, 0.03),
+        ];
+        let mut field = LoadField::default();
+        add_rigid_inertia(&mut field, &heavy, acc);
+        add_rigid_inertia(&mut field, &light, acc);
+        assert_eq!(field.inertia.masses.len(), heavy.points.len());
+        assert_eq!(field.points.len(), light.points.len());
+        let mut by_hand = LoadField::default();
+        add_rigid_inertia(&mut by_hand, &light, acc);
+        let light_forces: Vec<PointForce> = by_hand.inertia.forces().collect();
+        assert_eq!(field.points, light_forces);
     }
 }

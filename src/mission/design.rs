@@ -69,7 +69,7 @@ pub struct KSigmaCases {
 
 /// σ below this fraction of the design level is round-off (a load that vanishes in that
 /// condition, e.g. torsion by symmetry in head seas): Kσ would be a meaningless 1e17.
-pub const SIGMA_ROUND_OFF: f64 = 1e-9;
+pub use super::run::K_SIGMA_ROUND_OFF as SIGMA_ROUND_OFF;
 
 impl KSigmaCases {
     /// Kσ of `kind` at mid-section (centreline), the conditions chosen as
@@ -86,9 +86,8 @@ impl KSigmaCases {
                 (Some(level / sigma), None)
             } else if level > 0.0 {
                 (None, Some(format!(
-                    "undefined: sigma of {} in this condition is {:.1e} x the design level, below {SIGMA_ROUND_OFF:e} (round-off: the load vanishes there, as torsion does by symmetry in head seas)",
+                    "undefined: sigma of {} in this condition is below {SIGMA_ROUND_OFF:e} x the design level (round-off: the load vanishes there, as torsion does by symmetry in head seas)",
                     kind.name(),
-                    sigma / level
                 )))
             } else {
                 (

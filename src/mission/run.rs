@@ -92,7 +92,8 @@ pub enum KSigmaCondition {
 }
 
 /// A σ below this fraction of the design level is round-off (the load vanishes in that
-/// condition, as torsion does by symmetry in head seas): no Kσ scales it into a level.
+/// condition, as torsion does by symmetry in head seas): no Kσ scales it into a level. The
+/// long-term rate terms use it against the largest condition's σ ([`MissionResult::terms`]).
 pub const K_SIGMA_ROUND_OFF: f64 = 1e-9;
 
 /// The shortcut as applied to one load: level(x) = `k_sigma` × σ of `condition` at x.
@@ -160,15 +161,27 @@ impl MissionResult {
     }
 
     /// Long-term rate terms of one load at one station.
+    ///
+    /// A condition whose σ is round-off of the largest condition's (below
+    /// [`K_SIGMA_ROUND_OFF`] of it: torsion by symmetry in head seas) contributes no peaks: its
+    /// σ is set to 0. Its "mean frequency" would be that of the round-off, which changes
+    /// with the order of the arithmetic, and it would enter the rate at level 0.
     pub fn terms(&self, kind: LoadKind, station: usize) -> Vec<RateTerm> {
+        let rms = |c: &ConditionResult| c.moments.load(kind)[station].rms();
+        let largest = self.conditions.iter().map(rms).fold(0.0, f64::max);
         self.conditions
             .iter()
             .map(|c| {
                 let m = c.moments.load(kind)[station];
+                let sigma = m.rms();
                 RateTerm {
                     probability: c.condition.probability,
                     mean_frequency_hz: m.mean_frequency_hz(),
-                    sigma: m.rms(),
+                    sigma: if sigma > K_SIGMA_ROUND_OFF * largest {
+                        sigma
+                    } else {
+                        0.0
+                    },
                 }
             })
             .collect()

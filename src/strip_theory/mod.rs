@@ -521,10 +521,7 @@ impl StripModel {
 
     /// [`StripModel::load_field`] into `field` (its vectors reused).
     pub fn load_field_into(&self, s: &StripSolution, field: &mut LoadField) {
-        let zero = Complex64::new(0.0, 0.0);
-        field.poly = [zero; 3];
-        field.waves.clear();
-        field.points.clear();
+        field.clear();
         field.points.extend_from_slice(&s.forces);
         field.gross_n = s.forces.iter().map(|p| p.force_n.norm()).sum();
         let we = s.motion.encounter.omega_e_rad_s;
