@@ -391,8 +391,10 @@ pub fn integrate(field: &LoadField, pf: &Planform, st: &Stations) -> Sectional {
 /// along the hull — so every condition of one sea state and heading shares them.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct StationWaves {
-    along: Soa2,
-    across: Soa2,
+    /// Re E0, Im E0, Re E1, Im E1 along (`nx` values each), then the same across: one
+    /// allocation per wave term (a mission keeps one per frequency and group).
+    data: Vec<f64>,
+    nx: usize,
 }
 
 /// The factors of one plane-wave term that depend on where the planform lies in c.g. axes:
@@ -433,44 +435,65 @@ pub struct WaveFactors<'a> {
     pub phases: WavePhases,
 }
 
-/// (E0, E1) per station, structure of arrays.
-#[derive(Debug, Clone, Default, PartialEq)]
-struct Soa2 {
-    f0_re: Vec<f64>,
-    f0_im: Vec<f64>,
-    f1_re: Vec<f64>,
-    f1_im: Vec<f64>,
+/// (E0, E1) per station, structure of arrays: a view of [`StationWaves`].
+#[derive(Debug, Clone, Copy)]
+struct Soa2<'a> {
+    f0_re: &'a [f64],
+    f0_im: &'a [f64],
+    f1_re: &'a [f64],
+    f1_im: &'a [f64],
 }
 
-impl Soa2 {
-    fn fill(&mut self, k: f64, d: &[f64]) {
-        let one = Complex64::new(1.0, 0.0);
-        for v in [
-            &mut self.f0_re,
-            &mut self.f0_im,
-            &mut self.f1_re,
-            &mut self.f1_im,
-        ] {
-            v.clear();
-            v.reserve_exact(d.len());
+impl<'a> Soa2<'a> {
+    /// The view of `data`, four runs of `n` values.
+    fn of(data: &'a [f64], n: usize) -> Soa2<'a> {
+        let (f0_re, rest) = data.split_at(n);
+        let (f0_im, rest) = rest.split_at(n);
+        let (f1_re, f1_im) = rest.split_at(n);
+        Soa2 {
+            f0_re,
+            f0_im,
+            f1_re,
+            f1_im: &f1_im[..n],
         }
-        for &d in d {
-            let (e0, e1) = f01_from(one, k, d);
-            self.f0_re.push(e0.re);
-            self.f0_im.push(e0.im);
-            self.f1_re.push(e1.re);
-            self.f1_im.push(e1.im);
-        }
+    }
+}
+
+/// Writes (E0, E1) of wavenumber `k` at the edge distances `d` into `out` (four runs of
+/// `d.len()` values: Re E0, Im E0, Re E1, Im E1).
+fn fill_soa2(out: &mut [f64], k: f64, d: &[f64]) {
+    let one = Complex64::new(1.0, 0.0);
+    let n = d.len();
+    let (f0_re, rest) = out.split_at_mut(n);
+    let (f0_im, rest) = rest.split_at_mut(n);
+    let (f1_re, f1_im) = rest.split_at_mut(n);
+    for (s, &d) in d.iter().enumerate() {
+        let (e0, e1) = f01_from(one, k, d);
+        f0_re[s] = e0.re;
+        f0_im[s] = e0.im;
+        f1_re[s] = e1.re;
+        f1_im[s] = e1.im;
     }
 }
 
 impl StationWaves {
     /// The factors of wave numbers (k_x, k_y) at the integrator's edge distances.
     pub fn new(integrator: &Integrator, kx: f64, ky: f64) -> StationWaves {
-        let mut w = StationWaves::default();
-        w.along.fill(kx, &integrator.dx);
-        w.across.fill(ky, &integrator.dy);
-        w
+        let (nx, ny) = (integrator.dx.len(), integrator.dy.len());
+        let mut data = vec![0.0; 4 * (nx + ny)];
+        let (along, across) = data.split_at_mut(4 * nx);
+        fill_soa2(along, kx, &integrator.dx);
+        fill_soa2(across, ky, &integrator.dy);
+        StationWaves { data, nx }
+    }
+
+    fn along(&self) -> Soa2<'_> {
+        Soa2::of(&self.data[..4 * self.nx], self.nx)
+    }
+
+    fn across(&self) -> Soa2<'_> {
+        let rest = &self.data[4 * self.nx..];
+        Soa2::of(rest, rest.len() / 4)
     }
 }
 
@@ -898,7 +921,7 @@ impl Integrator {
         if let Some((w, f)) = waves.next() {
             let ax = w.amplitude_pa * f.phases.x;
             let (a, b) = (ax * f.phases.yf0, ax * f.phases.yf1);
-            let e = &f.stations.along;
+            let e = f.stations.along();
             let (e0r, e0i) = (&e.f0_re[..nx], &e.f0_im[..nx]);
             let (e1r, e1i) = (&e.f1_re[..nx], &e.f1_im[..nx]);
             for s in 0..nx {
@@ -925,7 +948,7 @@ impl Integrator {
         for (w, f) in waves {
             let ax = w.amplitude_pa * f.phases.x;
             let (a, b) = (ax * f.phases.yf0, ax * f.phases.yf1);
-            let e = &f.stations.along;
+            let e = f.stations.along();
             let (e0r, e0i) = (&e.f0_re[..nx], &e.f0_im[..nx]);
             let (e1r, e1i) = (&e.f1_re[..nx], &e.f1_im[..nx]);
             for s in 0..nx {
@@ -1043,7 +1066,7 @@ impl Integrator {
         }
         for (w, f) in field.waves.iter().zip(factors) {
             let a = w.amplitude_pa * f.phases.y * f.phases.xf0;
-            let e = &f.stations.across;
+            let e = f.stations.across();
             let (e0r, e0i) = (&e.f0_re[..ny], &e.f0_im[..ny]);
             let (e1r, e1i) = (&e.f1_re[..ny], &e.f1_im[..ny]);
             for s in 0..ny {
