@@ -103,7 +103,7 @@ pub struct LoadField {
     /// Point forces, integrated in this order.
     pub points: Vec<PointForce>,
     /// The D'Alembert inertia of the discrete masses under a rigid-body acceleration
-    /// ([`add_rigid_inertia`]): more point forces, integrated after the polynomial.
+    /// ([`add_rigid_inertia`]): more point forces, integrated after `points`.
     pub inertia: MassInertia,
     /// Magnitude of the physical terms merged into the field so far (weight and pressure that
     /// cancel in `poly`, say), N: the scale round-off in the free-end values follows.
@@ -533,8 +533,9 @@ impl SectionalSoa {
 /// runs it once per frequency without allocating.
 ///
 /// The arithmetic per station is the closed form term by term in a fixed order (polynomial,
-/// wave terms, point forces in field order), the same for every caller; only station-
-/// independent factors are hoisted, and the loops run over stations so they vectorise.
+/// wave terms, point forces in field order, the rigidly accelerated masses), the same for
+/// every caller; only station-independent factors are hoisted, and the loops run over
+/// stations so they vectorise.
 #[derive(Debug, Clone)]
 pub struct Integrator {
     pf: Planform,
@@ -991,10 +992,10 @@ impl Integrator {
         }
     }
 
-    /// Adds the inertia of the rigidly accelerated masses (acceleration `acc`) to the loads along the hull (rows 0–2 of `out`), from their
-    /// station moments ([`MassMoments`]). A pass of its own: fused into the polynomial and
-    /// wave pass, the loop's 17 input and 6 output streams no longer vectorised (16 % more
-    /// instructions in the integrator).
+    /// Adds the inertia of the rigidly accelerated masses (acceleration `acc`) to the loads
+    /// along the hull (rows 0–2 of `out`), from their station moments ([`MassMoments`]). A
+    /// pass of its own: fused into the polynomial and wave pass, the loop's 17 input and 6
+    /// output streams no longer vectorised (16 % more instructions in the integrator).
     #[inline(always)]
     fn along_masses(&self, acc: [Complex64; 3], out: &mut SectionalSoa) {
         let n = self.x.len();
