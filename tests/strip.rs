@@ -508,3 +508,24 @@ fn following_sea_levels_from_strip_theory_are_flagged() {
     );
     assert!(run("headings: { 180: 1.0 }").is_empty());
 }
+
+/// Regression (found with the masses' inertia, `loads::MassInertia`): a strip load field
+/// filled again for the next frequency sets the masses' acceleration; it does not add it to
+/// the last frequency's.
+#[test]
+fn a_reused_strip_load_field_equals_a_fresh_one() {
+    let craft = shipped("aalc-150.yaml");
+    let base = StripModel::new(&craft, 0, 0.0, DEFAULT_STRIPS).unwrap();
+    let hydro = HullSections::new(&base).unwrap();
+    let u = 5.144;
+    let model = StripModel::new(&craft, 0, u, DEFAULT_STRIPS).unwrap();
+    let mut reused = loads::LoadField::default();
+    for omega in [0.5, 0.9, 1.3] {
+        let s = model
+            .solve(Encounter::deep_water(omega, u, deg(135.0)), &hydro)
+            .unwrap();
+        model.load_field_into(&s, &mut reused);
+        assert!(!reused.inertia.masses.is_empty());
+        assert_eq!(reused, model.load_field(&s), "ω {omega}");
+    }
+}
