@@ -84,12 +84,19 @@ pub struct MassInertia {
 impl MassInertia {
     /// The point forces −m_k a(x_k, y_k) they stand for.
     pub fn forces(&self) -> impl Iterator<Item = PointForce> + '_ {
-        let [a0, a1, a2] = self.acc;
-        self.masses.iter().map(move |m| PointForce {
-            force_n: -(a0 - a1 * m.x_m + a2 * m.y_m) * m.mass_kg,
-            x_m: m.x_m,
-            y_m: m.y_m,
-        })
+        self.masses
+            .iter()
+            .map(|m| inertia_force(self.acc, m.mass_kg, m.x_m, m.y_m))
+    }
+}
+
+/// The D'Alembert force −m a(x, y) of a point mass under the rigid-body acceleration `acc`.
+fn inertia_force(acc: [Complex64; 3], mass_kg: f64, x_m: f64, y_m: f64) -> PointForce {
+    let a = acc[0] - acc[1] * x_m + acc[2] * y_m;
+    PointForce {
+        force_n: -a * mass_kg,
+        x_m,
+        y_m,
     }
 }
 
@@ -658,36 +665,31 @@ impl MassMoments {
         // At the free end itself nothing lies aft, even a mass standing on the edge; a mass
         // exactly at a station counts as aft of it.
         let acting = |s: f64, s0: f64, sk: f64| s > s0 && sk <= s;
-        let sum = |s: f64,
-                   s0: f64,
-                   key: fn(&InertiaMass) -> f64,
-                   i: usize,
-                   g: &dyn Fn(&InertiaMass) -> f64| {
-            masses
-                .iter()
-                .filter(|m| acting(s, s0, key(m)))
-                .map(|m| w(m)[i] * g(m))
-                .sum::<f64>()
-        };
-        let along = |g: &dyn Fn(f64, &InertiaMass) -> f64| {
+        // Per station s of `stations` (edge s0, mass position `key`): Σ over the acting
+        // masses of w_ki g(s, m), for i = 0, 1, 2.
+        let moments = |stations: &[f64],
+                       s0: f64,
+                       key: fn(&InertiaMass) -> f64,
+                       g: &dyn Fn(f64, &InertiaMass) -> f64|
+         -> [Vec<f64>; 3] {
             std::array::from_fn(|i| {
-                x.iter()
-                    .map(|&s| sum(s, x0, |m| m.x_m, i, &|m| g(s, m)))
-                    .collect()
+                let at_station = |s: f64| {
+                    masses
+                        .iter()
+                        .filter(|m| acting(s, s0, key(m)))
+                        .map(|m| w(m)[i] * g(s, m))
+                        .sum::<f64>()
+                };
+                stations.iter().map(|&s| at_station(s)).collect()
             })
         };
-        self.v = along(&|_, _| 1.0);
-        self.m = along(&|s, m| s - m.x_m);
-        self.t = along(&|_, m| m.y_m);
-        let across = |g: &dyn Fn(f64, &InertiaMass) -> f64| {
-            std::array::from_fn(|i| {
-                y.iter()
-                    .map(|&s| sum(s, y0, |m| m.y_m, i, &|m| g(s, m)))
-                    .collect()
-            })
-        };
-        self.sv = across(&|_, _| 1.0);
-        self.sm = across(&|s, m| s - m.y_m);
+        let along: fn(&InertiaMass) -> f64 = |m| m.x_m;
+        let across: fn(&InertiaMass) -> f64 = |m| m.y_m;
+        self.v = moments(x, x0, along, &|_, _| 1.0);
+        self.m = moments(x, x0, along, &|s, m| s - m.x_m);
+        self.t = moments(x, x0, along, &|_, m| m.y_m);
+        self.sv = moments(y, y0, across, &|_, _| 1.0);
+        self.sm = moments(y, y0, across, &|s, m| s - m.y_m);
     }
 }
 
@@ -1134,14 +1136,11 @@ fn rigid_inertia_terms(field: &mut LoadField, cfg: &Configuration, acc: [Complex
     } else {
         // Another set of masses already accelerates in this field: these become plain
         // point forces.
-        for p in &cfg.points {
-            let a = acc[0] - acc[1] * p.x_m + acc[2] * p.y_m;
-            field.points.push(PointForce {
-                force_n: -a * p.mass_kg,
-                x_m: p.x_m,
-                y_m: p.y_m,
-            });
-        }
+        let forces = cfg
+            .points
+            .iter()
+            .map(|p| inertia_force(acc, p.mass_kg, p.x_m, p.y_m));
+        field.points.extend(forces);
     }
 }
 
@@ -1317,7 +1316,8 @@ pub fn gross_load_n(field: &LoadField, pf: &Planform) -> f64 {
         + field
             .points
             .iter()
-            .chain(&field.inertia.forces().collect::<Vec<_>>())
+            .copied()
+            .chain(field.inertia.forces())
             .map(|p| p.force_n.norm())
             .sum::<f64>();
     terms.max(field.gross_n)

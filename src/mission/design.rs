@@ -15,7 +15,7 @@
 //! serialise as maps keyed by the kind's name.
 
 use super::limit::{self, DesignCase, DesignEnvelope, PointSlam, SdStatus};
-use super::run::{KSigmaCondition, MissionResult};
+use super::run::{KSigmaCondition, MissionResult, K_SIGMA_ROUND_OFF};
 use super::Mission;
 use crate::combine::Envelope;
 use crate::error::Result;
@@ -67,10 +67,6 @@ pub struct KSigmaCases {
     pub most_severe: Option<KSigma>,
 }
 
-/// σ below this fraction of the design level is round-off (a load that vanishes in that
-/// condition, e.g. torsion by symmetry in head seas): Kσ would be a meaningless 1e17.
-pub use super::run::K_SIGMA_ROUND_OFF as SIGMA_ROUND_OFF;
-
 impl KSigmaCases {
     /// Kσ of `kind` at mid-section (centreline), the conditions chosen as
     /// [`MissionResult::k_sigma`] chooses them.
@@ -82,11 +78,11 @@ impl KSigmaCases {
         let severe = r.k_sigma_condition(kind, KSigmaCondition::MostSevere);
         let case = |c: usize| {
             let sigma = sig(c);
-            let (k, note) = if sigma > SIGMA_ROUND_OFF * level && sigma > 0.0 {
+            let (k, note) = if sigma > K_SIGMA_ROUND_OFF * level && sigma > 0.0 {
                 (Some(level / sigma), None)
             } else if level > 0.0 {
                 (None, Some(format!(
-                    "undefined: sigma of {} in this condition is below {SIGMA_ROUND_OFF:e} x the design level (round-off: the load vanishes there, as torsion does by symmetry in head seas)",
+                    "undefined: sigma of {} in this condition is below {K_SIGMA_ROUND_OFF:e} x the design level (round-off: the load vanishes there, as torsion does by symmetry in head seas)",
                     kind.name(),
                 )))
             } else {
