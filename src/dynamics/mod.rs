@@ -223,8 +223,14 @@ impl Model {
         let pf = &self.cfg.planform;
         let mut w =
             WaveIntegrals::new(kx, ky, (pf.x_aft_m, pf.x_fwd_m), (pf.y_port_m, pf.y_stbd_m));
-        w.attenuation = (-(kx * kx + ky * ky).sqrt() * self.cfg.surface_depth_m).exp();
+        w.attenuation = self.attenuation(kx, ky);
         w
+    }
+
+    /// e^{−kT}: how much of the surface motion of wave numbers (k_x, k_y) rad/m reaches the
+    /// configuration's surface depth T (1 on cushion, T = 0).
+    pub fn attenuation(&self, kx: f64, ky: f64) -> f64 {
+        (-(kx * kx + ky * ky).sqrt() * self.cfg.surface_depth_m).exp()
     }
 
     /// The forcing D per unit η0 (DESIGN §4; the relative-velocity damping option adds

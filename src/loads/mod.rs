@@ -866,6 +866,13 @@ impl Integrator {
             let m = &field.inertia.masses;
             self.masses.update(m, &self.x, x0, &self.y, y0);
         }
+        if masses && !points && field.waves.len() == 1 {
+            // The seaway field's case: one pass per distribution.
+            self.along_fused(field, &factors[0], &mut out);
+            self.across_fused(field, &factors[0], &mut out);
+            self.out = out;
+            return;
+        }
         let mut sums = std::mem::take(&mut self.sums);
         self.along_distributed(field, factors, &mut out);
         if points {
@@ -896,11 +903,6 @@ impl Integrator {
         factors: &[WaveFactors<'_>],
         out: &mut SectionalSoa,
     ) {
-        let (y0, y1) = (self.pf.y_port_m, self.pf.y_stbd_m);
-        let [c0, cx, cy] = field.poly;
-        let bw = y1 - y0;
-        let sy1 = (y1 * y1 - y0 * y0) / 2.0;
-        let sy2 = (y1.powi(3) - y0.powi(3)) / 3.0;
         let nx = self.x.len();
         // Every buffer sliced to the station count, so the loops below carry no bounds
         // checks and vectorise (the arithmetic per station is unchanged).
@@ -911,10 +913,7 @@ impl Integrator {
 
         // Along: V = a0 d + c_x B d (x + x0)/2, M = a0 d²/2 + c_x B d² (x + 2x0)/6,
         // T = (c0 S_y1 + c_y S_y2) d + c_x S_y1 d (x + x0)/2, a0 = c0 B + c_y S_y1.
-        let a0 = c0 * bw + cy * sy1;
-        let cxb = cx * bw;
-        let t0 = c0 * sy1 + cy * sy2;
-        let cxs = cx * sy1;
+        let [a0, cxb, t0, cxs] = self.along_poly(field);
         // In real arithmetic over the station factors, so the loop vectorises. The first
         // wave term (the seaway field's only one) is added in the same pass: the same
         // operations in the same order as a pass of its own, one store per output.
@@ -922,8 +921,7 @@ impl Integrator {
         let (p1, p2, q1, q2) = (&p1[..nx], &p2[..nx], &q1[..nx], &q2[..nx]);
         let mut waves = field.waves.iter().zip(factors);
         if let Some((w, f)) = waves.next() {
-            let ax = w.amplitude_pa * f.phases.x;
-            let (a, b) = (ax * f.phases.yf0, ax * f.phases.yf1);
+            let (a, b) = along_wave(w, f);
             let e = f.stations.along();
             let (e0r, e0i) = (&e.f0_re[..nx], &e.f0_im[..nx]);
             let (e1r, e1i) = (&e.f1_re[..nx], &e.f1_im[..nx]);
@@ -949,8 +947,7 @@ impl Integrator {
             }
         }
         for (w, f) in waves {
-            let ax = w.amplitude_pa * f.phases.x;
-            let (a, b) = (ax * f.phases.yf0, ax * f.phases.yf1);
+            let (a, b) = along_wave(w, f);
             let e = f.stations.along();
             let (e0r, e0i) = (&e.f0_re[..nx], &e.f0_im[..nx]);
             let (e1r, e1i) = (&e.f1_re[..nx], &e.f1_im[..nx]);
@@ -1040,11 +1037,6 @@ impl Integrator {
     /// and wave terms, overwriting `out`.
     #[inline(always)]
     fn across(&self, field: &LoadField, factors: &[WaveFactors<'_>], out: &mut SectionalSoa) {
-        let pf = self.pf;
-        let (x0, x1) = (pf.x_aft_m, pf.x_fwd_m);
-        let [c0, cx, cy] = field.poly;
-        let lw = x1 - x0;
-        let sx1 = (x1 * x1 - x0 * x0) / 2.0;
         let ny = self.y.len();
         let [_, _, _, svr, smr] = &mut out.re.0;
         let [_, _, _, svi, smi] = &mut out.im.0;
@@ -1055,9 +1047,7 @@ impl Integrator {
             &mut smi[..ny],
         );
 
-        // Across: V = a0 d + c_y L d (y + y0)/2, M = a0 d²/2 + c_y L d² (y + 2y0)/6.
-        let a0 = c0 * lw + cx * sx1;
-        let cyl = cy * lw;
+        let [a0, cyl] = self.across_poly(field);
         let [p1, p2, q1, q2] = &self.yp;
         let (p1, p2, q1, q2) = (&p1[..ny], &p2[..ny], &q1[..ny], &q2[..ny]);
         for s in 0..ny {
@@ -1068,7 +1058,7 @@ impl Integrator {
             smi[s] = a0.im * q1 + cyl.im * q2;
         }
         for (w, f) in field.waves.iter().zip(factors) {
-            let a = w.amplitude_pa * f.phases.y * f.phases.xf0;
+            let a = across_wave(w, f);
             let e = f.stations.across();
             let (e0r, e0i) = (&e.f0_re[..ny], &e.f0_im[..ny]);
             let (e1r, e1i) = (&e.f1_re[..ny], &e.f1_im[..ny]);
@@ -1080,6 +1070,143 @@ impl Integrator {
                 smi[s] += a.re * e1i + a.im * e1r;
             }
         }
+    }
+}
+
+impl Integrator {
+    /// The polynomial's coefficients along the hull, [a0, c_x B, t0, c_x S_y1]:
+    /// V = a0 d + c_x B d (x + x0)/2, M = a0 d²/2 + c_x B d² (x + 2x0)/6,
+    /// T = t0 d + c_x S_y1 d (x + x0)/2, with a0 = c0 B + c_y S_y1, t0 = c0 S_y1 + c_y S_y2.
+    #[inline(always)]
+    fn along_poly(&self, field: &LoadField) -> [Complex64; 4] {
+        let (y0, y1) = (self.pf.y_port_m, self.pf.y_stbd_m);
+        let [c0, cx, cy] = field.poly;
+        let bw = y1 - y0;
+        let sy1 = (y1 * y1 - y0 * y0) / 2.0;
+        let sy2 = (y1.powi(3) - y0.powi(3)) / 3.0;
+        [c0 * bw + cy * sy1, cx * bw, c0 * sy1 + cy * sy2, cx * sy1]
+    }
+
+    /// The polynomial's coefficients across, [a0, c_y L]: V = a0 d + c_y L d (y + y0)/2,
+    /// M = a0 d²/2 + c_y L d² (y + 2y0)/6, with a0 = c0 L + c_x S_x1.
+    #[inline(always)]
+    fn across_poly(&self, field: &LoadField) -> [Complex64; 2] {
+        let (x0, x1) = (self.pf.x_aft_m, self.pf.x_fwd_m);
+        let [c0, cx, cy] = field.poly;
+        let lw = x1 - x0;
+        let sx1 = (x1 * x1 - x0 * x0) / 2.0;
+        [c0 * lw + cx * sx1, cy * lw]
+    }
+
+    /// [`Integrator::along_distributed`], then the masses (`along_masses`), for a field of
+    /// one wave term, rigidly accelerated masses and no point forces (the seaway field):
+    /// one pass per distribution, the same operations in the same order, so the same bits,
+    /// with each output stored once.
+    #[inline(always)]
+    fn along_fused(&self, field: &LoadField, f: &WaveFactors<'_>, out: &mut SectionalSoa) {
+        let [a0, cxb, t0, cxs] = self.along_poly(field);
+        let (a, b) = along_wave(&field.waves[0], f);
+        let acc = field.inertia.acc;
+        let e = f.stations.along();
+        let [p1, p2, q1, q2] = &self.xp;
+        let mm = &self.masses;
+        let [vr, mr, tr, _, _] = &mut out.re.0;
+        let [vi, mi, ti, _, _] = &mut out.im.0;
+        fused_distribution(
+            vr,
+            vi,
+            [(a0, p1), (cxb, p2)],
+            (a, e.f0_re, e.f0_im),
+            acc,
+            &mm.v,
+        );
+        fused_distribution(
+            mr,
+            mi,
+            [(a0, q1), (cxb, q2)],
+            (a, e.f1_re, e.f1_im),
+            acc,
+            &mm.m,
+        );
+        fused_distribution(
+            tr,
+            ti,
+            [(t0, p1), (cxs, p2)],
+            (b, e.f0_re, e.f0_im),
+            acc,
+            &mm.t,
+        );
+    }
+
+    /// [`Integrator::along_fused`] across: `across` then `across_masses`.
+    #[inline(always)]
+    fn across_fused(&self, field: &LoadField, f: &WaveFactors<'_>, out: &mut SectionalSoa) {
+        let [a0, cyl] = self.across_poly(field);
+        let a = across_wave(&field.waves[0], f);
+        let acc = field.inertia.acc;
+        let e = f.stations.across();
+        let [p1, p2, q1, q2] = &self.yp;
+        let mm = &self.masses;
+        let [_, _, _, svr, smr] = &mut out.re.0;
+        let [_, _, _, svi, smi] = &mut out.im.0;
+        fused_distribution(
+            svr,
+            svi,
+            [(a0, p1), (cyl, p2)],
+            (a, e.f0_re, e.f0_im),
+            acc,
+            &mm.sv,
+        );
+        fused_distribution(
+            smr,
+            smi,
+            [(a0, q1), (cyl, q2)],
+            (a, e.f1_re, e.f1_im),
+            acc,
+            &mm.sm,
+        );
+    }
+}
+
+/// The wave term's coefficients along the hull, (a, b): V gets a E0, M a E1, T b E0.
+#[inline(always)]
+fn along_wave(w: &WaveTerm, f: &WaveFactors<'_>) -> (Complex64, Complex64) {
+    let ax = w.amplitude_pa * f.phases.x;
+    (ax * f.phases.yf0, ax * f.phases.yf1)
+}
+
+/// The wave term's coefficient across: V gets a E0, M a E1.
+#[inline(always)]
+fn across_wave(w: &WaveTerm, f: &WaveFactors<'_>) -> Complex64 {
+    w.amplitude_pa * f.phases.y * f.phases.xf0
+}
+
+/// One distribution at every station s in one pass:
+/// (c1 f1(s) + c2 f2(s)) + a E(s) + Σ_i a_i g_i(s), parenthesised as the multi-pass route
+/// adds them (polynomial and wave term, then the masses). Every slice is an argument of its
+/// own, so the compiler knows they do not overlap and vectorises the loop without checks.
+#[inline(always)]
+fn fused_distribution(
+    re: &mut [f64],
+    im: &mut [f64],
+    poly: [(Complex64, &Vec<f64>); 2],
+    wave: (Complex64, &[f64], &[f64]),
+    acc: [Complex64; 3],
+    g: &[Vec<f64>; 3],
+) {
+    let n = re.len();
+    let im = &mut im[..n];
+    let [(c1, f1), (c2, f2)] = poly;
+    let (f1, f2) = (&f1[..n], &f2[..n]);
+    let (a, er, ei) = wave;
+    let (er, ei) = (&er[..n], &ei[..n]);
+    let (g0, g1, g2) = (&g[0][..n], &g[1][..n], &g[2][..n]);
+    let [a0, a1, a2] = acc;
+    for s in 0..n {
+        let r = (c1.re * f1[s] + c2.re * f2[s]) + (a.re * er[s] - a.im * ei[s]);
+        let i = (c1.im * f1[s] + c2.im * f2[s]) + (a.re * ei[s] + a.im * er[s]);
+        re[s] = r + ((a0.re * g0[s] + a1.re * g1[s]) + a2.re * g2[s]);
+        im[s] = i + ((a0.im * g0[s] + a1.im * g1[s]) + a2.im * g2[s]);
     }
 }
 
@@ -1438,6 +1565,57 @@ mod tests {
             let motion = model.solve(e).unwrap();
             seaway_field_into(&model, &motion, true, &mut reused);
             assert_eq!(reused, seaway_field(&model, &motion), "ω {omega}");
+        }
+    }
+
+    /// The seaway field (one wave term, masses, no point forces) takes the one-pass route
+    /// (`along_fused`, `across_fused`); a zero point force sends the same field down the
+    /// multi-pass route. Adding +0 changes no value (at most the sign of a zero, which `==`
+    /// does not see), so both routes must give the same numbers to the bit, in both builds.
+    #[test]
+    fn the_one_pass_route_gives_the_multi_pass_bits() {
+        let text = include_str!("../../data/craft/aalc-150.yaml");
+        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let spec = StationSpec::Count {
+            along: 59,
+            across: 5,
+        };
+        for weight in [0, 1] {
+            let model = Model::new(&craft.configuration(weight));
+            let st = Stations::new(&model.cfg, &spec).unwrap();
+            for (omega, heading_deg) in [(0.5, 180.0), (1.2, 135.0), (2.0, 90.0)] {
+                let e = crate::dynamics::Encounter::deep_water(
+                    omega,
+                    12.0,
+                    f64::to_radians(heading_deg),
+                );
+                let field = seaway_field(&model, &model.solve(e).unwrap());
+                assert!(field.points.is_empty() && field.waves.len() == 1);
+                assert!(!field.inertia.masses.is_empty());
+                let mut multi = field.clone();
+                multi.points.push(PointForce {
+                    force_n: Complex64::new(0.0, 0.0),
+                    x_m: 0.0,
+                    y_m: 0.0,
+                });
+                for wide in [false, true] {
+                    if wide && !avx2_available() {
+                        continue;
+                    }
+                    let run = |f: &LoadField| {
+                        let mut i = Integrator::new(&model.cfg.planform, &st);
+                        i.wide = wide;
+                        i.integrate_into(f, None);
+                        i.out
+                    };
+                    let (one, many) = (run(&field), run(&multi));
+                    assert!(one.re[LoadKind::Bending].iter().any(|&v| v != 0.0));
+                    assert_eq!(
+                        one, many,
+                        "weight {weight}, ω {omega}, {heading_deg}°, wide {wide}"
+                    );
+                }
+            }
         }
     }
 

@@ -637,7 +637,13 @@ impl Mission {
                 let g = match geometries.iter().position(|g| g.fits(p, &channels)) {
                     Some(g) => g,
                     None => {
-                        geometries.push(Geometry::new(&model, p, channels, distances));
+                        // Another regime of the same weight (on and off cushion) differs in
+                        // the surface depth alone: its tables but for the attenuation.
+                        let g = match geometries.iter().find(|g| g.fits_but_depth(p, &channels)) {
+                            Some(g) => g.at_depth(&model, p),
+                            None => Geometry::new(&model, p, channels, distances),
+                        };
+                        geometries.push(g);
                         geometries.len() - 1
                     }
                 };
@@ -884,15 +890,40 @@ impl Geometry {
 
     /// Whether a condition's geometry is this one, to the bit.
     fn fits(&self, p: &Prepared, channels: &[MotionChannel]) -> bool {
-        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        self.surface_depth_m.to_bits() == p.cfg.surface_depth_m.to_bits()
+            && self.fits_but_depth(p, channels)
+    }
+
+    /// Whether a condition's geometry is this one to the bit but for the surface depth.
+    fn fits_but_depth(&self, p: &Prepared, channels: &[MotionChannel]) -> bool {
+        let same = |a: &[f64], b: &[f64]| {
+            a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+        };
         let pf = |q: &crate::craft::Planform| {
             [q.x_aft_m, q.x_fwd_m, q.y_port_m, q.y_stbd_m].map(f64::to_bits)
         };
         pf(&self.planform) == pf(&p.cfg.planform)
-            && self.surface_depth_m.to_bits() == p.cfg.surface_depth_m.to_bits()
-            && bits(&self.st.x_m) == bits(&p.st.x_m)
-            && bits(&self.st.y_m) == bits(&p.st.y_m)
-            && format!("{:?}", self.channels) == format!("{channels:?}")
+            && same(&self.st.x_m, &p.st.x_m)
+            && same(&self.st.y_m, &p.st.y_m)
+            && self.channels.len() == channels.len()
+            && self
+                .channels
+                .iter()
+                .zip(channels)
+                .all(|(a, b)| a.bits() == b.bits())
+    }
+
+    /// This geometry at a condition's surface depth ([`GeometryTables::at_depth`]); the
+    /// condition fits it but for the depth.
+    fn at_depth(&self, model: &Model, p: &Prepared) -> Geometry {
+        Geometry {
+            planform: self.planform,
+            surface_depth_m: p.cfg.surface_depth_m,
+            st: self.st.clone(),
+            channels: self.channels.clone(),
+            tables: self.tables.at_depth(model, &p.comps),
+            integrator: self.integrator.clone(),
+        }
     }
 }
 

@@ -151,6 +151,31 @@ pub enum MotionChannel {
 }
 
 impl MotionChannel {
+    /// The channel to the bit (its kind and every coordinate's bits), so that two lists can
+    /// be compared for exact equality without formatting them.
+    pub fn bits(&self) -> (u8, [u64; 4]) {
+        let b = |v: [f64; 4]| v.map(f64::to_bits);
+        match *self {
+            MotionChannel::Heave => (0, [0; 4]),
+            MotionChannel::Pitch => (1, [0; 4]),
+            MotionChannel::Roll => (2, [0; 4]),
+            MotionChannel::Pressure => (3, [0; 4]),
+            MotionChannel::Displacement { x_m, y_m } => (4, b([x_m, y_m, 0.0, 0.0])),
+            MotionChannel::Velocity { x_m, y_m } => (5, b([x_m, y_m, 0.0, 0.0])),
+            MotionChannel::Acceleration { x_m, y_m } => (6, b([x_m, y_m, 0.0, 0.0])),
+            MotionChannel::RelativeSubmergence {
+                x_m,
+                y_m,
+                footprint_m,
+            } => (7, b([x_m, y_m, footprint_m.0, footprint_m.1])),
+            MotionChannel::RelativeVelocity {
+                x_m,
+                y_m,
+                footprint_m,
+            } => (8, b([x_m, y_m, footprint_m.0, footprint_m.1])),
+        }
+    }
+
     /// The point and footprint whose surface elevation the channel reads, if any.
     pub fn surface_point(&self) -> Option<(f64, f64, (f64, f64))> {
         match *self {
@@ -471,6 +496,19 @@ impl GeometryTables {
     }
 }
 
+impl GeometryTables {
+    /// These tables for `model`, whose planform and channels are the ones they were made for
+    /// but whose surface depth may differ: only the attenuation e^{−kT} depends on the depth,
+    /// so the rest is kept (the same values as [`GeometryTables::new`] for `model`, to the bit).
+    pub fn at_depth(&self, model: &Model, components: &[Component]) -> GeometryTables {
+        let mut t = self.clone();
+        for (w, c) in t.integrals.iter_mut().zip(components) {
+            w.attenuation = model.attenuation(c.kx_rad_per_m, c.ky_rad_per_m);
+        }
+        t
+    }
+}
+
 /// The model as the source of [`accumulate_moments`], with the speed-independent tables
 /// given: per component one solve, the motion channels, and (with `loads`) the seaway load
 /// field integrated at the integrator's stations. No allocation per component.
@@ -729,6 +767,39 @@ mod tests {
         }
         assert_eq!(a0, b0);
         assert_eq!(a2, b2);
+    }
+
+    /// The tables of one geometry moved to another surface depth (the same weight off
+    /// cushion) are the tables built afresh for that depth, to the bit: only the attenuation
+    /// differs, and it is not 1 off cushion.
+    #[test]
+    fn geometry_tables_at_another_depth_are_the_tables_built_there() {
+        use crate::environment::{Environment, GridSpec, SeaSpectrum};
+        let text = include_str!("../../data/craft/aalc-150.yaml");
+        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let env = Environment::Sea(SeaSpectrum::pierson_moskowitz(1.5).unwrap());
+        let channels = vec![
+            MotionChannel::Heave,
+            MotionChannel::RelativeSubmergence {
+                x_m: 20.0,
+                y_m: 3.0,
+                footprint_m: (2.4, 4.8),
+            },
+        ];
+        for weight in [0, 1] {
+            let on = Model::new(&craft.configuration(weight));
+            let off = Model::new(&craft.floating_configuration(weight, 0.2));
+            assert!(off.cfg.surface_depth_m > 0.0);
+            for heading_deg in [180.0, 135.0, 90.0] {
+                let comps = env
+                    .components(5.0, f64::to_radians(heading_deg), &GridSpec::default())
+                    .unwrap();
+                let built = GeometryTables::new(&off, &comps, &channels);
+                let moved = GeometryTables::new(&on, &comps, &channels).at_depth(&off, &comps);
+                assert_eq!(moved, built, "weight {weight}, {heading_deg}°");
+                assert!(built.integrals.iter().any(|w| w.attenuation < 0.99));
+            }
+        }
     }
 
     /// The shared evaluation gives `eval_on`'s values (to the bit where non-zero) for
