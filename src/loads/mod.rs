@@ -494,6 +494,32 @@ impl StationWaves {
         StationWaves { data, nx }
     }
 
+    /// [`StationWaves::new`] with the along half taken from `mirror`, the table of
+    /// (±k_x, any k_y) at the same edge distances: copied, or conjugated when its k_x is
+    /// −k_x (`conjugate`). E(−k) = conj E(k) to the bit (φ1, φ2 of −t are the conjugates of
+    /// those of t in both branches of [`phi12_imag`](crate::dynamics::integrals::phi12_imag)),
+    /// so this is the table `new` makes, a zero's sign aside; only the across half is computed.
+    pub fn with_along(
+        integrator: &Integrator,
+        mirror: &StationWaves,
+        conjugate: bool,
+        ky: f64,
+    ) -> StationWaves {
+        let (nx, ny) = (integrator.dx.len(), integrator.dy.len());
+        assert_eq!(mirror.nx, nx, "the mirror's stations are these");
+        let mut data = vec![0.0; 4 * (nx + ny)];
+        let (along, across) = data.split_at_mut(4 * nx);
+        along.copy_from_slice(&mirror.data[..4 * nx]);
+        if conjugate && nx > 0 {
+            // Runs: Re E0, Im E0, Re E1, Im E1.
+            for run in along.chunks_exact_mut(nx).skip(1).step_by(2) {
+                run.iter_mut().for_each(|v| *v = -*v);
+            }
+        }
+        fill_soa2(across, ky, &integrator.dy);
+        StationWaves { data, nx }
+    }
+
     fn along(&self) -> Soa2<'_> {
         Soa2::of(&self.data[..4 * self.nx], self.nx)
     }
@@ -1565,6 +1591,39 @@ mod tests {
             let motion = model.solve(e).unwrap();
             seaway_field_into(&model, &motion, true, &mut reused);
             assert_eq!(reused, seaway_field(&model, &motion), "ω {omega}");
+        }
+    }
+
+    /// E(−k) = conj E(k) to the bit (a zero's sign aside): φ1, φ2 of −t are the conjugates
+    /// of those of t in both branches (the series in t², and sin/cos, odd and even), so a
+    /// mirrored heading's station table is its mirror image's, conjugated.
+    #[test]
+    fn station_waves_of_minus_k_are_the_conjugates_to_the_bit() {
+        let text = include_str!("../../data/craft/aalc-150.yaml");
+        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let model = Model::new(&craft.configuration(0));
+        let spec = StationSpec::Count {
+            along: 59,
+            across: 5,
+        };
+        let st = Stations::new(&model.cfg, &spec).unwrap();
+        let integ = Integrator::new(&model.cfg.planform, &st);
+        let mut k = 1e-4;
+        while k < 20.0 {
+            for (kx, ky) in [(k, 0.3 * k), (0.7071 * k, -0.7071 * k), (6.1e-17 * k, k)] {
+                let (a, b) = (
+                    StationWaves::new(&integ, kx, ky),
+                    StationWaves::new(&integ, -kx, -ky),
+                );
+                for (p, q) in [(a.along(), b.along()), (a.across(), b.across())] {
+                    assert_eq!(p.f0_re, q.f0_re, "k {kx} {ky}");
+                    assert_eq!(p.f1_re, q.f1_re, "k {kx} {ky}");
+                    let minus = |v: &[f64]| v.iter().map(|x| -x).collect::<Vec<_>>();
+                    assert_eq!(p.f0_im, &minus(q.f0_im)[..], "k {kx} {ky}");
+                    assert_eq!(p.f1_im, &minus(q.f1_im)[..], "k {kx} {ky}");
+                }
+            }
+            k *= 1.013;
         }
     }
 

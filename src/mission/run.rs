@@ -524,9 +524,10 @@ impl Mission {
             progress(n, total);
         };
         let sections = section_tables(self)?;
+        let mirrors = MirrorTables::default();
         let ran: Vec<Vec<(usize, Result<ConditionResult>)>> = groups
             .par_iter()
-            .map(|g| self.run_group(g, &conditions, &prepared, &sections, &tick))
+            .map(|g| self.run_group(g, &conditions, &prepared, &sections, &mirrors, &tick))
             .collect();
         for (i, r) in ran.into_iter().flatten() {
             slots[i] = Some(r);
@@ -567,6 +568,7 @@ impl Mission {
         conditions: &[Condition],
         prepared: &[Option<Prepared>],
         sections: &[Option<crate::strip_theory::HullSections>],
+        mirrors: &MirrorTables,
         tick: &(dyn Fn() + Sync),
     ) -> Vec<(usize, Result<ConditionResult>)> {
         // Per family member (0: the condition's own spectrum), the geometries and station
@@ -585,14 +587,15 @@ impl Mission {
                     };
                     caches.resize_with(caches.len().max(1 + p.family.len()), Default::default);
                     let mut moments =
-                        self.spectrum_moments(c, p, sections, &mut caches[0], &distances);
+                        self.spectrum_moments(c, p, sections, &mut caches[0], &distances, mirrors);
                     if let (Some(bound), Ok(first)) = (bound, &moments) {
                         // The bound over the family (stats::family), response by response.
                         let mut all = vec![first.clone()];
                         for (k, comps) in p.family.iter().enumerate() {
                             let q = p.with_comps(comps.clone());
                             let cache = &mut caches[k + 1];
-                            match self.spectrum_moments(c, &q, sections, cache, &distances) {
+                            match self.spectrum_moments(c, &q, sections, cache, &distances, mirrors)
+                            {
                                 Ok(m) => all.push(m),
                                 Err(e) => {
                                     moments = Err(e);
@@ -623,6 +626,7 @@ impl Mission {
         sections: &[Option<crate::strip_theory::HullSections>],
         cache: &mut MemberCache,
         distances: &(Vec<f64>, Vec<f64>),
+        mirrors: &MirrorTables,
     ) -> Result<ConditionMoments> {
         let model = Model::new(&p.cfg);
         let channels = hard_point_channels(self, &p.cfg);
@@ -653,7 +657,7 @@ impl Mission {
                 let w = match waves.iter().position(|(k, _)| *k == key) {
                     Some(w) => w,
                     None => {
-                        waves.push((key, WaveTables::new(&p.comps, &g.integrator)));
+                        waves.push((key, mirrors.tables(&p.comps, &g.integrator)));
                         waves.len() - 1
                     }
                 };
@@ -851,6 +855,54 @@ struct Geometry {
     channels: Vec<MotionChannel>,
     tables: GeometryTables,
     integrator: Integrator,
+}
+
+/// The station wave tables met so far in a run, by their components' |k_x| and the
+/// stations' distances from the aft edge, so that a group whose heading mirrors another's
+/// (±β about the centreline: the same k_x; 0° and 180°: opposite ones) takes the other's
+/// along-hull tables instead of computing them ([`WaveTables::with_mirror`]: the same bits).
+/// Groups run in parallel; whichever computes a table first stores it, and the values do
+/// not depend on which. Held up to [`MirrorTables::BUDGET_BYTES`], then cleared (a
+/// short-crested input's tables are large): the cache saves work, never changes a result.
+#[derive(Default)]
+struct MirrorTables {
+    held: std::sync::Mutex<(usize, MirrorMap)>,
+}
+
+type MirrorMap = std::collections::HashMap<Vec<u64>, std::sync::Arc<(Vec<f64>, WaveTables)>>;
+
+impl MirrorTables {
+    const BUDGET_BYTES: usize = 64 << 20;
+
+    /// The station wave tables of `comps` at `integrator`'s stations.
+    fn tables(
+        &self,
+        comps: &[crate::environment::Component],
+        integrator: &Integrator,
+    ) -> WaveTables {
+        let (dx, _) = integrator.edge_distances();
+        let key: Vec<u64> = comps
+            .iter()
+            .map(|c| c.kx_rad_per_m.abs().to_bits())
+            .chain(dx.iter().map(|d| d.to_bits()))
+            .collect();
+        // A poisoned lock only means another group panicked; the map is still consistent.
+        let lock = || self.held.lock().unwrap_or_else(|e| e.into_inner());
+        let found = lock().1.get(&key).cloned();
+        if let Some(m) = found {
+            return WaveTables::with_mirror(comps, integrator, &m.0, &m.1);
+        }
+        let t = WaveTables::new(comps, integrator);
+        let bytes = 8 * 4 * (dx.len() + integrator.len().1) * comps.len();
+        let kx = comps.iter().map(|c| c.kx_rad_per_m).collect();
+        let mut held = lock();
+        if held.0 + bytes > Self::BUDGET_BYTES {
+            *held = Default::default();
+        }
+        held.0 += bytes;
+        held.1.insert(key, std::sync::Arc::new((kx, t.clone())));
+        t
+    }
 }
 
 /// The bits of an integrator's edge distances: the key of its station wave factors.

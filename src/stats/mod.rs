@@ -439,6 +439,42 @@ impl WaveTables {
     }
 }
 
+impl WaveTables {
+    /// [`WaveTables::new`], the along halves taken from `mirror`, the tables of an input
+    /// whose wave numbers along are `mirror_kx_rad_per_m` (one per component), where a
+    /// component's k_x is the mirror's to the bit or its negative
+    /// ([`loads::StationWaves::with_along`]): a heading and its mirror image about the
+    /// centreline (±β) have the same k_x, head and following seas opposite ones. Any other
+    /// component's table is computed.
+    pub fn with_mirror(
+        components: &[Component],
+        integrator: &Integrator,
+        mirror_kx_rad_per_m: &[f64],
+        mirror: &WaveTables,
+    ) -> WaveTables {
+        WaveTables {
+            stations: components
+                .iter()
+                .enumerate()
+                .map(|(j, c)| {
+                    let (kx, ky) = (c.kx_rad_per_m, c.ky_rad_per_m);
+                    let shared = mirror_kx_rad_per_m
+                        .get(j)
+                        .zip(mirror.stations.get(j))
+                        .filter(|(m, _)| m.abs().to_bits() == kx.abs().to_bits());
+                    match shared {
+                        Some((m, t)) => {
+                            let conjugate = m.to_bits() != kx.to_bits();
+                            loads::StationWaves::with_along(integrator, t, conjugate, ky)
+                        }
+                        None => loads::StationWaves::new(integrator, kx, ky),
+                    }
+                })
+                .collect(),
+        }
+    }
+}
+
 /// What one geometry (planform in c.g. axes, surface depth, motion channels) needs per
 /// component whatever the speed: the planform integrals, the wave phases on the planform and
 /// each channel's footprint-averaged surface elevation.
@@ -767,6 +803,36 @@ mod tests {
         }
         assert_eq!(a0, b0);
         assert_eq!(a2, b2);
+    }
+
+    /// A mirrored heading's station tables taken from its mirror image (±β: the same k_x;
+    /// 0° and 180°: opposite ones) are the tables computed for it; a heading whose k_x is
+    /// neither has its tables computed, whatever mirror it is given.
+    #[test]
+    fn wave_tables_from_a_mirrored_heading_are_the_tables_computed_for_it() {
+        use crate::environment::{Environment, GridSpec, SeaSpectrum};
+        let text = include_str!("../../data/craft/aalc-150.yaml");
+        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let model = Model::new(&craft.configuration(0));
+        let spec = loads::StationSpec::Count {
+            along: 59,
+            across: 5,
+        };
+        let st = Stations::new(&model.cfg, &spec).unwrap();
+        let integ = Integrator::new(&model.cfg.planform, &st);
+        let env = Environment::Sea(SeaSpectrum::pierson_moskowitz(1.5).unwrap());
+        let comps = |deg: f64| {
+            env.components(5.0, deg.to_radians(), &GridSpec::default())
+                .unwrap()
+        };
+        for (from, to) in [(135.0, -135.0), (0.0, 180.0), (90.0, -90.0), (135.0, 90.0)] {
+            let (a, b) = (comps(from), comps(to));
+            let kx: Vec<f64> = a.iter().map(|c| c.kx_rad_per_m).collect();
+            let mirror = WaveTables::new(&a, &integ);
+            let shared = WaveTables::with_mirror(&b, &integ, &kx, &mirror);
+            assert_eq!(shared, WaveTables::new(&b, &integ), "{from}° to {to}°");
+            assert_ne!(shared, mirror, "{from}° to {to}°");
+        }
     }
 
     /// The tables of one geometry moved to another surface depth (the same weight off
