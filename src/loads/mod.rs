@@ -1610,7 +1610,7 @@ mod tests {
         let integ = Integrator::new(&model.cfg.planform, &st);
         let mut k = 1e-4;
         while k < 20.0 {
-            for (kx, ky) in [(k, 0.3 * k), (0.7071 * k, -0.7071 * k), (6.1e-17 * k, k)] {
+            for (kx, ky) in [(k, 0.3 * k), (0.6 * k, -0.8 * k), (6.1e-17 * k, k)] {
                 let (a, b) = (
                     StationWaves::new(&integ, kx, ky),
                     StationWaves::new(&integ, -kx, -ky),
