@@ -507,9 +507,12 @@ impl StationWaves {
     ) -> StationWaves {
         let (nx, ny) = (integrator.dx.len(), integrator.dy.len());
         assert_eq!(mirror.nx, nx, "the mirror's stations are these");
-        let mut data = vec![0.0; 4 * (nx + ny)];
+        // Built by copying, not zeroed first (callgrind counts a zeroing `rep stosb` byte
+        // by byte; the copy is the work).
+        let mut data = Vec::with_capacity(4 * (nx + ny));
+        data.extend_from_slice(&mirror.data[..4 * nx]);
+        data.resize(4 * (nx + ny), 0.0);
         let (along, across) = data.split_at_mut(4 * nx);
-        along.copy_from_slice(&mirror.data[..4 * nx]);
         if conjugate && nx > 0 {
             // Runs: Re E0, Im E0, Re E1, Im E1.
             for run in along.chunks_exact_mut(nx).skip(1).step_by(2) {
@@ -1228,11 +1231,40 @@ fn fused_distribution(
     let (er, ei) = (&er[..n], &ei[..n]);
     let (g0, g1, g2) = (&g[0][..n], &g[1][..n], &g[2][..n]);
     let [a0, a1, a2] = acc;
-    for s in 0..n {
-        let r = (c1.re * f1[s] + c2.re * f2[s]) + (a.re * er[s] - a.im * ei[s]);
-        let i = (c1.im * f1[s] + c2.im * f2[s]) + (a.re * ei[s] + a.im * er[s]);
-        re[s] = r + ((a0.re * g0[s] + a1.re * g1[s]) + a2.re * g2[s]);
-        im[s] = i + ((a0.im * g0[s] + a1.im * g1[s]) + a2.im * g2[s]);
+    // One station's (re, im) from its f1, f2, Re E, Im E, g0, g1, g2.
+    let one = |f1: f64, f2: f64, er: f64, ei: f64, g0: f64, g1: f64, g2: f64| {
+        let r = (c1.re * f1 + c2.re * f2) + (a.re * er - a.im * ei);
+        let i = (c1.im * f1 + c2.im * f2) + (a.re * ei + a.im * er);
+        (
+            r + ((a0.re * g0 + a1.re * g1) + a2.re * g2),
+            i + ((a0.im * g0 + a1.im * g1) + a2.im * g2),
+        )
+    };
+    // Four stations at a time, the last four ending at the last station (overlapping the
+    // four before: each output is written, not added to, so a station done twice gets the
+    // same value twice): no scalar remainder loop, which at 61 stations cost as much as a
+    // quarter of the vector work.
+    const LANES: usize = 4;
+    if n < LANES {
+        for s in 0..n {
+            (re[s], im[s]) = one(f1[s], f2[s], er[s], ei[s], g0[s], g1[s], g2[s]);
+        }
+        return;
+    }
+    let quad = |v: &[f64], at: usize| -> [f64; LANES] { std::array::from_fn(|l| v[at + l]) };
+    let mut next = 0;
+    loop {
+        let at = next.min(n - LANES);
+        let (f1, f2, er, ei) = (quad(f1, at), quad(f2, at), quad(er, at), quad(ei, at));
+        let (g0, g1, g2) = (quad(g0, at), quad(g1, at), quad(g2, at));
+        let (re, im) = (&mut re[at..at + LANES], &mut im[at..at + LANES]);
+        for l in 0..LANES {
+            (re[l], im[l]) = one(f1[l], f2[l], er[l], ei[l], g0[l], g1[l], g2[l]);
+        }
+        if at == n - LANES {
+            return;
+        }
+        next += LANES;
     }
 }
 
@@ -1635,13 +1667,16 @@ mod tests {
     fn the_one_pass_route_gives_the_multi_pass_bits() {
         let text = include_str!("../../data/craft/aalc-150.yaml");
         let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
-        let spec = StationSpec::Count {
-            along: 59,
-            across: 5,
-        };
-        for weight in [0, 1] {
+        // Station counts that are multiples of the four lanes (60, 4), are not (59, 5), and
+        // are below four (2, 3).
+        let specs = [(59, 5), (60, 2), (2, 3), (3, 4)]
+            .map(|(along, across)| StationSpec::Count { along, across });
+        for (weight, spec) in [0, 1]
+            .into_iter()
+            .flat_map(|w| specs.iter().map(move |s| (w, s)))
+        {
             let model = Model::new(&craft.configuration(weight));
-            let st = Stations::new(&model.cfg, &spec).unwrap();
+            let st = Stations::new(&model.cfg, spec).unwrap();
             for (omega, heading_deg) in [(0.5, 180.0), (1.2, 135.0), (2.0, 90.0)] {
                 let e = crate::dynamics::Encounter::deep_water(
                     omega,
