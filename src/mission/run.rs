@@ -472,8 +472,10 @@ impl Mission {
     ///
     /// Conditions whose input has the same wave numbers (one sea state and heading: every
     /// speed, weight and regime of it) form a group that shares the station wave factors;
-    /// within a group, conditions of one geometry (weight and regime) also share the
-    /// planform integrals and the hard points' surface elevations. Groups run in parallel;
+    /// within a group, conditions of one weight share the planform integrals and the hard
+    /// points' surface elevations (the other regime's surface depth changes only the
+    /// attenuation), and a group whose heading mirrors an earlier one's takes its along-hull
+    /// station factors (`MirrorTables`). Groups run in parallel;
     /// each condition's arithmetic is the same whatever the grouping and thread count, and
     /// results are returned in enumeration order.
     pub fn condition_results(
