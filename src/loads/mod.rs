@@ -845,6 +845,70 @@ impl Integrator {
         self.integrate_into_body(field, factors)
     }
 
+    /// Adds one component's terms of the spectral moments of the field's loads,
+    /// m0 += w |H|² and m2 += w |H|² ω_e² at every station (`m0`, `m2` per kind, as many as
+    /// the stations), squaring each value in the pass that computes it: nothing is stored
+    /// and nothing read back. The operations and their order are those of `integrate_into`
+    /// followed by `stats::Moments::add`, so the same bits. Only for the seaway field (one
+    /// wave term, rigidly accelerated masses, no point forces); any other field returns
+    /// false with nothing done, and the caller integrates it and squares `out`.
+    pub fn try_add_squares(
+        &mut self,
+        field: &LoadField,
+        factors: &WaveFactors<'_>,
+        spectral: (f64, f64),
+        m0: &mut PerKind<Vec<f64>>,
+        m2: &mut PerKind<Vec<f64>>,
+    ) -> bool {
+        let one_pass =
+            field.points.is_empty() && !field.inertia.masses.is_empty() && field.waves.len() == 1;
+        if !one_pass {
+            return false;
+        }
+        #[cfg(target_arch = "x86_64")]
+        if self.wide {
+            // SAFETY: `wide` is set only where the CPU reports AVX2 (`avx2_available`).
+            unsafe { self.add_squares_avx2(field, factors, spectral, m0, m2) };
+            return true;
+        }
+        self.add_squares_body(field, factors, spectral, m0, m2);
+        true
+    }
+
+    /// [`Integrator::try_add_squares`] compiled for AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn add_squares_avx2(
+        &mut self,
+        field: &LoadField,
+        factors: &WaveFactors<'_>,
+        spectral: (f64, f64),
+        m0: &mut PerKind<Vec<f64>>,
+        m2: &mut PerKind<Vec<f64>>,
+    ) {
+        self.add_squares_body(field, factors, spectral, m0, m2)
+    }
+
+    #[inline(always)]
+    fn add_squares_body(
+        &mut self,
+        field: &LoadField,
+        factors: &WaveFactors<'_>,
+        spectral: (f64, f64),
+        m0: &mut PerKind<Vec<f64>>,
+        m2: &mut PerKind<Vec<f64>>,
+    ) {
+        let (x0, y0) = (self.pf.x_aft_m, self.pf.y_port_m);
+        let m = &field.inertia.masses;
+        self.masses.update(m, &self.x, x0, &self.y, y0);
+        // Per kind, the sums (m0, m2) stand where the one-pass route stores (re, im).
+        let [v0, b0, t0, sv0, sb0] = m0.0.each_mut().map(|v| &mut v[..]);
+        let [v2, b2, t2, sv2, sb2] = m2.0.each_mut().map(|v| &mut v[..]);
+        let f = factors;
+        self.along_fused::<true>(field, f, spectral, [(v0, v2), (b0, b2), (t0, t2)]);
+        self.across_fused::<true>(field, f, spectral, [(sv0, sv2), (sb0, sb2)]);
+    }
+
     #[inline(always)]
     fn integrate_into_body(&mut self, field: &LoadField, factors: Option<&[WaveFactors<'_>]>) {
         if factors.is_none() {
@@ -897,8 +961,11 @@ impl Integrator {
         }
         if masses && !points && field.waves.len() == 1 {
             // The seaway field's case: one pass per distribution.
-            self.along_fused(field, &factors[0], &mut out);
-            self.across_fused(field, &factors[0], &mut out);
+            let [vr, mr, tr, svr, smr] = out.re.0.each_mut().map(|v| &mut v[..]);
+            let [vi, mi, ti, svi, smi] = out.im.0.each_mut().map(|v| &mut v[..]);
+            let (f, none) = (&factors[0], (0.0, 0.0));
+            self.along_fused::<false>(field, f, none, [(vr, vi), (mr, mi), (tr, ti)]);
+            self.across_fused::<false>(field, f, none, [(svr, svi), (smr, smi)]);
             self.out = out;
             return;
         }
@@ -1130,36 +1197,45 @@ impl Integrator {
     /// [`Integrator::along_distributed`], then the masses (`along_masses`), for a field of
     /// one wave term, rigidly accelerated masses and no point forces (the seaway field):
     /// one pass per distribution, the same operations in the same order, so the same bits,
-    /// with each output stored once.
+    /// with each output stored once into `out` (re, im) per kind, or with `SQUARES` its
+    /// spectral terms added to `out` (m0, m2) with the component's (w, ω_e) `spectral`.
     #[inline(always)]
-    fn along_fused(&self, field: &LoadField, f: &WaveFactors<'_>, out: &mut SectionalSoa) {
+    fn along_fused<const SQUARES: bool>(
+        &self,
+        field: &LoadField,
+        f: &WaveFactors<'_>,
+        spectral: (f64, f64),
+        out: [(&mut [f64], &mut [f64]); 3],
+    ) {
         let [a0, cxb, t0, cxs] = self.along_poly(field);
         let (a, b) = along_wave(&field.waves[0], f);
         let acc = field.inertia.acc;
         let e = f.stations.along();
         let [p1, p2, q1, q2] = &self.xp;
         let mm = &self.masses;
-        let [vr, mr, tr, _, _] = &mut out.re.0;
-        let [vi, mi, ti, _, _] = &mut out.im.0;
-        fused_distribution(
+        let [(vr, vi), (mr, mi), (tr, ti)] = out;
+        fused_distribution::<SQUARES>(
             vr,
             vi,
+            spectral,
             [(a0, p1), (cxb, p2)],
             (a, e.f0_re, e.f0_im),
             acc,
             &mm.v,
         );
-        fused_distribution(
+        fused_distribution::<SQUARES>(
             mr,
             mi,
+            spectral,
             [(a0, q1), (cxb, q2)],
             (a, e.f1_re, e.f1_im),
             acc,
             &mm.m,
         );
-        fused_distribution(
+        fused_distribution::<SQUARES>(
             tr,
             ti,
+            spectral,
             [(t0, p1), (cxs, p2)],
             (b, e.f0_re, e.f0_im),
             acc,
@@ -1169,26 +1245,33 @@ impl Integrator {
 
     /// [`Integrator::along_fused`] across: `across` then `across_masses`.
     #[inline(always)]
-    fn across_fused(&self, field: &LoadField, f: &WaveFactors<'_>, out: &mut SectionalSoa) {
+    fn across_fused<const SQUARES: bool>(
+        &self,
+        field: &LoadField,
+        f: &WaveFactors<'_>,
+        spectral: (f64, f64),
+        out: [(&mut [f64], &mut [f64]); 2],
+    ) {
         let [a0, cyl] = self.across_poly(field);
         let a = across_wave(&field.waves[0], f);
         let acc = field.inertia.acc;
         let e = f.stations.across();
         let [p1, p2, q1, q2] = &self.yp;
         let mm = &self.masses;
-        let [_, _, _, svr, smr] = &mut out.re.0;
-        let [_, _, _, svi, smi] = &mut out.im.0;
-        fused_distribution(
-            svr,
-            svi,
+        let [(vr, vi), (mr, mi)] = out;
+        fused_distribution::<SQUARES>(
+            vr,
+            vi,
+            spectral,
             [(a0, p1), (cyl, p2)],
             (a, e.f0_re, e.f0_im),
             acc,
             &mm.sv,
         );
-        fused_distribution(
-            smr,
-            smi,
+        fused_distribution::<SQUARES>(
+            mr,
+            mi,
+            spectral,
             [(a0, q1), (cyl, q2)],
             (a, e.f1_re, e.f1_im),
             acc,
@@ -1212,12 +1295,16 @@ fn across_wave(w: &WaveTerm, f: &WaveFactors<'_>) -> Complex64 {
 
 /// One distribution at every station s in one pass:
 /// (c1 f1(s) + c2 f2(s)) + a E(s) + Σ_i a_i g_i(s), parenthesised as the multi-pass route
-/// adds them (polynomial and wave term, then the masses). Every slice is an argument of its
-/// own, so the compiler knows they do not overlap and vectorises the loop without checks.
+/// adds them (polynomial and wave term, then the masses), stored into (re, im) or, with
+/// `SQUARES`, squared into the spectral sums (re, im) = (m0, m2). Every slice is an argument
+/// of its own, so the compiler knows they do not overlap and vectorises the loop without
+/// checks (the outputs carried in a struct of slices instead lost that: 136–269
+/// instructions per cell against 128).
 #[inline(always)]
-fn fused_distribution(
+fn fused_distribution<const SQUARES: bool>(
     re: &mut [f64],
     im: &mut [f64],
+    spectral: (f64, f64),
     poly: [(Complex64, &Vec<f64>); 2],
     wave: (Complex64, &[f64], &[f64]),
     acc: [Complex64; 3],
@@ -1231,6 +1318,7 @@ fn fused_distribution(
     let (er, ei) = (&er[..n], &ei[..n]);
     let (g0, g1, g2) = (&g[0][..n], &g[1][..n], &g[2][..n]);
     let [a0, a1, a2] = acc;
+    let (w, we) = spectral;
     // One station's (re, im) from its f1, f2, Re E, Im E, g0, g1, g2.
     let one = |f1: f64, f2: f64, er: f64, ei: f64, g0: f64, g1: f64, g2: f64| {
         let r = (c1.re * f1 + c2.re * f2) + (a.re * er - a.im * ei);
@@ -1240,14 +1328,27 @@ fn fused_distribution(
             i + ((a0.im * g0 + a1.im * g1) + a2.im * g2),
         )
     };
-    // Four stations at a time, the last four ending at the last station (overlapping the
-    // four before: each output is written, not added to, so a station done twice gets the
-    // same value twice): no scalar remainder loop, which at 61 stations cost as much as a
-    // quarter of the vector work.
+    // Stores the value, or adds its spectral terms m0 += w |H|², m2 += (w |H|² ω_e) ω_e
+    // (the operations of `stats::Moments::add`) into (re, im) standing for (m0, m2).
+    // `again`: the station was put before (the last block overlaps the one before it): a
+    // stored value is the same twice over; a sum gets +0, which keeps its bits (sums ≥ +0).
+    let put = |re: &mut f64, im: &mut f64, (r, i): (f64, f64), again: bool| {
+        if SQUARES {
+            let p = (r * r + i * i) * w;
+            let p = if again { 0.0 } else { p };
+            *re += p;
+            *im += p * we * we;
+        } else {
+            (*re, *im) = (r, i);
+        }
+    };
+    // Four stations at a time, the last four ending at the last station: no scalar
+    // remainder loop, which at 61 stations cost as much as a quarter of the vector work.
     const LANES: usize = 4;
     if n < LANES {
         for s in 0..n {
-            (re[s], im[s]) = one(f1[s], f2[s], er[s], ei[s], g0[s], g1[s], g2[s]);
+            let v = one(f1[s], f2[s], er[s], ei[s], g0[s], g1[s], g2[s]);
+            put(&mut re[s], &mut im[s], v, false);
         }
         return;
     }
@@ -1259,7 +1360,8 @@ fn fused_distribution(
         let (g0, g1, g2) = (quad(g0, at), quad(g1, at), quad(g2, at));
         let (re, im) = (&mut re[at..at + LANES], &mut im[at..at + LANES]);
         for l in 0..LANES {
-            (re[l], im[l]) = one(f1[l], f2[l], er[l], ei[l], g0[l], g1[l], g2[l]);
+            let v = one(f1[l], f2[l], er[l], ei[l], g0[l], g1[l], g2[l]);
+            put(&mut re[l], &mut im[l], v, at + l < next);
         }
         if at == n - LANES {
             return;
@@ -1663,6 +1765,7 @@ mod tests {
     /// (`along_fused`, `across_fused`); a zero point force sends the same field down the
     /// multi-pass route. Adding +0 changes no value (at most the sign of a zero, which `==`
     /// does not see), so both routes must give the same numbers to the bit, in both builds.
+    /// The one-pass route squared into spectral sums gives the bits of squaring its values.
     #[test]
     fn the_one_pass_route_gives_the_multi_pass_bits() {
         let text = include_str!("../../data/craft/aalc-150.yaml");
@@ -1708,6 +1811,43 @@ mod tests {
                         one, many,
                         "weight {weight}, ω {omega}, {heading_deg}°, wide {wide}"
                     );
+                    // Squared in the pass (`try_add_squares`), twice over into sums that
+                    // start non-zero, against squaring the stored values one by one as
+                    // stats::Moments::add does: the same bits, the overlapping last block
+                    // counted once.
+                    let mut i = Integrator::new(&model.cfg.planform, &st);
+                    i.wide = wide;
+                    let wave = field.waves[0];
+                    let (kx, ky) = (wave.kx_rad_per_m, wave.ky_rad_per_m);
+                    let stations = StationWaves::new(&i, kx, ky);
+                    let factors = WaveFactors {
+                        stations: &stations,
+                        phases: WavePhases::new(&i.pf, kx, ky),
+                    };
+                    let start = |k: LoadKind, by: f64| -> Vec<f64> {
+                        (0..one.re[k].len()).map(|s| by * (1 + s) as f64).collect()
+                    };
+                    let (mut m0, mut m2) = (
+                        PerKind::from_fn(|k| start(k, 0.01)),
+                        PerKind::from_fn(|k| start(k, 0.02)),
+                    );
+                    let (mut e0, mut e2) = (m0.clone(), m2.clone());
+                    for (w, we) in [(0.37, 1.9), (0.11, 0.7)] {
+                        assert!(i.try_add_squares(&field, &factors, (w, we), &mut m0, &mut m2));
+                        for k in LoadKind::ALL {
+                            for (s, (re, im)) in one.re[k].iter().zip(&one.im[k]).enumerate() {
+                                let p = (re * re + im * im) * w;
+                                e0[k][s] += p;
+                                e2[k][s] += p * we * we;
+                            }
+                        }
+                    }
+                    assert_eq!(
+                        (&m0, &m2),
+                        (&e0, &e2),
+                        "squares: weight {weight}, ω {omega}, {heading_deg}°, wide {wide}"
+                    );
+                    assert!(!i.try_add_squares(&multi, &factors, (1.0, 1.0), &mut m0, &mut m2));
                 }
             }
         }

@@ -285,13 +285,24 @@ pub struct Response<'a> {
     pub loads: Option<LoadValues<'a>>,
 }
 
-/// The sectional loads of a [`Response`], as complex vectors or as structure of arrays.
-#[derive(Clone, Copy)]
+/// The sectional loads of a [`Response`], as complex vectors or as structure of arrays, or
+/// still to be integrated.
 pub enum LoadValues<'a> {
     /// As complex vectors.
     Complex(&'a loads::Sectional),
     /// As real and imaginary parts apart (the integrator's own output).
     Split(&'a loads::SectionalSoa),
+    /// The field and its wave factors, for the integrator to square each station's value
+    /// into the sums as it computes it (`Integrator::try_add_squares`; any field it does
+    /// not take is integrated into its `out` and squared from there).
+    Field {
+        /// The integrator at the condition's stations.
+        integrator: &'a mut loads::Integrator,
+        /// The component's load field.
+        field: &'a loads::LoadField,
+        /// The wave factors of the field's one wave term at those stations.
+        factors: loads::WaveFactors<'a>,
+    },
 }
 
 /// The one spectral integrator: for every input component asks `respond` for the transfer
@@ -324,15 +335,30 @@ pub fn accumulate_moments(
             for (m, h) in motions.iter_mut().zip(r.motions) {
                 m.add(*h, w, we);
             }
+            let split = match r.loads {
+                Some(LoadValues::Field {
+                    integrator,
+                    field,
+                    factors,
+                }) => {
+                    if integrator.try_add_squares(field, &factors, (w, we), m0, m2) {
+                        return;
+                    }
+                    integrator.integrate_into(field, Some(&[factors]));
+                    &integrator.out
+                }
+                Some(LoadValues::Split(s)) => s,
+                Some(LoadValues::Complex(s)) => {
+                    for kind in LoadKind::ALL {
+                        add_squares(&mut m0[kind], &mut m2[kind], s.get(kind), w, we);
+                    }
+                    return;
+                }
+                None => return,
+            };
             for kind in LoadKind::ALL {
                 let (s0, s2) = (&mut m0[kind][..], &mut m2[kind][..]);
-                match r.loads {
-                    Some(LoadValues::Complex(s)) => add_squares(s0, s2, s.get(kind), w, we),
-                    Some(LoadValues::Split(s)) => {
-                        add_split_squares(s0, s2, &s.re[kind], &s.im[kind], w, we, wide)
-                    }
-                    None => {}
-                }
+                add_split_squares(s0, s2, &split.re[kind], &split.im[kind], w, we, wide);
             }
         });
         if solved {
@@ -577,12 +603,15 @@ pub fn model_moments(
         let s = match loads.as_mut() {
             Some((integrator, tables)) => {
                 loads::seaway_field_into(model, &motion, false, &mut field);
-                let f = loads::WaveFactors {
+                let factors = loads::WaveFactors {
                     stations: &tables.stations[j],
                     phases: shared.phases[j],
                 };
-                integrator.integrate_into(&field, Some(&[f]));
-                Some(LoadValues::Split(&integrator.out))
+                Some(LoadValues::Field {
+                    integrator,
+                    field: &field,
+                    factors,
+                })
             }
             None => None,
         };
