@@ -525,7 +525,7 @@ fn a_reused_strip_load_field_equals_a_fresh_one() {
             .solve(Encounter::deep_water(omega, u, deg(135.0)), &hydro)
             .unwrap();
         model.load_field_into(&s, &mut reused);
-        assert!(!reused.inertia.masses.is_empty());
+        assert!(!reused.inertia.masses().is_empty());
         assert_eq!(reused, model.load_field(&s), "ω {omega}");
     }
 }

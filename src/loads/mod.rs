@@ -73,15 +73,40 @@ pub struct InertiaMass {
 /// Σ m x, Σ m y over the masses aft of or to port of each station, and their levers), made
 /// once per set of masses, so a frequency costs three complex factors per station whatever
 /// the number of masses, instead of a prefix sum of the forces and a gather per station.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, Default)]
 pub struct MassInertia {
     /// The masses, in c.g. axes.
-    pub masses: Vec<InertiaMass>,
+    masses: Vec<InertiaMass>,
+    /// Which set of masses `masses` holds: a new number each time they are set (0: none
+    /// yet), so an integrator that made its station moments for them ([`MassMoments`])
+    /// knows them again without comparing every mass at every frequency. A clone holds
+    /// the same masses and keeps the number.
+    stamp: u64,
     /// (a_z m/s², α_θ rad/s², α_φ rad/s²): a = a_z − x α_θ + y α_φ, downward positive.
     pub acc: [Complex64; 3],
 }
 
+/// Equal masses under equal accelerations, whichever set number they carry.
+impl PartialEq for MassInertia {
+    fn eq(&self, other: &Self) -> bool {
+        self.masses == other.masses && self.acc == other.acc
+    }
+}
+
 impl MassInertia {
+    /// The masses, in c.g. axes.
+    pub fn masses(&self) -> &[InertiaMass] {
+        &self.masses
+    }
+
+    /// Sets the masses, under a new set number.
+    fn set_masses(&mut self, masses: impl Iterator<Item = InertiaMass>) {
+        static SETS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+        self.masses.clear();
+        self.masses.extend(masses);
+        self.stamp = SETS.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+    }
+
     /// The point forces −m_k a(x_k, y_k) they stand for.
     pub fn forces(&self) -> impl Iterator<Item = PointForce> + '_ {
         self.masses
@@ -668,9 +693,12 @@ impl PointSums {
 /// M = Σ_i a_i sm_i with sv_i = Σ_k w_ki, sm_i = Σ_k w_ki (y − y_k).
 #[derive(Debug, Clone, Default)]
 struct MassMoments {
-    /// (m, x, y) of each mass as last seen, bit for bit, and the station counts.
+    /// (m, x, y) of each mass they were made for, bit for bit, and the station counts.
     at: Vec<[u64; 3]>,
     stations: (usize, usize),
+    /// The number of the last set of masses ([`MassInertia`]) found to be `at` (0: none):
+    /// that set needs no comparison again.
+    stamp: u64,
     v: [Vec<f64>; 3],
     m: [Vec<f64>; 3],
     t: [Vec<f64>; 3],
@@ -679,17 +707,25 @@ struct MassMoments {
 }
 
 impl MassMoments {
-    /// Brings the moments up to date with `masses` at the integrator's stations.
-    fn update(&mut self, masses: &[InertiaMass], x: &[f64], x0: f64, y: &[f64], y0: f64) {
+    /// Brings the moments up to date with the masses of `inertia` at the integrator's
+    /// stations.
+    fn update(&mut self, inertia: &MassInertia, x: &[f64], x0: f64, y: &[f64], y0: f64) {
+        let stations = (x.len(), y.len());
+        if self.stamp == inertia.stamp && self.stations == stations {
+            return;
+        }
+        // Another set (the next condition's field, say): the same masses keep the moments.
+        let masses = &inertia.masses;
+        self.stamp = inertia.stamp;
         let at = |m: &InertiaMass| [m.mass_kg.to_bits(), m.x_m.to_bits(), m.y_m.to_bits()];
-        if self.stations == (x.len(), y.len())
+        if self.stations == stations
             && self.at.len() == masses.len()
             && self.at.iter().zip(masses).all(|(a, m)| *a == at(m))
         {
             return;
         }
         self.at = masses.iter().map(at).collect();
-        self.stations = (x.len(), y.len());
+        self.stations = stations;
         let w = |m: &InertiaMass| [-m.mass_kg, m.mass_kg * m.x_m, -(m.mass_kg * m.y_m)];
         // At the free end itself nothing lies aft, even a mass standing on the edge; a mass
         // exactly at a station counts as aft of it.
@@ -899,8 +935,7 @@ impl Integrator {
         m2: &mut PerKind<Vec<f64>>,
     ) {
         let (x0, y0) = (self.pf.x_aft_m, self.pf.y_port_m);
-        let m = &field.inertia.masses;
-        self.masses.update(m, &self.x, x0, &self.y, y0);
+        self.masses.update(&field.inertia, &self.x, x0, &self.y, y0);
         // Per kind, the sums (m0, m2) stand where the one-pass route stores (re, im).
         let [v0, b0, t0, sv0, sb0] = m0.0.each_mut().map(|v| &mut v[..]);
         let [v2, b2, t2, sv2, sb2] = m2.0.each_mut().map(|v| &mut v[..]);
@@ -956,8 +991,7 @@ impl Integrator {
         }
         let masses = !field.inertia.masses.is_empty();
         if masses {
-            let m = &field.inertia.masses;
-            self.masses.update(m, &self.x, x0, &self.y, y0);
+            self.masses.update(&field.inertia, &self.x, x0, &self.y, y0);
         }
         if masses && !points && field.waves.len() == 1 {
             // The seaway field's case: one pass per distribution.
@@ -1411,14 +1445,11 @@ fn rigid_inertia_terms(field: &mut LoadField, cfg: &Configuration, acc: [Complex
         }
     } else if inertia.acc == [Complex64::new(0.0, 0.0); 3] {
         // No masses accelerate yet (a fresh field, or one reused for another craft).
-        inertia.masses.clear();
-        inertia
-            .masses
-            .extend(cfg.points.iter().map(|p| InertiaMass {
-                mass_kg: p.mass_kg,
-                x_m: p.x_m,
-                y_m: p.y_m,
-            }));
+        inertia.set_masses(cfg.points.iter().map(|p| InertiaMass {
+            mass_kg: p.mass_kg,
+            x_m: p.x_m,
+            y_m: p.y_m,
+        }));
         inertia.acc = acc;
     } else {
         // Another set of masses already accelerates in this field: these become plain
@@ -1725,6 +1756,42 @@ mod tests {
             let motion = model.solve(e).unwrap();
             seaway_field_into(&model, &motion, true, &mut reused);
             assert_eq!(reused, seaway_field(&model, &motion), "ω {omega}");
+        }
+    }
+
+    /// One integrator fed fields whose masses change (another weight's), come back in a
+    /// new field (a new set number, the same masses) and come back in the same field: each
+    /// time the loads of a fresh integrator, so the station moments follow the masses and
+    /// are kept only for the same ones.
+    #[test]
+    fn one_integrator_follows_the_masses_from_field_to_field() {
+        let text = include_str!("../../data/craft/aalc-150.yaml");
+        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let (heavy, light) = (
+            Model::new(&craft.configuration(0)),
+            Model::new(&craft.configuration(1)),
+        );
+        let spec = StationSpec::Count {
+            along: 23,
+            across: 5,
+        };
+        let st = Stations::new(&heavy.cfg, &spec).unwrap();
+        let e = crate::dynamics::Encounter::deep_water(0.9, 12.0, 0.7);
+        let field = |m: &Model| seaway_field(m, &m.solve(e).unwrap());
+        let (a, b, c) = (field(&heavy), field(&light), field(&heavy));
+        assert_ne!(a.inertia.masses(), b.inertia.masses());
+        assert_ne!(a.inertia.stamp, c.inertia.stamp);
+        let mut reused = Integrator::new(&heavy.cfg.planform, &st);
+        for (name, f) in [
+            ("heavy", &a),
+            ("light", &b),
+            ("heavy anew", &c),
+            ("heavy", &a),
+        ] {
+            let mut fresh = Integrator::new(&heavy.cfg.planform, &st);
+            fresh.integrate_into(f, None);
+            reused.integrate_into(f, None);
+            assert_eq!(reused.out, fresh.out, "{name}");
         }
     }
 
