@@ -173,33 +173,10 @@ impl Environment {
         grid: &GridSpec,
     ) -> Result<Vec<Component>, SpectrumError> {
         grid.validate()?;
-        if !(speed_mps.is_finite() && speed_mps >= 0.0) {
-            return Err(SpectrumError::InvalidSpeed { speed_mps });
-        }
-        if !heading_rad.is_finite() {
-            return Err(SpectrumError::InvalidHeading { heading_rad });
-        }
+        check_motion(speed_mps, heading_rad)?;
         let (cos_chi, sin_chi) = (heading_rad.cos(), heading_rad.sin());
         match self {
-            Self::Sea(s) => Ok(FrequencyGrid::new(s, grid)?
-                .nodes()
-                .iter()
-                .map(|n| {
-                    let e = crate::dynamics::Encounter::deep_water(
-                        n.omega_rad_s,
-                        speed_mps,
-                        heading_rad,
-                    );
-                    Component {
-                        abs_freq: n.omega_rad_s,
-                        k_rad_per_m: n.omega_rad_s * n.omega_rad_s / G_MPS2,
-                        kx_rad_per_m: e.kx_rad_per_m,
-                        ky_rad_per_m: e.ky_rad_per_m,
-                        omega_e_rad_s: e.omega_e_rad_s,
-                        weight_m2: n.weight_m2,
-                    }
-                })
-                .collect()),
+            Self::Sea(s) => sea_components(&FrequencyGrid::new(s, grid)?, speed_mps, heading_rad),
             Self::Terrain(t) => {
                 // Terrain is met head-on or obliquely from either side: π/2 < |χ| ≤ π.
                 let ok = speed_mps > 0.0
@@ -233,6 +210,43 @@ impl Environment {
             }
         }
     }
+}
+
+/// A speed and heading a craft can be met at: finite, the speed not negative.
+fn check_motion(speed_mps: f64, heading_rad: f64) -> Result<(), SpectrumError> {
+    if !(speed_mps.is_finite() && speed_mps >= 0.0) {
+        return Err(SpectrumError::InvalidSpeed { speed_mps });
+    }
+    if !heading_rad.is_finite() {
+        return Err(SpectrumError::InvalidHeading { heading_rad });
+    }
+    Ok(())
+}
+
+/// A sea's components ([`Environment::components`]) on its frequency grid, built once:
+/// a mission's conditions of one sea state (every speed, heading and weight) share it.
+/// Deep water: k = ω²/g, ω_e = ω − kU cos χ.
+pub fn sea_components(
+    grid: &FrequencyGrid,
+    speed_mps: f64,
+    heading_rad: f64,
+) -> Result<Vec<Component>, SpectrumError> {
+    check_motion(speed_mps, heading_rad)?;
+    Ok(grid
+        .nodes()
+        .iter()
+        .map(|n| {
+            let e = crate::dynamics::Encounter::deep_water(n.omega_rad_s, speed_mps, heading_rad);
+            Component {
+                abs_freq: n.omega_rad_s,
+                k_rad_per_m: n.omega_rad_s * n.omega_rad_s / G_MPS2,
+                kx_rad_per_m: e.kx_rad_per_m,
+                ky_rad_per_m: e.ky_rad_per_m,
+                omega_e_rad_s: e.omega_e_rad_s,
+                weight_m2: n.weight_m2,
+            }
+        })
+        .collect())
 }
 
 #[cfg(test)]

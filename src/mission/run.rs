@@ -10,7 +10,10 @@
 use super::{Mission, Regime, Surface};
 use crate::craft::Configuration;
 use crate::dynamics::Model;
-use crate::environment::{ComponentSource, Environment, GridSpec, ShortCrested};
+use crate::environment::{
+    sea_components, ComponentSource, Environment, FrequencyGrid, GridSpec, SeaSpectrum,
+    ShortCrested, SpectrumError,
+};
 use crate::error::{At, Error, Result};
 use crate::loads::PerKind;
 use crate::loads::{Integrator, LoadKind, StationSpec, Stations};
@@ -490,9 +493,10 @@ impl Mission {
         };
         let total = conditions.len();
         let mut slots: Vec<Option<Result<ConditionResult>>> = (0..total).map(|_| None).collect();
+        let grids = SeaGrids::default();
         let prepared: Vec<Option<Prepared>> = conditions
             .par_iter()
-            .map(|c| self.prepare(c, &spec))
+            .map(|c| self.prepare(c, &spec, &grids))
             .collect::<Vec<_>>()
             .into_iter()
             .zip(&mut slots)
@@ -541,17 +545,25 @@ impl Mission {
     }
 
     /// A condition's configuration, stations and input components.
-    fn prepare(&self, c: &Condition, spec: &StationSpec) -> Result<Prepared> {
+    /// A long-crested sea's components come from `grids`, where each sea state's grid is
+    /// built once.
+    fn prepare(&self, c: &Condition, spec: &StationSpec, grids: &SeaGrids) -> Result<Prepared> {
         let cfg = self.configuration(c);
         let st = Stations::new(&cfg, spec)?;
         let (envs, grid) = self.environments(c)?;
+        let (speed_mps, heading_rad) = (c.speed_mps, c.heading_deg.to_radians());
         let mut inputs = envs.iter().map(|env| {
-            self.seaway(c, env)
-                .components_at(c.speed_mps, c.heading_deg.to_radians(), &grid)
-                .map_err(|e| Error::Condition {
-                    condition: format!("{c:?}"),
-                    source: Box::new(e),
-                })
+            let sea = self.seaway(c, env);
+            match (env, sea.spreading) {
+                (Environment::Sea(s), None) => grids
+                    .grid(s, &grid)
+                    .and_then(|g| sea_components(&g, speed_mps, heading_rad)),
+                _ => sea.components_at(speed_mps, heading_rad, &grid),
+            }
+            .map_err(|e| Error::Condition {
+                condition: format!("{c:?}"),
+                source: Box::new(e),
+            })
         });
         let comps = inputs.next().expect("one spectrum at least")?;
         let family = inputs.collect::<Result<_>>()?;
@@ -739,7 +751,7 @@ impl Mission {
     /// Re-runs one condition on finer grids until the rms settles (0.1 %).
     pub fn grid_check(&self, c: &Condition, spec: &StationSpec) -> Result<f64> {
         if self.is_strip_theory(c) {
-            let p = self.prepare(c, spec)?;
+            let p = self.prepare(c, spec, &SeaGrids::default())?;
             let (env, grid) = self.environment(c)?;
             return strip_grid_check(self, c, &p, &env, &grid);
         }
@@ -836,6 +848,34 @@ impl Prepared {
             comps,
             family: Vec::new(),
         }
+    }
+}
+
+/// The frequency grids of the sea states met so far: the conditions of one sea state (all
+/// its speeds, headings and weights) discretise the same spectrum on the same grid, so it is
+/// built once (`FrequencyGrid::new` had been a few per cent of the pass, once per
+/// condition). The grid does not depend on which condition builds it first.
+#[derive(Default)]
+struct SeaGrids(std::sync::Mutex<Vec<std::sync::Arc<FrequencyGrid>>>);
+
+impl SeaGrids {
+    /// The grid of `spectrum` on `spec`.
+    fn grid(
+        &self,
+        spectrum: &SeaSpectrum,
+        spec: &GridSpec,
+    ) -> std::result::Result<std::sync::Arc<FrequencyGrid>, SpectrumError> {
+        // A panic elsewhere cannot leave the list half-written: a push is the only change.
+        let mut grids = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(g) = grids
+            .iter()
+            .find(|g| g.spec() == spec && g.spectrum() == spectrum)
+        {
+            return Ok(g.clone());
+        }
+        let g = std::sync::Arc::new(FrequencyGrid::new(spectrum, spec)?);
+        grids.push(g.clone());
+        Ok(g)
     }
 }
 
@@ -1259,4 +1299,38 @@ pub fn database_warnings(m: &Mission, r: &MissionResult) -> Vec<String> {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Sea states asked for in any order get each its own grid, the grid built for them
+    /// alone, and a sea state asked for again gets the grid already built.
+    #[test]
+    fn each_sea_state_gets_its_own_grid_once() {
+        let grids = SeaGrids::default();
+        let coarse = GridSpec::default();
+        let fine = coarse.refined();
+        let seas = [
+            SeaSpectrum::pierson_moskowitz(1.0).unwrap(),
+            SeaSpectrum::pierson_moskowitz(2.5).unwrap(),
+            SeaSpectrum::jonswap(2.5, 8.0, 3.3).unwrap(),
+        ];
+        let mut first = Vec::new();
+        for round in 0..2 {
+            for spec in [coarse, fine] {
+                for sea in &seas {
+                    let g = grids.grid(sea, &spec).unwrap();
+                    assert_eq!(*g, FrequencyGrid::new(sea, &spec).unwrap());
+                    if round == 0 {
+                        first.push(g);
+                    } else {
+                        assert!(first.iter().any(|f| std::sync::Arc::ptr_eq(f, &g)));
+                    }
+                }
+            }
+        }
+        assert_eq!(grids.0.lock().unwrap().len(), 6);
+    }
 }
