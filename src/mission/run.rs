@@ -504,7 +504,7 @@ impl Mission {
             .collect();
         // Groups in order of first appearance; a table regime stands alone.
         let mut groups: Vec<Vec<usize>> = Vec::new();
-        let mut by_key: std::collections::HashMap<Vec<u64>, usize> = Default::default();
+        let mut by_key: std::collections::BTreeMap<Vec<u64>, usize> = Default::default();
         for (i, p) in prepared.iter().enumerate() {
             let Some(p) = p else { continue };
             if self.regimes[conditions[i].regime_index].table.is_some() {
@@ -911,7 +911,7 @@ struct MirrorTables {
     held: std::sync::Mutex<(usize, MirrorMap)>,
 }
 
-type MirrorMap = std::collections::HashMap<Vec<u64>, std::sync::Arc<(Vec<f64>, WaveTables)>>;
+type MirrorMap = std::collections::BTreeMap<Vec<u64>, std::sync::Arc<(Vec<f64>, WaveTables)>>;
 
 impl MirrorTables {
     const BUDGET_BYTES: usize = 64 << 20;
