@@ -814,6 +814,86 @@ pub fn converged_condition_moments(
 mod tests {
     use super::*;
 
+    /// A field handed over as `LoadValues::Field` that the one-pass route does not take (a
+    /// point force in it) is integrated and squared: the moments of handing over the
+    /// integrated loads (`LoadValues::Split`), and the one-pass route's for the field
+    /// without it, both to the bit.
+    #[test]
+    fn a_handed_over_field_gets_the_moments_of_its_integrated_loads() {
+        let text = include_str!("../../data/craft/aalc-150.yaml");
+        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let model = Model::new(&craft.configuration(0));
+        let spec = loads::StationSpec::Count {
+            along: 23,
+            across: 5,
+        };
+        let st = loads::Stations::new(&model.cfg, &spec).unwrap();
+        let comps: Vec<Component> = [(0.6, 0.04), (1.1, 0.02)]
+            .map(|(omega, w)| {
+                let e = crate::dynamics::Encounter::deep_water(omega, 10.0, 2.3);
+                Component {
+                    abs_freq: omega,
+                    k_rad_per_m: omega * omega / 9.80665,
+                    kx_rad_per_m: e.kx_rad_per_m,
+                    ky_rad_per_m: e.ky_rad_per_m,
+                    omega_e_rad_s: e.omega_e_rad_s,
+                    weight_m2: w,
+                }
+            })
+            .to_vec();
+        let field = |c: &Component, point: bool| {
+            let e = Encounter {
+                kx_rad_per_m: c.kx_rad_per_m,
+                ky_rad_per_m: c.ky_rad_per_m,
+                omega_e_rad_s: c.omega_e_rad_s,
+            };
+            let mut f = loads::seaway_field(&model, &model.solve(e).unwrap());
+            if point {
+                f.points.push(loads::PointForce {
+                    force_n: Complex64::new(3e4, -1e4),
+                    x_m: 2.0,
+                    y_m: 0.5,
+                });
+            }
+            f
+        };
+        let planform = &model.cfg.planform;
+        let run = |point: bool, handed_over: bool| {
+            let mut integrator = Integrator::new(planform, &st);
+            let n = integrator.len();
+            accumulate_moments(&comps, 0, n, |c, sink| {
+                let f = field(c, point);
+                let (kx, ky) = (c.kx_rad_per_m, c.ky_rad_per_m);
+                let stations = loads::StationWaves::new(&integrator, kx, ky);
+                let factors = loads::WaveFactors {
+                    stations: &stations,
+                    phases: loads::WavePhases::new(planform, kx, ky),
+                };
+                let loads = if handed_over {
+                    LoadValues::Field {
+                        integrator: &mut integrator,
+                        field: &f,
+                        factors,
+                    }
+                } else {
+                    integrator.integrate_into(&f, Some(&[factors]));
+                    LoadValues::Split(&integrator.out)
+                };
+                sink(Response {
+                    motions: &[],
+                    loads: Some(loads),
+                });
+                true
+            })
+            .loads
+        };
+        for point in [true, false] {
+            let (handed, integrated) = (run(point, true), run(point, false));
+            assert!(handed[LoadKind::Bending].iter().any(|m| m.m0 > 0.0));
+            assert_eq!(handed, integrated, "point force {point}");
+        }
+    }
+
     /// The AVX2 build of the moment sums gives the baseline build's bits (no FMA).
     #[test]
     fn wide_and_baseline_moment_sums_agree_to_the_bit() {
