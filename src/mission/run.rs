@@ -906,9 +906,19 @@ struct Geometry {
 /// Groups run in parallel; whichever computes a table first stores it, and the values do
 /// not depend on which. Held up to [`MirrorTables::BUDGET_BYTES`], then cleared (a
 /// short-crested input's tables are large): the cache saves work, never changes a result.
-#[derive(Default)]
 struct MirrorTables {
     held: std::sync::Mutex<(usize, MirrorMap)>,
+    /// [`MirrorTables::BUDGET_BYTES`] but in tests.
+    budget_bytes: usize,
+}
+
+impl Default for MirrorTables {
+    fn default() -> Self {
+        MirrorTables {
+            held: Default::default(),
+            budget_bytes: Self::BUDGET_BYTES,
+        }
+    }
 }
 
 type MirrorMap = std::collections::BTreeMap<Vec<u64>, std::sync::Arc<(Vec<f64>, WaveTables)>>;
@@ -938,7 +948,7 @@ impl MirrorTables {
         let bytes = 8 * 4 * (dx.len() + integrator.len().1) * comps.len();
         let kx = comps.iter().map(|c| c.kx_rad_per_m).collect();
         let mut held = lock();
-        if held.0 + bytes > Self::BUDGET_BYTES {
+        if held.0 + bytes > self.budget_bytes {
             *held = Default::default();
         }
         held.0 += bytes;
@@ -1332,5 +1342,53 @@ mod tests {
             }
         }
         assert_eq!(grids.0.lock().unwrap().len(), 6);
+    }
+
+    /// The mirror cache over its budget is cleared and filled again, and whether a table is
+    /// found, mirrored or recomputed, it is the table computed for its own components.
+    #[test]
+    fn mirror_tables_over_their_budget_start_again_and_change_no_table() {
+        let text = include_str!("../../data/craft/aalc-150.yaml");
+        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let cfg = craft.configuration(0);
+        let spec = StationSpec::Count {
+            along: 23,
+            across: 3,
+        };
+        let integrator = Integrator::new(&cfg.planform, &Stations::new(&cfg, &spec).unwrap());
+        let sea = SeaSpectrum::pierson_moskowitz(2.0).unwrap();
+        let grid = FrequencyGrid::new(&sea, &GridSpec::default()).unwrap();
+        let comps =
+            |heading_deg: f64| sea_components(&grid, 10.0, heading_deg.to_radians()).unwrap();
+        let table_bytes = {
+            let (nx, ny) = integrator.len();
+            8 * 4 * (nx + ny) * comps(0.0).len()
+        };
+        // Room for two tables. −135° and 180° find the tables of 135° (copied) and of 0°
+        // (conjugated); 90° is the third, and clears the cache; 135° finds −135°'s.
+        let mirrors = MirrorTables {
+            budget_bytes: 2 * table_bytes,
+            ..Default::default()
+        };
+        let held = || mirrors.held.lock().unwrap().1.len();
+        let steps = [
+            (135.0, 1),
+            (-135.0, 1),
+            (0.0, 2),
+            (180.0, 2),
+            (90.0, 1),
+            (-135.0, 2),
+            (135.0, 2),
+        ];
+        for (heading_deg, after) in steps {
+            let c = comps(heading_deg);
+            assert_eq!(
+                mirrors.tables(&c, &integrator),
+                WaveTables::new(&c, &integrator),
+                "{heading_deg}°"
+            );
+            assert_eq!(held(), after, "after {heading_deg}°");
+        }
+        assert_eq!(mirrors.held.lock().unwrap().0, 2 * table_bytes);
     }
 }
