@@ -901,6 +901,16 @@ impl Integrator {
         if !one_pass {
             return false;
         }
+        // The loop runs over the sums' length: a sum short of the stations would leave
+        // stations out without a word.
+        let (nx, ny) = self.len();
+        for k in LoadKind::ALL {
+            let n = if k.is_transverse() { ny } else { nx };
+            assert!(
+                m0[k].len() == n && m2[k].len() == n,
+                "one spectral sum per station"
+            );
+        }
         #[cfg(target_arch = "x86_64")]
         if self.wide {
             // SAFETY: `wide` is set only where the CPU reports AVX2 (`avx2_available`).
@@ -1757,6 +1767,35 @@ mod tests {
             seaway_field_into(&model, &motion, true, &mut reused);
             assert_eq!(reused, seaway_field(&model, &motion), "ω {omega}");
         }
+    }
+
+    /// Spectral sums sized for other stations are refused, not filled for fewer stations.
+    #[test]
+    #[should_panic(expected = "one spectral sum per station")]
+    fn squares_into_sums_of_the_wrong_length_are_refused() {
+        let text = include_str!("../../data/craft/aalc-150.yaml");
+        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let model = Model::new(&craft.configuration(0));
+        let spec = StationSpec::Count {
+            along: 23,
+            across: 5,
+        };
+        let mut i = Integrator::new(
+            &model.cfg.planform,
+            &Stations::new(&model.cfg, &spec).unwrap(),
+        );
+        let e = crate::dynamics::Encounter::deep_water(0.9, 12.0, 0.7);
+        let field = seaway_field(&model, &model.solve(e).unwrap());
+        let (kx, ky) = (e.kx_rad_per_m, e.ky_rad_per_m);
+        let stations = StationWaves::new(&i, kx, ky);
+        let factors = WaveFactors {
+            stations: &stations,
+            phases: WavePhases::new(&i.pf, kx, ky),
+        };
+        let (nx, ny) = i.len();
+        let sums = || PerKind::from_fn(|k| vec![0.0; if k.is_transverse() { ny } else { nx - 1 }]);
+        let (mut m0, mut m2) = (sums(), sums());
+        i.try_add_squares(&field, &factors, (1.0, 1.0), &mut m0, &mut m2);
     }
 
     /// One integrator fed fields whose masses change (another weight's), come back in a
