@@ -618,15 +618,16 @@ pub struct Integrator {
     sums: PointSums,
     /// The station moments of the last field's rigidly accelerated masses.
     masses: MassMoments,
-    /// Whether the station loops run in their AVX2 build (the CPU has it).
+    /// Whether the station loops run in their AVX2 + FMA build (the CPU has both).
     wide: bool,
 }
 
-/// Whether this CPU runs AVX2 code (checked once by the standard library, then cached).
-pub fn avx2_available() -> bool {
+/// Whether this CPU runs AVX2 and FMA code (checked once by the standard library, then
+/// cached): the station loops' wide build needs both.
+pub fn wide_available() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
-        std::arch::is_x86_feature_detected!("avx2")
+        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
     }
     #[cfg(not(target_arch = "x86_64"))]
     {
@@ -818,7 +819,7 @@ impl Integrator {
             points: PointOrder::default(),
             sums: PointSums::default(),
             masses: MassMoments::default(),
-            wide: avx2_available(),
+            wide: wide_available(),
         }
         .with_poly_factors()
     }
@@ -863,20 +864,22 @@ impl Integrator {
     /// computed here.
     ///
     /// The station loops are compiled twice: for the baseline x86-64 (SSE2, two stations per
-    /// instruction) and with AVX2 (four), chosen at run time (`self.wide`). AVX2 without FMA:
-    /// the same multiplications and additions in the same order, so the same bits.
+    /// instruction) and with AVX2 and FMA (four), chosen at run time (`self.wide`). Their
+    /// fused multiply-adds are written out (`mul_add`, rounded once): one instruction in the
+    /// wide build, the C library's `fma` (also rounded once) in the baseline one, so both
+    /// builds give the same bits on every machine.
     pub fn integrate_into(&mut self, field: &LoadField, factors: Option<&[WaveFactors<'_>]>) {
         #[cfg(target_arch = "x86_64")]
         if self.wide {
-            // SAFETY: `wide` is set only where the CPU reports AVX2 (`avx2_available`).
+            // SAFETY: `wide` is set only where the CPU reports AVX2 and FMA (`wide_available`).
             return unsafe { self.integrate_into_avx2(field, factors) };
         }
         self.integrate_into_body(field, factors)
     }
 
-    /// [`Integrator::integrate_into`] compiled for AVX2.
+    /// [`Integrator::integrate_into`] compiled for AVX2 and FMA.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     fn integrate_into_avx2(&mut self, field: &LoadField, factors: Option<&[WaveFactors<'_>]>) {
         self.integrate_into_body(field, factors)
     }
@@ -913,7 +916,7 @@ impl Integrator {
         }
         #[cfg(target_arch = "x86_64")]
         if self.wide {
-            // SAFETY: `wide` is set only where the CPU reports AVX2 (`avx2_available`).
+            // SAFETY: `wide` is set only where the CPU reports AVX2 and FMA (`wide_available`).
             unsafe { self.add_squares_avx2(field, factors, spectral, m0, m2) };
             return true;
         }
@@ -921,9 +924,9 @@ impl Integrator {
         true
     }
 
-    /// [`Integrator::try_add_squares`] compiled for AVX2.
+    /// [`Integrator::try_add_squares`] compiled for AVX2 and FMA.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     fn add_squares_avx2(
         &mut self,
         field: &LoadField,
@@ -1068,22 +1071,16 @@ impl Integrator {
             for s in 0..nx {
                 let (p1, p2, q1, q2) = (p1[s], p2[s], q1[s], q2[s]);
                 let (e0r, e0i, e1r, e1i) = (e0r[s], e0i[s], e1r[s], e1i[s]);
-                vr[s] = (a0.re * p1 + cxb.re * p2) + (a.re * e0r - a.im * e0i);
-                vi[s] = (a0.im * p1 + cxb.im * p2) + (a.re * e0i + a.im * e0r);
-                mr[s] = (a0.re * q1 + cxb.re * q2) + (a.re * e1r - a.im * e1i);
-                mi[s] = (a0.im * q1 + cxb.im * q2) + (a.re * e1i + a.im * e1r);
-                tr[s] = (t0.re * p1 + cxs.re * p2) + (b.re * e0r - b.im * e0i);
-                ti[s] = (t0.im * p1 + cxs.im * p2) + (b.re * e0i + b.im * e0r);
+                (vr[s], vi[s]) = poly_and_wave((a0, p1), (cxb, p2), a, (e0r, e0i));
+                (mr[s], mi[s]) = poly_and_wave((a0, q1), (cxb, q2), a, (e1r, e1i));
+                (tr[s], ti[s]) = poly_and_wave((t0, p1), (cxs, p2), b, (e0r, e0i));
             }
         } else {
             for s in 0..nx {
                 let (p1, p2, q1, q2) = (p1[s], p2[s], q1[s], q2[s]);
-                vr[s] = a0.re * p1 + cxb.re * p2;
-                vi[s] = a0.im * p1 + cxb.im * p2;
-                mr[s] = a0.re * q1 + cxb.re * q2;
-                mi[s] = a0.im * q1 + cxb.im * q2;
-                tr[s] = t0.re * p1 + cxs.re * p2;
-                ti[s] = t0.im * p1 + cxs.im * p2;
+                (vr[s], vi[s]) = poly((a0, p1), (cxb, p2));
+                (mr[s], mi[s]) = poly((a0, q1), (cxb, q2));
+                (tr[s], ti[s]) = poly((t0, p1), (cxs, p2));
             }
         }
         for (w, f) in waves {
@@ -1190,14 +1187,28 @@ impl Integrator {
         let [a0, cyl] = self.across_poly(field);
         let [p1, p2, q1, q2] = &self.yp;
         let (p1, p2, q1, q2) = (&p1[..ny], &p2[..ny], &q1[..ny], &q2[..ny]);
-        for s in 0..ny {
-            let (p1, p2, q1, q2) = (p1[s], p2[s], q1[s], q2[s]);
-            svr[s] = a0.re * p1 + cyl.re * p2;
-            svi[s] = a0.im * p1 + cyl.im * p2;
-            smr[s] = a0.re * q1 + cyl.re * q2;
-            smi[s] = a0.im * q1 + cyl.im * q2;
+        // The first wave term in the polynomial's pass, as along the hull (and as the
+        // one-pass route nests it).
+        let mut waves = field.waves.iter().zip(factors);
+        if let Some((w, f)) = waves.next() {
+            let a = across_wave(w, f);
+            let e = f.stations.across();
+            let (e0r, e0i) = (&e.f0_re[..ny], &e.f0_im[..ny]);
+            let (e1r, e1i) = (&e.f1_re[..ny], &e.f1_im[..ny]);
+            for s in 0..ny {
+                let (p1, p2, q1, q2) = (p1[s], p2[s], q1[s], q2[s]);
+                let (e0r, e0i, e1r, e1i) = (e0r[s], e0i[s], e1r[s], e1i[s]);
+                (svr[s], svi[s]) = poly_and_wave((a0, p1), (cyl, p2), a, (e0r, e0i));
+                (smr[s], smi[s]) = poly_and_wave((a0, q1), (cyl, q2), a, (e1r, e1i));
+            }
+        } else {
+            for s in 0..ny {
+                let (p1, p2, q1, q2) = (p1[s], p2[s], q1[s], q2[s]);
+                (svr[s], svi[s]) = poly((a0, p1), (cyl, p2));
+                (smr[s], smi[s]) = poly((a0, q1), (cyl, q2));
+            }
         }
-        for (w, f) in field.waves.iter().zip(factors) {
+        for (w, f) in waves {
             let a = across_wave(w, f);
             let e = f.stations.across();
             let (e0r, e0i) = (&e.f0_re[..ny], &e.f0_im[..ny]);
@@ -1338,8 +1349,8 @@ fn across_wave(w: &WaveTerm, f: &WaveFactors<'_>) -> Complex64 {
 }
 
 /// One distribution at every station s in one pass:
-/// (c1 f1(s) + c2 f2(s)) + a E(s) + Σ_i a_i g_i(s), parenthesised as the multi-pass route
-/// adds them (polynomial and wave term, then the masses), stored into (re, im) or, with
+/// c1 f1(s) + c2 f2(s) + a E(s) + Σ_i a_i g_i(s), in the multi-pass route's fused
+/// multiply-adds ([`poly_and_wave`], then [`plus_masses`]), stored into (re, im) or, with
 /// `SQUARES`, squared into the spectral sums (re, im) = (m0, m2). Every slice is an argument
 /// of its own, so the compiler knows they do not overlap and vectorises the loop without
 /// checks (the outputs carried in a struct of slices instead lost that: 136–269
@@ -1361,16 +1372,11 @@ fn fused_distribution<const SQUARES: bool>(
     let (a, er, ei) = wave;
     let (er, ei) = (&er[..n], &ei[..n]);
     let (g0, g1, g2) = (&g[0][..n], &g[1][..n], &g[2][..n]);
-    let [a0, a1, a2] = acc;
     let (w, we) = spectral;
     // One station's (re, im) from its f1, f2, Re E, Im E, g0, g1, g2.
     let one = |f1: f64, f2: f64, er: f64, ei: f64, g0: f64, g1: f64, g2: f64| {
-        let r = (c1.re * f1 + c2.re * f2) + (a.re * er - a.im * ei);
-        let i = (c1.im * f1 + c2.im * f2) + (a.re * ei + a.im * er);
-        (
-            r + ((a0.re * g0 + a1.re * g1) + a2.re * g2),
-            i + ((a0.im * g0 + a1.im * g1) + a2.im * g2),
-        )
+        let v = poly_and_wave((c1, f1), (c2, f2), a, (er, ei));
+        plus_masses(v, acc, (g0, g1, g2))
     };
     // Stores the value, or adds its spectral terms m0 += w |H|², m2 += (w |H|² ω_e) ω_e
     // (the operations of `stats::Moments::add`) into (re, im) standing for (m0, m2).
@@ -1421,11 +1427,50 @@ fn add_moments(acc: [Complex64; 3], g: &[Vec<f64>; 3], re: &mut [f64], im: &mut 
     let n = re.len();
     let (g0, g1, g2) = (&g[0][..n], &g[1][..n], &g[2][..n]);
     let im = &mut im[..n];
-    let [a0, a1, a2] = acc;
     for s in 0..n {
-        re[s] += (a0.re * g0[s] + a1.re * g1[s]) + a2.re * g2[s];
-        im[s] += (a0.im * g0[s] + a1.im * g1[s]) + a2.im * g2[s];
+        (re[s], im[s]) = plus_masses((re[s], im[s]), acc, (g0[s], g1[s], g2[s]));
     }
+}
+
+/// One station's value of a distribution's polynomial part c1 f1 + c2 f2 (complex c, real
+/// station factors f), as (re, im).
+#[inline(always)]
+fn poly((c1, f1): (Complex64, f64), (c2, f2): (Complex64, f64)) -> (f64, f64) {
+    (c1.re.mul_add(f1, c2.re * f2), c1.im.mul_add(f1, c2.im * f2))
+}
+
+/// [`poly`] plus a wave term a E (complex a, E = (Re E, Im E) at the station), nested into
+/// fused multiply-adds, innermost the wave term: re = c1.re f1 + (c2.re f2 + (a.re Er −
+/// a.im Ei)), each `mul_add` rounded once. The multi-pass route and the one-pass route
+/// ([`fused_distribution`]) both call this, so they agree to the bit.
+#[inline(always)]
+fn poly_and_wave(
+    (c1, f1): (Complex64, f64),
+    (c2, f2): (Complex64, f64),
+    a: Complex64,
+    (er, ei): (f64, f64),
+) -> (f64, f64) {
+    let r = a.re.mul_add(er, -(a.im * ei));
+    let i = a.re.mul_add(ei, a.im * er);
+    (
+        c1.re.mul_add(f1, c2.re.mul_add(f2, r)),
+        c1.im.mul_add(f1, c2.im.mul_add(f2, i)),
+    )
+}
+
+/// A station's (re, im) plus the rigidly accelerated masses' Σ_i a_i g_i, added moment by
+/// moment onto the value in fused multiply-adds (g0 first): the operations of
+/// [`add_moments`] and of the one-pass route alike.
+#[inline(always)]
+fn plus_masses(
+    (re, im): (f64, f64),
+    [a0, a1, a2]: [Complex64; 3],
+    (g0, g1, g2): (f64, f64, f64),
+) -> (f64, f64) {
+    (
+        a2.re.mul_add(g2, a1.re.mul_add(g1, a0.re.mul_add(g0, re))),
+        a2.im.mul_add(g2, a1.im.mul_add(g1, a0.im.mul_add(g0, im))),
+    )
 }
 
 /// Adds the D'Alembert inertia −(mass)·a of the craft's mass distribution for a rigid-body
@@ -1655,12 +1700,13 @@ pub fn gross_load_n(field: &LoadField, pf: &Planform) -> f64 {
 mod tests {
     use super::*;
 
-    /// The AVX2 build of the along-hull loops gives the baseline build's bits (no FMA), for
+    /// The AVX2 + FMA build of the along-hull loops gives the baseline build's bits (its
+    /// `mul_add` is the C library's `fma`, rounded once as the instruction is), for
     /// the seaway field of the AALC (one wave term, the point masses) and a field with two
     /// wave terms (the second, general loop).
     #[test]
     fn wide_and_baseline_station_loops_agree_to_the_bit() {
-        if !avx2_available() {
+        if !wide_available() {
             return;
         }
         let text = include_str!("../../data/craft/aalc-150.yaml");
@@ -1902,7 +1948,7 @@ mod tests {
                     y_m: 0.0,
                 });
                 for wide in [false, true] {
-                    if wide && !avx2_available() {
+                    if wide && !wide_available() {
                         continue;
                     }
                     let run = |f: &LoadField| {

@@ -326,7 +326,7 @@ pub fn accumulate_moments(
     let zeros = |kind: LoadKind| vec![0.0; if kind.is_transverse() { ny } else { nx }];
     let mut m0: PerKind<Vec<f64>> = PerKind::from_fn(zeros);
     let mut m2: PerKind<Vec<f64>> = PerKind::from_fn(zeros);
-    let wide = loads::avx2_available();
+    let wide = loads::wide_available();
     for c in components {
         let (w, we) = (c.weight_m2, c.omega_e_rad_s);
         let motions = &mut out.motions;
@@ -391,7 +391,8 @@ fn add_split_squares(
 ) {
     #[cfg(target_arch = "x86_64")]
     if wide {
-        // SAFETY: `wide` is true only where the CPU reports AVX2 (`loads::avx2_available`).
+        // SAFETY: `wide` is true only where the CPU reports AVX2 and FMA
+        // (`loads::wide_available`).
         return unsafe { add_split_squares_avx2(m0, m2, re, im, w, we) };
     }
     let _ = wide;
@@ -897,7 +898,7 @@ mod tests {
     /// The AVX2 build of the moment sums gives the baseline build's bits (no FMA).
     #[test]
     fn wide_and_baseline_moment_sums_agree_to_the_bit() {
-        if !loads::avx2_available() {
+        if !loads::wide_available() {
             return;
         }
         let n = 61;
