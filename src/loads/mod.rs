@@ -491,31 +491,38 @@ impl<'a> Soa2<'a> {
     }
 }
 
-/// Writes (E0, E1) of wavenumber `k` at the edge distances `d` into `out` (four runs of
-/// `d.len()` values: Re E0, Im E0, Re E1, Im E1).
-fn fill_soa2(out: &mut [f64], k: f64, d: &[f64]) {
+/// Appends (E0, E1) of wavenumber `k` at the edge distances `d` to `out` (four runs of
+/// `d.len()` values: Re E0, Im E0, Re E1, Im E1), written once into the spare capacity:
+/// a zeroed buffer first was 1 % of the seaway pass's instructions (callgrind counts the
+/// zeroing byte by byte), a buffer of pairs copied over 0.4 %.
+fn push_soa2(out: &mut Vec<f64>, k: f64, d: &[f64]) {
     let one = Complex64::new(1.0, 0.0);
     let n = d.len();
-    let (f0_re, rest) = out.split_at_mut(n);
+    out.reserve(4 * n);
+    let spare = &mut out.spare_capacity_mut()[..4 * n];
+    let (f0_re, rest) = spare.split_at_mut(n);
     let (f0_im, rest) = rest.split_at_mut(n);
     let (f1_re, f1_im) = rest.split_at_mut(n);
     for (s, &d) in d.iter().enumerate() {
         let (e0, e1) = f01_from(one, k, d);
-        f0_re[s] = e0.re;
-        f0_im[s] = e0.im;
-        f1_re[s] = e1.re;
-        f1_im[s] = e1.im;
+        f0_re[s].write(e0.re);
+        f0_im[s].write(e0.im);
+        f1_re[s].write(e1.re);
+        f1_im[s].write(e1.im);
     }
+    let len = out.len() + 4 * n;
+    // SAFETY: the loop wrote all 4n values past the old length (four runs of n, one value
+    // per station in each), within the capacity reserved above.
+    unsafe { out.set_len(len) };
 }
 
 impl StationWaves {
     /// The factors of wave numbers (k_x, k_y) at the integrator's edge distances.
     pub fn new(integrator: &Integrator, kx: f64, ky: f64) -> StationWaves {
         let (nx, ny) = (integrator.dx.len(), integrator.dy.len());
-        let mut data = vec![0.0; 4 * (nx + ny)];
-        let (along, across) = data.split_at_mut(4 * nx);
-        fill_soa2(along, kx, &integrator.dx);
-        fill_soa2(across, ky, &integrator.dy);
+        let mut data = Vec::with_capacity(4 * (nx + ny));
+        push_soa2(&mut data, kx, &integrator.dx);
+        push_soa2(&mut data, ky, &integrator.dy);
         StationWaves { data, nx }
     }
 
@@ -536,15 +543,13 @@ impl StationWaves {
         // by byte; the copy is the work).
         let mut data = Vec::with_capacity(4 * (nx + ny));
         data.extend_from_slice(&mirror.data[..4 * nx]);
-        data.resize(4 * (nx + ny), 0.0);
-        let (along, across) = data.split_at_mut(4 * nx);
         if conjugate && nx > 0 {
             // Runs: Re E0, Im E0, Re E1, Im E1.
-            for run in along.chunks_exact_mut(nx).skip(1).step_by(2) {
+            for run in data.chunks_exact_mut(nx).skip(1).step_by(2) {
                 run.iter_mut().for_each(|v| *v = -*v);
             }
         }
-        fill_soa2(across, ky, &integrator.dy);
+        push_soa2(&mut data, ky, &integrator.dy);
         StationWaves { data, nx }
     }
 
