@@ -1383,7 +1383,7 @@ fn fused_distribution<const SQUARES: bool>(
         let v = poly_and_wave((c1, f1), (c2, f2), a, (er, ei));
         plus_masses(v, acc, (g0, g1, g2))
     };
-    // Stores the value, or adds its spectral terms m0 += w |H|², m2 += (w |H|² ω_e) ω_e
+    // Stores the value, or adds its spectral terms m0 += w |H|², m2 += (w |H|²) ω_e²
     // (the operations of `stats::Moments::add`) into (re, im) standing for (m0, m2).
     // `again`: the station was put before (the last block overlaps the one before it): a
     // stored value is the same twice over; a sum gets +0, which keeps its bits (sums ≥ +0).
@@ -1392,7 +1392,7 @@ fn fused_distribution<const SQUARES: bool>(
             let p = (r * r + i * i) * w;
             let p = if again { 0.0 } else { p };
             *re += p;
-            *im += p * we * we;
+            *im += p * (we * we);
         } else {
             (*re, *im) = (r, i);
         }
@@ -1998,7 +1998,7 @@ mod tests {
                             for (s, (re, im)) in one.re[k].iter().zip(&one.im[k]).enumerate() {
                                 let p = (re * re + im * im) * w;
                                 e0[k][s] += p;
-                                e2[k][s] += p * we * we;
+                                e2[k][s] += p * (we * we);
                             }
                         }
                     }

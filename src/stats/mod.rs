@@ -82,7 +82,7 @@ impl Moments {
     fn add(&mut self, h: Complex64, weight: f64, omega_e: f64) {
         let p = h.norm_sqr() * weight;
         self.m0 += p;
-        self.m2 += p * omega_e * omega_e;
+        self.m2 += p * (omega_e * omega_e);
     }
     /// σ = √m0, response units.
     pub fn rms(&self) -> f64 {
@@ -411,7 +411,7 @@ fn add_split_squares_body(m0: &mut [f64], m2: &mut [f64], re: &[f64], im: &[f64]
     for (((s0, s2), re), im) in m0.iter_mut().zip(m2).zip(re).zip(im) {
         let p = (re * re + im * im) * w;
         *s0 += p;
-        *s2 += p * we * we;
+        *s2 += p * (we * we);
     }
 }
 
@@ -420,7 +420,7 @@ fn add_squares(m0: &mut [f64], m2: &mut [f64], h: &[Complex64], w: f64, we: f64)
     for ((s0, s2), h) in m0.iter_mut().zip(m2).zip(h) {
         let p = h.norm_sqr() * w;
         *s0 += p;
-        *s2 += p * we * we;
+        *s2 += p * (we * we);
     }
 }
 
