@@ -398,13 +398,32 @@ fn nearest(v: &[f64], t: f64) -> usize {
 /// for q = c0 + c1 s): with d = s − s0 the distance from the edge, V = a d + b d (s + s0)/2
 /// and M = a d²/2 + b d² (s + 2 s0)/6, so per station [d, d (s + s0)/2, d²/2, d² (s + 2s0)/6].
 fn poly_factors(d: &[f64], s: &[f64], s0: f64) -> [Vec<f64>; 4] {
-    let f = |g: &dyn Fn(f64, f64) -> f64| d.iter().zip(s).map(|(&d, &s)| g(d, s)).collect();
+    let f = |g: &dyn Fn(f64, f64) -> f64| padded(d.iter().zip(s).map(|(&d, &s)| g(d, s)));
     [
         f(&|d, _| d),
         f(&|d, s| d * (s + s0) / 2.0),
         f(&|d, _| d * d / 2.0),
         f(&|d, s| d * d * (s + 2.0 * s0) / 6.0),
     ]
+}
+
+/// Stations per block of the station loops (four f64 to an AVX2 register).
+pub const LANES: usize = 4;
+
+/// `n` rounded up to whole blocks of [`LANES`]: the length of every per-station table of
+/// the integrator (and of the spectral sums it adds into), the stations past `n` zero, so
+/// the squaring loop runs whole blocks only and needs no mask for a last, overlapping one.
+pub fn padded_len(n: usize) -> usize {
+    n.div_ceil(LANES) * LANES
+}
+
+/// The values, then zeros up to [`padded_len`].
+fn padded(values: impl ExactSizeIterator<Item = f64>) -> Vec<f64> {
+    let n = values.len();
+    let mut v = Vec::with_capacity(padded_len(n));
+    v.extend(values);
+    v.resize(padded_len(n), 0.0);
+    v
 }
 
 /// The one integrator: a load field → V, M, T along and V, M across, at the stations.
@@ -423,8 +442,9 @@ pub fn integrate(field: &LoadField, pf: &Planform, st: &Stations) -> Sectional {
 /// along the hull — so every condition of one sea state and heading shares them.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct StationWaves {
-    /// Re E0, Im E0, Re E1, Im E1 along (`nx` values each), then the same across: one
-    /// allocation per wave term (a mission keeps one per frequency and group).
+    /// Re E0, Im E0, Re E1, Im E1 along (`nx` values each, the stations' count padded to
+    /// whole blocks with zeros: [`padded_len`]), then the same across: one allocation per
+    /// wave term (a mission keeps one per frequency and group).
     data: Vec<f64>,
     nx: usize,
 }
@@ -492,19 +512,23 @@ impl<'a> Soa2<'a> {
 }
 
 /// Appends (E0, E1) of wavenumber `k` at the edge distances `d` to `out` (four runs of
-/// `d.len()` values: Re E0, Im E0, Re E1, Im E1), written once into the spare capacity:
-/// a zeroed buffer first was 1 % of the seaway pass's instructions (callgrind counts the
-/// zeroing byte by byte), a buffer of pairs copied over 0.4 %.
+/// [`padded_len`]`(d.len())` values, zeros past the stations: Re E0, Im E0, Re E1, Im E1),
+/// written once into the spare capacity: a zeroed buffer first was 1 % of the seaway
+/// pass's instructions (callgrind counts the zeroing byte by byte), a buffer of pairs
+/// copied over 0.4 %.
 fn push_soa2(out: &mut Vec<f64>, k: f64, d: &[f64]) {
     let one = Complex64::new(1.0, 0.0);
-    let n = d.len();
+    let n = padded_len(d.len());
     out.reserve(4 * n);
     let spare = &mut out.spare_capacity_mut()[..4 * n];
     let (f0_re, rest) = spare.split_at_mut(n);
     let (f0_im, rest) = rest.split_at_mut(n);
     let (f1_re, f1_im) = rest.split_at_mut(n);
-    for (s, &d) in d.iter().enumerate() {
-        let (e0, e1) = f01_from(one, k, d);
+    for s in 0..n {
+        let (e0, e1) = match d.get(s) {
+            Some(&d) => f01_from(one, k, d),
+            None => Default::default(),
+        };
         f0_re[s].write(e0.re);
         f0_im[s].write(e0.im);
         f1_re[s].write(e1.re);
@@ -512,14 +536,17 @@ fn push_soa2(out: &mut Vec<f64>, k: f64, d: &[f64]) {
     }
     let len = out.len() + 4 * n;
     // SAFETY: the loop wrote all 4n values past the old length (four runs of n, one value
-    // per station in each), within the capacity reserved above.
+    // per station or padding in each), within the capacity reserved above.
     unsafe { out.set_len(len) };
 }
 
 impl StationWaves {
     /// The factors of wave numbers (k_x, k_y) at the integrator's edge distances.
     pub fn new(integrator: &Integrator, kx: f64, ky: f64) -> StationWaves {
-        let (nx, ny) = (integrator.dx.len(), integrator.dy.len());
+        let (nx, ny) = (
+            padded_len(integrator.dx.len()),
+            padded_len(integrator.dy.len()),
+        );
         let mut data = Vec::with_capacity(4 * (nx + ny));
         push_soa2(&mut data, kx, &integrator.dx);
         push_soa2(&mut data, ky, &integrator.dy);
@@ -537,7 +564,10 @@ impl StationWaves {
         conjugate: bool,
         ky: f64,
     ) -> StationWaves {
-        let (nx, ny) = (integrator.dx.len(), integrator.dy.len());
+        let (nx, ny) = (
+            padded_len(integrator.dx.len()),
+            padded_len(integrator.dy.len()),
+        );
         assert_eq!(mirror.nx, nx, "the mirror's stations are these");
         // Built by copying, not zeroed first (callgrind counts a zeroing `rep stosb` byte
         // by byte; the copy is the work).
@@ -751,7 +781,7 @@ impl MassMoments {
                         .map(|m| w(m)[i] * g(s, m))
                         .sum::<f64>()
                 };
-                stations.iter().map(|&s| at_station(s)).collect()
+                padded(stations.iter().map(|&s| at_station(s)))
             })
         };
         let along: fn(&InertiaMass) -> f64 = |m| m.x_m;
@@ -891,7 +921,8 @@ impl Integrator {
 
     /// Adds one component's terms of the spectral moments of the field's loads,
     /// m0 += w |H|² and m2 += w |H|² ω_e² at every station (`m0`, `m2` per kind, as many as
-    /// the stations), squaring each value in the pass that computes it: nothing is stored
+    /// the stations rounded up to whole blocks, [`padded_len`]: the sums past the stations
+    /// get +0), squaring each value in the pass that computes it: nothing is stored
     /// and nothing read back. The operations and their order are those of `integrate_into`
     /// followed by `stats::Moments::add`, so the same bits. Only for the seaway field (one
     /// wave term, rigidly accelerated masses, no point forces); any other field returns
@@ -910,13 +941,13 @@ impl Integrator {
             return false;
         }
         // The loop runs over the sums' length: a sum short of the stations would leave
-        // stations out without a word.
+        // stations out without a word, one longer than the tables would read past them.
         let (nx, ny) = self.len();
         for k in LoadKind::ALL {
-            let n = if k.is_transverse() { ny } else { nx };
+            let n = padded_len(if k.is_transverse() { ny } else { nx });
             assert!(
                 m0[k].len() == n && m2[k].len() == n,
-                "one spectral sum per station"
+                "one spectral sum per station, padded to whole blocks"
             );
         }
         #[cfg(target_arch = "x86_64")]
@@ -1385,25 +1416,28 @@ fn fused_distribution<const SQUARES: bool>(
     };
     // Stores the value, or adds its spectral terms m0 += w |H|², m2 += (w |H|²) ω_e²
     // (the operations of `stats::Moments::add`) into (re, im) standing for (m0, m2).
-    // `again`: the station was put before (the last block overlaps the one before it): a
-    // stored value is the same twice over; a sum gets +0, which keeps its bits (sums ≥ +0).
-    let put = |re: &mut f64, im: &mut f64, (r, i): (f64, f64), again: bool| {
+    let put = |re: &mut f64, im: &mut f64, (r, i): (f64, f64)| {
         if SQUARES {
             let p = (r * r + i * i) * w;
-            let p = if again { 0.0 } else { p };
             *re += p;
             *im += p * (we * we);
         } else {
             (*re, *im) = (r, i);
         }
     };
-    // Four stations at a time, the last four ending at the last station: no scalar
-    // remainder loop, which at 61 stations cost as much as a quarter of the vector work.
-    const LANES: usize = 4;
+    // Four stations at a time. Squared, the sums and the tables run to whole blocks (the
+    // stations past the last zero everywhere, so their sums get +0), and every block is
+    // a full one: no mask (a last block overlapping the one before it, its repeated
+    // stations masked, cost 9 of every block's 50 instructions). Stored, the last four
+    // end at the last station, and a station stored twice is the same value twice.
+    assert!(
+        !SQUARES || n.is_multiple_of(LANES),
+        "sums padded to whole blocks"
+    );
     if n < LANES {
         for s in 0..n {
             let v = one(f1[s], f2[s], er[s], ei[s], g0[s], g1[s], g2[s]);
-            put(&mut re[s], &mut im[s], v, false);
+            put(&mut re[s], &mut im[s], v);
         }
         return;
     }
@@ -1414,12 +1448,9 @@ fn fused_distribution<const SQUARES: bool>(
         let (f1, f2, er, ei) = (quad(f1, at), quad(f2, at), quad(er, at), quad(ei, at));
         let (g0, g1, g2) = (quad(g0, at), quad(g1, at), quad(g2, at));
         let (re, im) = (&mut re[at..at + LANES], &mut im[at..at + LANES]);
-        // Lane l was put before if at + l < next; compared as l < next − at, one count
-        // per block, the mask costs 9 of the block's 51 instructions instead of 11.
-        let repeated = next - at;
         for l in 0..LANES {
             let v = one(f1[l], f2[l], er[l], ei[l], g0[l], g1[l], g2[l]);
-            put(&mut re[l], &mut im[l], v, l < repeated);
+            put(&mut re[l], &mut im[l], v);
         }
         if at == n - LANES {
             return;
@@ -1823,9 +1854,11 @@ mod tests {
         }
     }
 
-    /// Spectral sums sized for other stations are refused, not filled for fewer stations.
+    /// Spectral sums sized for other stations are refused, not filled for fewer stations:
+    /// here one short of the stations padded to whole blocks, so the loop would have left
+    /// out the last station or read the tables' last block into sums that do not hold it.
     #[test]
-    #[should_panic(expected = "one spectral sum per station")]
+    #[should_panic(expected = "one spectral sum per station, padded to whole blocks")]
     fn squares_into_sums_of_the_wrong_length_are_refused() {
         let text = include_str!("../../data/craft/aalc-150.yaml");
         let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
@@ -1847,7 +1880,8 @@ mod tests {
             phases: WavePhases::new(&i.pf, kx, ky),
         };
         let (nx, ny) = i.len();
-        let sums = || PerKind::from_fn(|k| vec![0.0; if k.is_transverse() { ny } else { nx - 1 }]);
+        let along = padded_len(nx) - 1;
+        let sums = || PerKind::from_fn(|k| vec![0.0; if k.is_transverse() { ny } else { along }]);
         let (mut m0, mut m2) = (sums(), sums());
         i.try_add_squares(&field, &factors, (1.0, 1.0), &mut m0, &mut m2);
     }
@@ -1973,8 +2007,8 @@ mod tests {
                     );
                     // Squared in the pass (`try_add_squares`), twice over into sums that
                     // start non-zero, against squaring the stored values one by one as
-                    // stats::Moments::add does: the same bits, the overlapping last block
-                    // counted once.
+                    // stats::Moments::add does: the same bits, and the sums past the last
+                    // station (padding to whole blocks) unchanged to the bit.
                     let mut i = Integrator::new(&model.cfg.planform, &st);
                     i.wide = wide;
                     let wave = field.waves[0];
@@ -1985,7 +2019,8 @@ mod tests {
                         phases: WavePhases::new(&i.pf, kx, ky),
                     };
                     let start = |k: LoadKind, by: f64| -> Vec<f64> {
-                        (0..one.re[k].len()).map(|s| by * (1 + s) as f64).collect()
+                        let n = padded_len(one.re[k].len());
+                        (0..n).map(|s| by * (1 + s) as f64).collect()
                     };
                     let (mut m0, mut m2) = (
                         PerKind::from_fn(|k| start(k, 0.01)),

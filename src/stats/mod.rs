@@ -322,8 +322,11 @@ pub fn accumulate_moments(
         variance_covered_m2: 0.0,
     };
     // The loads' sums as structure of arrays (m0 and m2 apart), so the station loops
-    // vectorise without shuffles; the same additions as Moments::add, term for term.
-    let zeros = |kind: LoadKind| vec![0.0; if kind.is_transverse() { ny } else { nx }];
+    // vectorise without shuffles; the same additions as Moments::add, term for term. As
+    // long as the integrator's tables (whole blocks of stations: `loads::padded_len`); the
+    // sums past the stations stay +0 and are dropped below.
+    let stations_of = |kind: LoadKind| if kind.is_transverse() { ny } else { nx };
+    let zeros = |kind: LoadKind| vec![0.0; loads::padded_len(stations_of(kind))];
     let mut m0: PerKind<Vec<f64>> = PerKind::from_fn(zeros);
     let mut m2: PerKind<Vec<f64>> = PerKind::from_fn(zeros);
     let wide = loads::wide_available();
@@ -371,6 +374,7 @@ pub fn accumulate_moments(
         m0[kind]
             .iter()
             .zip(&m2[kind])
+            .take(stations_of(kind))
             .map(|(&m0, &m2)| Moments { m0, m2 })
             .collect()
     });
