@@ -1010,8 +1010,11 @@ fn envelope_csv_equals_the_inline_matrix() {
     assert!(e.starts_with("envelope.csv:8:"), "{e}");
 }
 
-/// A grid that must converge tighter than the model's own round-off cannot: the error says
-/// so instead of handing back an unconverged figure.
+/// A grid that must converge tighter than four halvings can take it: the error says so
+/// instead of handing back an unconverged figure. (It started on the default grid once,
+/// where the change after four halvings is round-off, 1e-16, so a tolerance of 1e-17 held
+/// or not by the last bit of one rms; from ln_step 0.4 the last halving still changes the
+/// heave rms by about 1e-12.)
 #[test]
 fn an_unreachable_grid_tolerance_is_an_error() {
     let craft = aalc_craft();
@@ -1035,7 +1038,10 @@ fn an_unreachable_grid_tolerance_is_an_error() {
         &env,
         18.0,
         3.0,
-        &GridSpec::default(),
+        &GridSpec {
+            ln_step: 0.4,
+            ..GridSpec::default()
+        },
         &ch,
         None,
         1e-17,

@@ -8,6 +8,7 @@
 //! closed forms near z = 0. The seed's piecewise forms (separate k_x = 0, k_y = 0 cases)
 //! are the limits of these; nothing here branches on k = 0 exactly.
 
+use super::trig;
 use num_complex::Complex64;
 
 /// φ1(z) = (e^z − 1)/z.
@@ -54,41 +55,82 @@ fn series(z: Complex64, p: u32) -> Complex64 {
 /// (t − sin t at t = 1) costs at most a factor 1/C(1) ≈ 6.3 in relative accuracy.
 pub fn phi12_imag(t: f64) -> (Complex64, Complex64) {
     if t.abs() < 1.0 {
-        let u = t * t;
-        // 1/(n)! for n = 1..=23, the coefficients of A (odd n), B and C.
-        const INV_FACT: [f64; 24] = {
-            let mut f = [1.0; 24];
-            let mut n = 1;
-            while n < 24 {
-                f[n] = f[n - 1] / n as f64;
-                n += 1;
-            }
-            f
-        };
-        let horner = |first: usize| {
-            let mut acc = 0.0;
-            let mut m = 11;
-            while m > 0 {
-                m -= 1;
-                acc = INV_FACT[2 * m + first] - u * acc;
-            }
-            acc
-        };
-        let (a, b, c) = (horner(1), horner(2), horner(3));
-        (Complex64::new(a, -t * b), Complex64::new(b, -t * c))
+        phi12_series(t)
     } else {
         let (sin, cos) = t.sin_cos();
-        let it = 1.0 / t;
-        let p1 = Complex64::new(sin * it, (cos - 1.0) * it);
-        let p2 = Complex64::new((1.0 - cos) * it * it, (sin - t) * it * it);
-        (p1, p2)
+        phi12_closed(t, sin, cos)
     }
+}
+
+/// [`phi12_imag`] for |t| < [`trig::REDUCTION_LIMIT`] without a branch, so that a loop over
+/// t vectorises: both forms, then the one `phi12_imag` takes. The series' bits are
+/// `phi12_imag`'s; the closed forms take sin t and cos t from [`trig::sin_cos`] (within
+/// 2 ulp of the C library's), so they may differ from `phi12_imag`'s by a few ulp. Only
+/// the station tables use it (`loads::StationWaves`): the motions keep the C library's
+/// sine, since the slam simulations that start from them amplify an ulp of their input to
+/// 1e-11 of their output (adaptive steps).
+#[inline(always)]
+pub fn phi12_imag_unbranched(t: f64) -> (Complex64, Complex64) {
+    let series = phi12_series(t);
+    let (sin, cos) = trig::sin_cos(t);
+    let closed = phi12_closed(t, sin, cos);
+    if t.abs() < 1.0 {
+        series
+    } else {
+        closed
+    }
+}
+
+/// [`phi12_imag`]'s series, for |t| < 1.
+#[inline(always)]
+fn phi12_series(t: f64) -> (Complex64, Complex64) {
+    let u = t * t;
+    // 1/(n)! for n = 1..=23, the coefficients of A (odd n), B and C.
+    const INV_FACT: [f64; 24] = {
+        let mut f = [1.0; 24];
+        let mut n = 1;
+        while n < 24 {
+            f[n] = f[n - 1] / n as f64;
+            n += 1;
+        }
+        f
+    };
+    let horner = |first: usize| {
+        let mut acc = 0.0;
+        let mut m = 11;
+        while m > 0 {
+            m -= 1;
+            acc = INV_FACT[2 * m + first] - u * acc;
+        }
+        acc
+    };
+    let (a, b, c) = (horner(1), horner(2), horner(3));
+    (Complex64::new(a, -t * b), Complex64::new(b, -t * c))
+}
+
+/// [`phi12_imag`]'s closed forms, for |t| ≥ 1, given sin t and cos t.
+#[inline(always)]
+fn phi12_closed(t: f64, sin: f64, cos: f64) -> (Complex64, Complex64) {
+    let it = 1.0 / t;
+    let p1 = Complex64::new(sin * it, (cos - 1.0) * it);
+    let p2 = Complex64::new((1.0 - cos) * it * it, (sin - t) * it * it);
+    (p1, p2)
 }
 
 /// (F0, F1) = (∫_{s0}^{s} e^{−ikσ} dσ, ∫_{s0}^{s} (s − σ) e^{−ikσ} dσ), given the phase
 /// factor e^{−iks0} (computed once per segment start).
 pub fn f01_from(phase0: Complex64, k: f64, d: f64) -> (Complex64, Complex64) {
-    let (p1, p2) = phi12_imag(k * d);
+    f01_of(phase0, d, phi12_imag(k * d))
+}
+
+/// [`f01_from`] given (φ1, φ2) of z = −ikd ([`phi12_imag`] or, in a loop that vectorises,
+/// [`phi12_imag_unbranched`]).
+#[inline(always)]
+pub fn f01_of(
+    phase0: Complex64,
+    d: f64,
+    (p1, p2): (Complex64, Complex64),
+) -> (Complex64, Complex64) {
     (phase0 * d * p1, phase0 * d * d * p2)
 }
 

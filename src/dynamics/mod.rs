@@ -17,6 +17,7 @@ pub mod coefficients;
 pub mod integrals;
 mod solve4;
 pub mod step;
+pub mod trig;
 pub mod vary;
 
 use crate::craft::{Bedspring, Configuration, Craft, SkirtDamping};

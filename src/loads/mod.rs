@@ -21,13 +21,15 @@
 //! M(y_stbd) are the residuals of the equations of motion: they vanish to round-off.
 
 use crate::craft::{Configuration, Planform};
-use crate::dynamics::integrals::{f0, f01, f01_from};
+use crate::dynamics::integrals::{f0, f01, f01_from, f01_of, phi12_imag_unbranched};
+use crate::dynamics::trig::REDUCTION_LIMIT;
 use crate::dynamics::{
     hull_spring, roll_spring_hull, roll_spring_surface, surface_roll_moment, surface_spring, Model,
     Motion,
 };
 use crate::error::{Error, Result};
 use num_complex::Complex64;
+use std::mem::MaybeUninit;
 
 mod per_kind;
 pub use per_kind::PerKind;
@@ -515,29 +517,72 @@ impl<'a> Soa2<'a> {
 /// [`padded_len`]`(d.len())` values, zeros past the stations: Re E0, Im E0, Re E1, Im E1),
 /// written once into the spare capacity: a zeroed buffer first was 1 % of the seaway
 /// pass's instructions (callgrind counts the zeroing byte by byte), a buffer of pairs
-/// copied over 0.4 %.
-fn push_soa2(out: &mut Vec<f64>, k: f64, d: &[f64]) {
-    let one = Complex64::new(1.0, 0.0);
+/// copied over 0.4 %. The stations' (φ1, φ2) come from the unbranched form
+/// ([`phi12_imag_unbranched`]: [`f01_from`]'s closed forms, its sine within 2 ulp of the C
+/// library's) in a loop that vectorises (in the AVX2 build where the CPU has it): it was
+/// most of the tables' cost, one call per station. A table with any |k d| past the
+/// sine's reduction limit takes `f01_from` station by station.
+fn push_soa2(out: &mut Vec<f64>, k: f64, d: &[f64], wide: bool) {
     let n = padded_len(d.len());
     out.reserve(4 * n);
     let spare = &mut out.spare_capacity_mut()[..4 * n];
     let (f0_re, rest) = spare.split_at_mut(n);
     let (f0_im, rest) = rest.split_at_mut(n);
     let (f1_re, f1_im) = rest.split_at_mut(n);
-    for s in 0..n {
-        let (e0, e1) = match d.get(s) {
-            Some(&d) => f01_from(one, k, d),
-            None => Default::default(),
-        };
-        f0_re[s].write(e0.re);
-        f0_im[s].write(e0.im);
-        f1_re[s].write(e1.re);
-        f1_im[s].write(e1.im);
+    let runs = [f0_re, f0_im, f1_re, f1_im];
+    let reduced = d.iter().all(|&d| (k * d).abs() < REDUCTION_LIMIT);
+    #[cfg(target_arch = "x86_64")]
+    if wide && reduced {
+        // SAFETY: `wide` is true only where the CPU reports AVX2 and FMA (`wide_available`).
+        unsafe { station_waves_avx2(runs, k, d) };
+    } else {
+        station_waves(runs, k, d, reduced);
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        let _ = wide;
+        station_waves(runs, k, d, reduced);
     }
     let len = out.len() + 4 * n;
-    // SAFETY: the loop wrote all 4n values past the old length (four runs of n, one value
-    // per station or padding in each), within the capacity reserved above.
+    // SAFETY: `station_waves` wrote all 4n values past the old length (four runs of n, one
+    // value per station or padding in each), within the capacity reserved above.
     unsafe { out.set_len(len) };
+}
+
+/// The four runs of [`push_soa2`]: (E0, E1) at the stations `d`, zeros after;
+/// `unbranched`: every |k d| is within the sine's reduction limit.
+#[inline(always)]
+fn station_waves(runs: [&mut [MaybeUninit<f64>]; 4], k: f64, d: &[f64], unbranched: bool) {
+    let [f0_re, f0_im, f1_re, f1_im] = runs;
+    let one = Complex64::new(1.0, 0.0);
+    let stations = d.len();
+    let (s0r, p0r) = f0_re.split_at_mut(stations);
+    let (s0i, p0i) = f0_im.split_at_mut(stations);
+    let (s1r, p1r) = f1_re.split_at_mut(stations);
+    let (s1i, p1i) = f1_im.split_at_mut(stations);
+    for ((((o0r, o0i), o1r), o1i), &d) in s0r.iter_mut().zip(s0i).zip(s1r).zip(s1i).zip(d) {
+        let (e0, e1) = if unbranched {
+            f01_of(one, d, phi12_imag_unbranched(k * d))
+        } else {
+            f01_from(one, k, d)
+        };
+        o0r.write(e0.re);
+        o0i.write(e0.im);
+        o1r.write(e1.re);
+        o1i.write(e1.im);
+    }
+    for pad in [p0r, p0i, p1r, p1i] {
+        pad.iter_mut().for_each(|v| {
+            v.write(0.0);
+        });
+    }
+}
+
+/// [`station_waves`] (unbranched) compiled for AVX2 and FMA (no contraction: the same bits).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn station_waves_avx2(runs: [&mut [MaybeUninit<f64>]; 4], k: f64, d: &[f64]) {
+    station_waves(runs, k, d, true)
 }
 
 impl StationWaves {
@@ -548,8 +593,8 @@ impl StationWaves {
             padded_len(integrator.dy.len()),
         );
         let mut data = Vec::with_capacity(4 * (nx + ny));
-        push_soa2(&mut data, kx, &integrator.dx);
-        push_soa2(&mut data, ky, &integrator.dy);
+        push_soa2(&mut data, kx, &integrator.dx, integrator.wide);
+        push_soa2(&mut data, ky, &integrator.dy, integrator.wide);
         StationWaves { data, nx }
     }
 
@@ -579,7 +624,7 @@ impl StationWaves {
                 run.iter_mut().for_each(|v| *v = -*v);
             }
         }
-        push_soa2(&mut data, ky, &integrator.dy);
+        push_soa2(&mut data, ky, &integrator.dy, integrator.wide);
         StationWaves { data, nx }
     }
 
@@ -1920,6 +1965,71 @@ mod tests {
             reused.integrate_into(f, None);
             assert_eq!(reused.out, fresh.out, "{name}");
         }
+    }
+
+    /// The station tables are [`f01_from`]'s (E0, E1) at each station within what sin and
+    /// cos 2 ulp apart can change (`push_soa2`: the vectorised closed forms take
+    /// `trig::sin_cos`, the C library's otherwise): |ΔE0| ≤ d (|Δsin| + |Δcos|)/|t| plus an
+    /// ulp of E0, ≤ 4ε d, and |ΔE1| ≤ 4ε d² likewise (the series, |t| < 1, are the same
+    /// operations: equal to the bit). Both builds give the same bits; a table with a |k d|
+    /// past the sine's reduction limit is `f01_from`'s to the bit.
+    #[test]
+    fn station_tables_are_f01_within_the_sines_ulps() {
+        let text = include_str!("../../data/craft/aalc-150.yaml");
+        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let model = Model::new(&craft.configuration(0));
+        let spec = StationSpec::Count {
+            along: 59,
+            across: 5,
+        };
+        let st = Stations::new(&model.cfg, &spec).unwrap();
+        let mut integ = Integrator::new(&model.cfg.planform, &st);
+        let one = Complex64::new(1.0, 0.0);
+        let eps = f64::EPSILON;
+        let builds: &[bool] = if wide_available() {
+            &[false, true]
+        } else {
+            &[false]
+        };
+        let mut k = 1e-4;
+        let mut closed_forms = 0;
+        while k < 3e7 {
+            let tables: Vec<_> = builds
+                .iter()
+                .map(|&wide| {
+                    integ.wide = wide;
+                    StationWaves::new(&integ, k, -0.7 * k)
+                })
+                .collect();
+            assert!(
+                tables.iter().all(|t| *t == tables[0]),
+                "k {k}: the builds differ"
+            );
+            let t = &tables[0];
+            for (half, d, kd) in [(t.along(), &integ.dx, k), (t.across(), &integ.dy, -0.7 * k)] {
+                let past_limit = d.iter().any(|&d| (kd * d).abs() >= REDUCTION_LIMIT);
+                for (s, &d) in d.iter().enumerate() {
+                    let (e0, e1) = f01_from(one, kd, d);
+                    let got0 = Complex64::new(half.f0_re[s], half.f0_im[s]);
+                    let got1 = Complex64::new(half.f1_re[s], half.f1_im[s]);
+                    if past_limit || (kd * d).abs() < 1.0 {
+                        assert_eq!((got0, got1), (e0, e1), "k {kd}, d {d}");
+                    } else {
+                        closed_forms += 1;
+                        assert!((got0 - e0).norm() <= 4.0 * eps * d, "E0 at k {kd}, d {d}");
+                        assert!(
+                            (got1 - e1).norm() <= 4.0 * eps * d * d,
+                            "E1 at k {kd}, d {d}"
+                        );
+                    }
+                }
+            }
+            k *= 1.37;
+        }
+        assert!(
+            closed_forms > 1000,
+            "{closed_forms} stations in the closed forms"
+        );
     }
 
     /// E(−k) = conj E(k) to the bit (a zero's sign aside): φ1, φ2 of −t are the conjugates
