@@ -762,3 +762,29 @@ fn hull_borne_wave_force_uses_the_orbital_frequency() {
         assert!((f1[i] - f0[i]).norm() <= 1e-12 * f0[0].norm());
     }
 }
+
+/// A component whose forcing is infinite or NaN is an error naming its frequency, not a
+/// motion: `solve_with` tests the eight parts at once (v·0 is NaN exactly where v is
+/// infinite or NaN), and a finite system still solves.
+#[test]
+fn non_finite_motions_are_an_error() {
+    let model = Model::new(&shipped("aalc-150.yaml").configuration(0));
+    let e = wave(0.2, 2.5, 10.0);
+    let finite = model.integrals(e.kx_rad_per_m, e.ky_rad_per_m);
+    assert!(model.solve_with(e, finite).is_ok());
+    for bad in [f64::INFINITY, -f64::INFINITY, f64::NAN] {
+        for part in 0..2 {
+            let mut w = finite;
+            if part == 0 {
+                w.i1.re = bad;
+            } else {
+                w.i2.im = bad;
+            }
+            let err = model
+                .solve_with(e, w)
+                .expect_err("a non-finite forcing must not give a motion")
+                .to_string();
+            assert!(err.contains("not finite"), "{bad}, part {part}: {err}");
+        }
+    }
+}

@@ -296,7 +296,10 @@ impl Model {
                 ky_rad_per_m: e.ky_rad_per_m,
             },
         })?;
-        if x.iter().any(|v| !v.re.is_finite() || !v.im.is_finite()) {
+        // v·0 is NaN exactly where v is infinite or NaN, ±0 elsewhere: one test for all
+        // eight parts, instead of eight branches per component.
+        let probe: f64 = x.iter().map(|v| v.re * 0.0 + v.im * 0.0).sum();
+        if probe != 0.0 {
             return Err(Error::NonFinite {
                 task: "seaway response",
                 quantity: "motion",

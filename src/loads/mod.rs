@@ -1562,22 +1562,29 @@ fn plus_masses(
 pub fn add_rigid_inertia(field: &mut LoadField, cfg: &Configuration, acc: [Complex64; 3]) {
     let mu = cfg.mass_per_area_kg_m2;
     field.gross_n += mu * abs_linear_integral(&cfg.planform, acc.map(|a| a.norm()));
-    rigid_inertia_terms(field, cfg, acc);
+    rigid_inertia_terms(field, cfg, acc, false);
 }
 
-/// The terms of [`add_rigid_inertia`] without the gross-load bookkeeping.
-fn rigid_inertia_terms(field: &mut LoadField, cfg: &Configuration, acc: [Complex64; 3]) {
+/// The terms of [`add_rigid_inertia`] without the gross-load bookkeeping; `known`: the
+/// field's masses are `cfg`'s (a [`SeawayField`]'s), so they need no comparing.
+fn rigid_inertia_terms(
+    field: &mut LoadField,
+    cfg: &Configuration,
+    acc: [Complex64; 3],
+    known: bool,
+) {
     let mu = cfg.mass_per_area_kg_m2;
     field.poly[0] -= acc[0] * mu;
     field.poly[1] += acc[1] * mu;
     field.poly[2] -= acc[2] * mu;
     let inertia = &mut field.inertia;
-    let same = inertia.masses.len() == cfg.points.len()
-        && inertia
-            .masses
-            .iter()
-            .zip(&cfg.points)
-            .all(|(m, p)| (m.mass_kg, m.x_m, m.y_m) == (p.mass_kg, p.x_m, p.y_m));
+    let same = known
+        || inertia.masses.len() == cfg.points.len()
+            && inertia
+                .masses
+                .iter()
+                .zip(&cfg.points)
+                .all(|(m, p)| (m.mass_kg, m.x_m, m.y_m) == (p.mass_kg, p.x_m, p.y_m));
     if same {
         for (a, b) in inertia.acc.iter_mut().zip(acc) {
             *a += b;
@@ -1641,6 +1648,44 @@ pub fn seaway_field(model: &Model, motion: &Motion) -> LoadField {
 /// `gross`: whether to keep the gross-load bookkeeping (`gross_n`), which only the closure
 /// check reads (it is left 0 otherwise).
 pub fn seaway_field_into(model: &Model, motion: &Motion, gross: bool, field: &mut LoadField) {
+    seaway_terms(model, motion, gross, field, false)
+}
+
+/// A load field kept for the seaway responses of one model, frequency after frequency.
+/// Its rigidly accelerated masses are the model's from the start, and the model stays
+/// borrowed while the field is kept, so filling it again need not compare them with the
+/// configuration's ([`seaway_field_into`] must: a field may be reused for another craft).
+/// On the AALC (8 masses) that comparison was a third of filling the field.
+#[derive(Debug)]
+pub struct SeawayField<'m> {
+    model: &'m Model,
+    field: LoadField,
+}
+
+impl<'m> SeawayField<'m> {
+    /// An empty field for `model`'s responses.
+    pub fn new(model: &'m Model) -> Self {
+        let mut field = LoadField::default();
+        field
+            .inertia
+            .set_masses(model.cfg.points.iter().map(|p| InertiaMass {
+                mass_kg: p.mass_kg,
+                x_m: p.x_m,
+                y_m: p.y_m,
+            }));
+        SeawayField { model, field }
+    }
+
+    /// [`seaway_field`] of `motion`, a response of this model, without the gross-load
+    /// bookkeeping (`gross_n` 0), in the kept field.
+    pub fn fill(&mut self, motion: &Motion) -> &LoadField {
+        seaway_terms(self.model, motion, false, &mut self.field, true);
+        &self.field
+    }
+}
+
+/// [`seaway_field_into`]; `known`: the field's masses are the model's ([`SeawayField`]).
+fn seaway_terms(model: &Model, motion: &Motion, gross: bool, field: &mut LoadField, known: bool) {
     let cfg = &model.cfg;
     let we = motion.encounter.omega_e_rad_s;
     field.clear();
@@ -1659,7 +1704,7 @@ pub fn seaway_field_into(model: &Model, motion: &Motion, gross: bool, field: &mu
         add_rigid_inertia(field, cfg, acc);
     } else {
         planform_reaction_terms(field, s, x);
-        rigid_inertia_terms(field, cfg, acc);
+        rigid_inertia_terms(field, cfg, acc, known);
     }
     if cfg.roll_spring.is_some() {
         let ic = cfg.centreline_roll_moment_m4();
@@ -1896,6 +1941,40 @@ mod tests {
             let motion = model.solve(e).unwrap();
             seaway_field_into(&model, &motion, true, &mut reused);
             assert_eq!(reused, seaway_field(&model, &motion), "ω {omega}");
+        }
+    }
+
+    /// A [`SeawayField`] filled frequency after frequency, for a craft with point masses
+    /// and for one without, is the field `seaway_field_into` makes afresh (no gross-load
+    /// bookkeeping), and gives the same loads at the stations, to the bit.
+    #[test]
+    fn a_kept_seaway_field_is_the_fresh_one() {
+        let text = include_str!("../../data/craft/aalc-150.yaml");
+        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let mut bare = craft.configuration(1);
+        bare.points.clear();
+        for cfg in [craft.configuration(0), bare] {
+            let model = Model::new(&cfg);
+            let spec = StationSpec::Count {
+                along: 23,
+                across: 5,
+            };
+            let st = Stations::new(&model.cfg, &spec).unwrap();
+            let mut kept = SeawayField::new(&model);
+            for (omega, heading) in [(0.5, 0.7), (1.2, 3.1), (2.0, 1.6), (0.9, 0.0)] {
+                let e = crate::dynamics::Encounter::deep_water(omega, 12.0, heading);
+                let motion = model.solve(e).unwrap();
+                let mut fresh = LoadField::default();
+                seaway_field_into(&model, &motion, false, &mut fresh);
+                let field = kept.fill(&motion);
+                assert_eq!(*field, fresh, "ω {omega}, {} masses", cfg.points.len());
+                let loads = |f: &LoadField| {
+                    let mut i = Integrator::new(&model.cfg.planform, &st);
+                    i.integrate_into(f, None);
+                    i.out
+                };
+                assert_eq!(loads(field), loads(&fresh), "ω {omega}");
+            }
         }
     }
 

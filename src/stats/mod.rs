@@ -589,8 +589,9 @@ pub fn model_moments(
     let (nx, ny) = loads.as_ref().map(|(i, _)| i.len()).unwrap_or((0, 0));
     let nm = motions.len();
     let mut values = vec![Complex64::new(0.0, 0.0); nm];
-    let steps = plan_channels(motions);
-    let mut field = loads::LoadField::default();
+    let plan = plan_channels(motions);
+    let mut displacements = vec![Complex64::new(0.0, 0.0); plan.points.len()];
+    let mut field = loads::SeawayField::new(model);
     let mut index = 0;
     accumulate_moments(components, nm, (nx, ny), |c, sink| {
         let j = index;
@@ -604,17 +605,24 @@ pub fn model_moments(
             return false;
         };
         let surfaces = &shared.surfaces[j * nm..(j + 1) * nm];
-        eval_channels(&steps, motions, &motion, surfaces, &mut values);
+        eval_channels(
+            &plan,
+            motions,
+            &motion,
+            surfaces,
+            &mut values,
+            &mut displacements,
+        );
         let s = match loads.as_mut() {
             Some((integrator, tables)) => {
-                loads::seaway_field_into(model, &motion, false, &mut field);
+                let field = field.fill(&motion);
                 let factors = loads::WaveFactors {
                     stations: &tables.stations[j],
                     phases: shared.phases[j],
                 };
                 Some(LoadValues::Field {
                     integrator,
-                    field: &field,
+                    field,
                     factors,
                 })
             }
@@ -633,66 +641,67 @@ pub fn model_moments(
 enum ChannelStep {
     /// [`MotionChannel::eval`].
     Eval,
-    /// A relative submergence or velocity: `point`: the hull displacement there, when it is
-    /// not the last one computed; `fresh`: whether the submergence s = η + w is new (else the
-    /// last one, of the same point and footprint); `rate`: whether the channel is iω_e s.
-    Relative {
-        point: Option<(f64, f64)>,
-        fresh: bool,
-        rate: bool,
-    },
+    /// A relative submergence s = η + w, or with `rate` its rate iω_e s: `point` indexes
+    /// [`ChannelPlan::points`], where the hull displacement w is.
+    Relative { point: usize, rate: bool },
 }
 
-/// The steps of `motions` for [`eval_channels`]: what consecutive channels share is
-/// computed once (the displacement at a hard point for all its footprints, a relative
-/// velocity's submergence after the submergence of the same point and footprint).
-fn plan_channels(motions: &[MotionChannel]) -> Vec<ChannelStep> {
-    let mut last: Option<(f64, f64, (f64, f64))> = None;
-    motions
+/// The steps of a channel list, and the distinct hull points its relative channels stand
+/// at (consecutive channels at one point share it: a hard point's footprints).
+#[derive(Debug, Clone, PartialEq)]
+struct ChannelPlan {
+    steps: Vec<ChannelStep>,
+    points: Vec<(f64, f64)>,
+}
+
+/// The [`ChannelPlan`] of `motions`: the displacement at a hard point is computed once for
+/// all its channels.
+fn plan_channels(motions: &[MotionChannel]) -> ChannelPlan {
+    let mut points: Vec<(f64, f64)> = Vec::new();
+    let steps = motions
         .iter()
         .map(|ch| {
-            let Some((x, y, fp)) = ch.surface_point() else {
+            let Some((x, y, _)) = ch.surface_point() else {
                 return ChannelStep::Eval;
             };
-            let point = match last {
-                Some((lx, ly, _)) if (lx, ly) == (x, y) => None,
-                _ => Some((x, y)),
-            };
-            let fresh = last != Some((x, y, fp));
-            last = Some((x, y, fp));
+            if points.last() != Some(&(x, y)) {
+                points.push((x, y));
+            }
             ChannelStep::Relative {
-                point,
-                fresh,
+                point: points.len() - 1,
                 rate: matches!(ch, MotionChannel::RelativeVelocity { .. }),
             }
         })
-        .collect()
+        .collect();
+    ChannelPlan { steps, points }
 }
 
-/// [`MotionChannel::eval_on`] of every channel into `values`, following the
-/// [`plan_channels`] steps. The same operations per channel as `eval_on` (the rate
-/// iω_e s written out: 0·s.re − ω_e s.im is −ω_e s.im exactly), so the same values
-/// wherever they are non-zero.
+/// [`MotionChannel::eval_on`] of every channel into `values`, following the plan;
+/// `displacements`: scratch, one per plan point. The same operations per channel as
+/// `eval_on` (the rate iω_e s written out: 0·s.re − ω_e s.im is −ω_e s.im exactly), so
+/// the same values wherever they are non-zero.
 fn eval_channels(
-    steps: &[ChannelStep],
+    plan: &ChannelPlan,
     motions: &[MotionChannel],
     m: &Motion,
     surfaces: &[Complex64],
     values: &mut [Complex64],
+    displacements: &mut [Complex64],
 ) {
     let we = m.encounter.omega_e_rad_s;
-    let zero = Complex64::new(0.0, 0.0);
-    let (mut w, mut s) = (zero, zero);
-    for (((v, step), ch), surface) in values.iter_mut().zip(steps).zip(motions).zip(surfaces) {
+    for (w, &(x, y)) in displacements.iter_mut().zip(&plan.points) {
+        *w = m.displacement(x, y);
+    }
+    for (((v, step), ch), surface) in values
+        .iter_mut()
+        .zip(&plan.steps)
+        .zip(motions)
+        .zip(surfaces)
+    {
         *v = match *step {
             ChannelStep::Eval => ch.eval(m),
-            ChannelStep::Relative { point, fresh, rate } => {
-                if let Some((x, y)) = point {
-                    w = m.displacement(x, y);
-                }
-                if fresh {
-                    s = surface + w;
-                }
+            ChannelStep::Relative { point, rate } => {
+                let s = surface + displacements[point];
                 if rate {
                     Complex64::new(-(we * s.im), we * s.re)
                 } else {
@@ -1022,12 +1031,15 @@ mod tests {
                 })
                 .collect();
             let mut values = vec![Complex64::new(0.0, 0.0); channels.len()];
+            let plan = plan_channels(&channels);
+            let mut scratch = vec![Complex64::new(0.0, 0.0); plan.points.len()];
             eval_channels(
-                &plan_channels(&channels),
+                &plan,
                 &channels,
                 &motion,
                 &surfaces,
                 &mut values,
+                &mut scratch,
             );
             for ((ch, s), v) in channels.iter().zip(&surfaces).zip(&values) {
                 let want = ch.eval_on(&motion, *s);
