@@ -24,15 +24,17 @@
 //! relative one, so there the bound is absolute: within 2⁻⁵² (one ulp of 1) of the C
 //! library, which is what the phasor e^{−it}, of modulus one, carries into E0 and E1.
 
-/// Beyond this |t| the reduction's j·P1 is no longer exact; callers use the C library.
+/// The |t| up to which [`sin_cos`] is used: well below 2³⁰·π/2 ≈ 1.7e9, where j·P1 stops
+/// being exact; beyond it callers use the C library.
 pub const REDUCTION_LIMIT: f64 = 1.0e8;
 
-// Cephes sin.c's DP1..DP3 doubled: π/2 = P1 + P2 + P3 to about 3·53 bits, as bits (P1 and
+// Cephes sin.c's DP1..DP3 doubled: π/2 = P1 + P2 + P3 to about 100 bits, as bits (P1 and
 // P2 end in zeros: 23 and 21 significant bits).
 const P1: f64 = f64::from_bits(0x3FF9_21FB_4000_0000); // 1.5707962512969970703125
 const P2: f64 = f64::from_bits(0x3E74_442D_0000_0000); // 7.5497894158615963534e-8
 const P3: f64 = f64::from_bits(0x3CF8_4698_98CC_5170); // 5.3903028581581190529e-15
-                                                       // 1.5 · 2⁵²: adding it rounds a value below 2⁵¹ to an integer, held in the low mantissa bits.
+
+// 1.5 · 2⁵²: adding it rounds a value below 2⁵¹ to an integer, held in the low mantissa bits.
 const ROUND: f64 = 6_755_399_441_055_744.0;
 // Cephes's digits as printed in sin.c (sincof, coscof), so they can be checked against it.
 #[allow(clippy::excessive_precision)]
