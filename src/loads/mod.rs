@@ -1829,6 +1829,17 @@ pub fn gross_load_n(field: &LoadField, pf: &Planform) -> f64 {
 mod tests {
     use super::*;
 
+    /// The shipped AALC craft.
+    fn aalc_craft() -> crate::craft::Craft {
+        let text = include_str!("../../data/craft/aalc-150.yaml");
+        crate::dynamics::read_craft("aalc-150.yaml", text).unwrap()
+    }
+
+    /// `along` × `across` evenly spaced stations of `model`'s craft.
+    fn stations(model: &Model, along: usize, across: usize) -> Stations {
+        Stations::new(&model.cfg, &StationSpec::Count { along, across }).unwrap()
+    }
+
     /// The AVX2 + FMA build of the along-hull loops gives the baseline build's bits (its
     /// `mul_add` is the C library's `fma`, rounded once as the instruction is), for
     /// the seaway field of the AALC (one wave term, the point masses) and a field with two
@@ -1838,14 +1849,9 @@ mod tests {
         if !wide_available() {
             return;
         }
-        let text = include_str!("../../data/craft/aalc-150.yaml");
-        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let craft = aalc_craft();
         let model = Model::new(&craft.configuration(0));
-        let spec = StationSpec::Count {
-            along: 59,
-            across: 5,
-        };
-        let st = Stations::new(&model.cfg, &spec).unwrap();
+        let st = stations(&model, 59, 5);
         for (omega, heading_deg) in [(0.5, 180.0), (1.2, 135.0), (2.0, 90.0)] {
             let e =
                 crate::dynamics::Encounter::deep_water(omega, 12.0, f64::to_radians(heading_deg));
@@ -1875,8 +1881,7 @@ mod tests {
     /// y (a mass at a station counts as aft of / to port of it) and both free ends.
     #[test]
     fn rigid_masses_integrate_as_their_point_forces() {
-        let text = include_str!("../../data/craft/aalc-150.yaml");
-        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let craft = aalc_craft();
         for weight in [0, 1] {
             let model = Model::new(&craft.configuration(weight));
             let cfg = &model.cfg;
@@ -1932,8 +1937,7 @@ mod tests {
     /// craft sets its masses' acceleration, it does not add to the last frequency's.
     #[test]
     fn a_reused_seaway_field_does_not_accumulate_mass_inertia() {
-        let text = include_str!("../../data/craft/aalc-150.yaml");
-        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let craft = aalc_craft();
         let model = Model::new(&craft.configuration(0));
         let mut reused = LoadField::default();
         for omega in [0.5, 1.2, 2.0] {
@@ -1949,17 +1953,12 @@ mod tests {
     /// bookkeeping), and gives the same loads at the stations, to the bit.
     #[test]
     fn a_kept_seaway_field_is_the_fresh_one() {
-        let text = include_str!("../../data/craft/aalc-150.yaml");
-        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let craft = aalc_craft();
         let mut bare = craft.configuration(1);
         bare.points.clear();
         for cfg in [craft.configuration(0), bare] {
             let model = Model::new(&cfg);
-            let spec = StationSpec::Count {
-                along: 23,
-                across: 5,
-            };
-            let st = Stations::new(&model.cfg, &spec).unwrap();
+            let st = stations(&model, 23, 5);
             let mut kept = SeawayField::new(&model);
             for (omega, heading) in [(0.5, 0.7), (1.2, 3.1), (2.0, 1.6), (0.9, 0.0)] {
                 let e = crate::dynamics::Encounter::deep_water(omega, 12.0, heading);
@@ -1984,8 +1983,7 @@ mod tests {
     #[test]
     #[should_panic(expected = "one spectral sum per station, padded to whole blocks")]
     fn squares_into_sums_of_the_wrong_length_are_refused() {
-        let text = include_str!("../../data/craft/aalc-150.yaml");
-        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let craft = aalc_craft();
         let model = Model::new(&craft.configuration(0));
         let spec = StationSpec::Count {
             along: 23,
@@ -2016,8 +2014,7 @@ mod tests {
     /// are kept only for the same ones.
     #[test]
     fn one_integrator_follows_the_masses_from_field_to_field() {
-        let text = include_str!("../../data/craft/aalc-150.yaml");
-        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let craft = aalc_craft();
         let (heavy, light) = (
             Model::new(&craft.configuration(0)),
             Model::new(&craft.configuration(1)),
@@ -2054,14 +2051,9 @@ mod tests {
     /// past the sine's reduction limit is `f01_from`'s to the bit.
     #[test]
     fn station_tables_are_f01_within_the_sines_ulps() {
-        let text = include_str!("../../data/craft/aalc-150.yaml");
-        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let craft = aalc_craft();
         let model = Model::new(&craft.configuration(0));
-        let spec = StationSpec::Count {
-            along: 59,
-            across: 5,
-        };
-        let st = Stations::new(&model.cfg, &spec).unwrap();
+        let st = stations(&model, 59, 5);
         let mut integ = Integrator::new(&model.cfg.planform, &st);
         let one = Complex64::new(1.0, 0.0);
         let eps = f64::EPSILON;
@@ -2116,14 +2108,9 @@ mod tests {
     /// mirrored heading's station table is its mirror image's, conjugated.
     #[test]
     fn station_waves_of_minus_k_are_the_conjugates_to_the_bit() {
-        let text = include_str!("../../data/craft/aalc-150.yaml");
-        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let craft = aalc_craft();
         let model = Model::new(&craft.configuration(0));
-        let spec = StationSpec::Count {
-            along: 59,
-            across: 5,
-        };
-        let st = Stations::new(&model.cfg, &spec).unwrap();
+        let st = stations(&model, 59, 5);
         let integ = Integrator::new(&model.cfg.planform, &st);
         let mut k = 1e-4;
         while k < 20.0 {
@@ -2151,8 +2138,7 @@ mod tests {
     /// The one-pass route squared into spectral sums gives the bits of squaring its values.
     #[test]
     fn the_one_pass_route_gives_the_multi_pass_bits() {
-        let text = include_str!("../../data/craft/aalc-150.yaml");
-        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let craft = aalc_craft();
         // Station counts that are multiples of the four lanes (60, 4), are not (59, 5), and
         // are below four (2, 3).
         let specs = [(59, 5), (60, 2), (2, 3), (3, 4)]
@@ -2241,8 +2227,7 @@ mod tests {
     /// plain point forces: the loads are those of the two sets' forces.
     #[test]
     fn a_second_set_of_masses_becomes_point_forces() {
-        let text = include_str!("../../data/craft/aalc-150.yaml");
-        let craft = crate::dynamics::read_craft("aalc-150.yaml", text).unwrap();
+        let craft = aalc_craft();
         let (heavy, light) = (craft.configuration(0), craft.configuration(1));
         let acc = [
             Complex64::new(0.3, -0.1),
