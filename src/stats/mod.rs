@@ -79,6 +79,7 @@ pub struct Moments {
 }
 
 impl Moments {
+    #[inline(always)]
     fn add(&mut self, h: Complex64, weight: f64, omega_e: f64) {
         let p = h.norm_sqr() * weight;
         self.m0 += p;
@@ -335,9 +336,7 @@ pub fn accumulate_moments(
         let motions = &mut out.motions;
         let (m0, m2) = (&mut m0, &mut m2);
         let solved = respond(c, &mut |r: Response<'_>| {
-            for (m, h) in motions.iter_mut().zip(r.motions) {
-                m.add(*h, w, we);
-            }
+            add_motion_squares(motions, r.motions, w, we, wide);
             let split = match r.loads {
                 Some(LoadValues::Field {
                     integrator,
@@ -379,6 +378,33 @@ pub fn accumulate_moments(
             .collect()
     });
     out
+}
+
+/// [`Moments::add`] of the motion channels' values `h` into their moments; `wide`: in the
+/// loop's AVX2 build (the CPU has it: the same operations, so the same bits).
+fn add_motion_squares(m: &mut [Moments], h: &[Complex64], w: f64, we: f64, wide: bool) {
+    #[cfg(target_arch = "x86_64")]
+    if wide {
+        // SAFETY: `wide` is true only where the CPU reports AVX2 and FMA
+        // (`loads::wide_available`).
+        return unsafe { add_motion_squares_avx2(m, h, w, we) };
+    }
+    let _ = wide;
+    add_motion_squares_body(m, h, w, we)
+}
+
+/// [`add_motion_squares`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn add_motion_squares_avx2(m: &mut [Moments], h: &[Complex64], w: f64, we: f64) {
+    add_motion_squares_body(m, h, w, we)
+}
+
+#[inline(always)]
+fn add_motion_squares_body(m: &mut [Moments], h: &[Complex64], w: f64, we: f64) {
+    for (m, h) in m.iter_mut().zip(h) {
+        m.add(*h, w, we);
+    }
 }
 
 /// [`Moments::add`] of transfer functions given as real and imaginary parts into the sums
@@ -908,7 +934,8 @@ mod tests {
         }
     }
 
-    /// The AVX2 build of the moment sums gives the baseline build's bits (no FMA).
+    /// The AVX2 build of the moment sums gives the baseline build's bits (no FMA), for the
+    /// loads' (real and imaginary parts apart) and the motion channels'.
     #[test]
     fn wide_and_baseline_moment_sums_agree_to_the_bit() {
         if !loads::wide_available() {
@@ -926,6 +953,20 @@ mod tests {
         }
         assert_eq!(a0, b0);
         assert_eq!(a2, b2);
+        // The motion channels' sums likewise (pairs of m0, m2 per channel).
+        let h: Vec<Complex64> = re
+            .iter()
+            .zip(&im)
+            .map(|(&r, &i)| Complex64::new(r, i))
+            .collect();
+        let start = Moments { m0: 0.5, m2: 0.25 };
+        let (mut a, mut b) = (vec![start; n], vec![start; n]);
+        for k in 0..5 {
+            let (w, we) = (0.01 * (k + 1) as f64, 0.3 + k as f64);
+            add_motion_squares(&mut a, &h, w, we, false);
+            add_motion_squares(&mut b, &h, w, we, true);
+        }
+        assert_eq!(a, b);
     }
 
     /// A mirrored heading's station tables taken from its mirror image (±β: the same k_x;
