@@ -628,6 +628,12 @@ impl StationWaves {
         StationWaves { data, nx }
     }
 
+    /// The bytes of values the table holds (its padding included): what a cache of tables
+    /// counts against its budget.
+    pub fn bytes(&self) -> usize {
+        std::mem::size_of::<f64>() * self.data.len()
+    }
+
     fn along(&self) -> Soa2<'_> {
         Soa2::of(&self.data[..4 * self.nx], self.nx)
     }

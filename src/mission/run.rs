@@ -945,7 +945,7 @@ impl MirrorTables {
             return WaveTables::with_mirror(comps, integrator, &m.0, &m.1);
         }
         let t = WaveTables::new(comps, integrator);
-        let bytes = wave_table_bytes(comps.len(), integrator);
+        let bytes = t.bytes();
         let kx = comps.iter().map(|c| c.kx_rad_per_m).collect();
         let mut held = lock();
         if held.0 + bytes > self.budget_bytes {
@@ -955,14 +955,6 @@ impl MirrorTables {
         held.1.insert(key, std::sync::Arc::new((kx, t.clone())));
         t
     }
-}
-
-/// The size of the station wave tables of `n_comps` components at `integrator`'s stations
-/// (four runs of f64 per component along and across, each padded to whole blocks).
-fn wave_table_bytes(n_comps: usize, integrator: &Integrator) -> usize {
-    let (nx, ny) = integrator.len();
-    let padded = crate::loads::padded_len;
-    8 * 4 * (padded(nx) + padded(ny)) * n_comps
 }
 
 /// The bits of an integrator's edge distances: the key of its station wave factors.
@@ -1368,7 +1360,15 @@ mod tests {
         let grid = FrequencyGrid::new(&sea, &GridSpec::default()).unwrap();
         let comps =
             |heading_deg: f64| sea_components(&grid, 10.0, heading_deg.to_radians()).unwrap();
-        let table_bytes = wave_table_bytes(comps(0.0).len(), &integrator);
+        // What the cache counts is what a table holds: four runs of f64 per component,
+        // along and across, each padded to whole blocks of stations.
+        let table_bytes = WaveTables::new(&comps(0.0), &integrator).bytes();
+        let (nx, ny) = integrator.len();
+        let padded = crate::loads::padded_len;
+        assert_eq!(
+            table_bytes,
+            8 * 4 * (padded(nx) + padded(ny)) * comps(0.0).len()
+        );
         // Room for two tables. −135° and 180° find the tables of 135° (copied) and of 0°
         // (conjugated); 90° is the third, and clears the cache; 135° finds −135°'s.
         let mirrors = MirrorTables {

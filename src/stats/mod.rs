@@ -485,6 +485,11 @@ pub struct WaveTables {
 }
 
 impl WaveTables {
+    /// The bytes of values the tables hold ([`loads::StationWaves::bytes`]).
+    pub fn bytes(&self) -> usize {
+        self.stations.iter().map(loads::StationWaves::bytes).sum()
+    }
+
     /// The tables of `components` at the stations of `integrator`.
     pub fn new(components: &[Component], integrator: &Integrator) -> WaveTables {
         WaveTables {
